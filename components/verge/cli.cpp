@@ -1,0 +1,41 @@
+#include "cli.h"
+
+#include <cstdlib>
+#include <map>
+#include <stdexcept>
+
+namespace verge::cli {
+namespace {
+std::multimap<std::string, RegisterFn>& Registry() {
+  static std::multimap<std::string, RegisterFn> registry;
+  return registry;
+}
+
+std::string ShellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+}  // namespace
+
+Registrar::Registrar(const std::string& order_key, RegisterFn fn) { Registry().emplace(order_key, std::move(fn)); }
+
+void RegisterAll(CLI::App& app) {
+  for (auto& [key, fn] : Registry()) fn(app);
+}
+
+std::string SourceDir() {
+  if (const char* env = std::getenv("VERGE_SOURCE_DIR"); env && *env) return env;
+  return VERGE_SOURCE_DIR;
+}
+
+void RunPlotScript(const std::string& script, const std::vector<std::string>& args) {
+  std::string python = "/usr/bin/python3";
+  if (const char* env = std::getenv("VERGE_PYTHON"); env && *env) python = env;
+  std::string cmd = ShellQuote(python) + " " + ShellQuote(SourceDir() + "/tools/plots/" + script);
+  for (const auto& a : args) cmd += " " + ShellQuote(a);
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) throw std::runtime_error("plot script " + script + " failed (status " + std::to_string(rc) + ")");
+}
+
+}  // namespace verge::cli

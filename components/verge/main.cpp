@@ -1,0 +1,30 @@
+// verge: the command-line tool for people. `verge --help` lists the
+// subcommands; every subcommand has its own --help.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "cli.h"
+#include "common/error.h"
+#include "common/log.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"verge: learned real-time binocular vergence (match, sim, can, train, evaluate, report, ...)"};
+  app.require_subcommand(1);
+  std::string log_level;
+  app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
+  app.parse_complete_callback([&] { verge::log::Init("verge", log_level); });
+  verge::cli::RegisterAll(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? verge::kExitOk : verge::kExitBadInput;
+  } catch (const verge::InputError& e) {
+    std::cerr << "verge: error: " << e.what() << "\n";
+    return verge::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "verge: failed: " << e.what() << "\n";
+    return verge::kExitFailure;
+  }
+  return verge::kExitOk;
+}

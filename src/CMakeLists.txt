@@ -1,0 +1,8 @@
+# One folder per stage of the pipeline: vision -> head/sim -> can -> vergence
+# -> learning -> profiles -> dds. Each folder builds one library verge_<folder>.
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+foreach(part common head vision sim can vergence learning profiles dds)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,8 @@
+#include "common/error.h"
+
+namespace verge {
+
+InputError::InputError(const std::string& input, const std::string& problem)
+    : std::runtime_error(input + ": " + problem), input_(input), problem_(problem) {}
+
+}  // namespace verge

@@ -1,0 +1,44 @@
+#include "common/yaml_util.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "common/atomic_file.h"
+
+namespace verge {
+
+YAML::Node ParseYaml(const std::string& text, const std::string& name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(name, "not valid YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, std::string("not valid YAML: ") + e.what());
+  }
+}
+
+YAML::Node LoadYamlFile(const std::string& path) { return ParseYaml(ReadFile(path), path); }
+
+void RejectUnknownKeys(const YAML::Node& node, const std::vector<std::string>& allowed, const std::string& where) {
+  if (!node) return;
+  if (!node.IsMap()) throw InputError(where, "expected a mapping");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw InputError(where, "unknown key '" + key + "' (known: " + list + ")");
+    }
+  }
+}
+
+double RequireInRange(double v, double lo, double hi, const std::string& where) {
+  if (!(v >= lo && v <= hi)) {
+    throw InputError(where, "must be in [" + fmt::format("{:g}", lo) + ", " + fmt::format("{:g}", hi) +
+                                "], got " + fmt::format("{:g}", v));
+  }
+  return v;
+}
+
+}  // namespace verge

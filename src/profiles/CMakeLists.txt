@@ -1,0 +1,11 @@
+# verge_profiles: evaluation runs and performance profiles (issue 5).
+file(GLOB _prof_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(_prof_srcs)
+  add_library(verge_profiles ${_prof_srcs})
+  target_link_libraries(verge_profiles PUBLIC verge_common)
+else()
+  add_library(verge_profiles INTERFACE)
+  target_link_libraries(verge_profiles INTERFACE verge_common)
+endif()
+target_include_directories(verge_profiles INTERFACE ${PROJECT_SOURCE_DIR}/src)
+verge_register_library(verge_profiles)

@@ -1,0 +1,35 @@
+# Tests live in one folder per library (tests/<part>/test_*.cpp); each folder's
+# CMakeLists.txt calls verge_add_test. Benchmarks: tests/bench -> bin/verge_bench.
+include(GoogleTest)
+find_package(GTest REQUIRED)
+
+# verge_add_test(NAME SOURCES... LIBS ... [LABELS ...] [TIMEOUT s])
+function(verge_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock Threads::Threads)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set(_props TIMEOUT ${T_TIMEOUT}
+             ENVIRONMENT SKIP_DEFAULT_XML_FILE=1)
+  if(T_LABELS)
+    list(APPEND _props LABELS "${T_LABELS}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${_props})
+endfunction()
+
+file(GLOB _test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${_test_dirs})
+  get_filename_component(_name ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT _name STREQUAL "bench")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(VERGE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
