@@ -1,0 +1,78 @@
+// Drive dynamics of one head axis in profile-position mode (CiA 402 mode 1):
+// a trapezoidal velocity profile bounded by velocity, acceleration and
+// deceleration limits, followed by settling into a small random error band.
+//
+// Units are the axis' physical units (degrees, deg/s, deg/s^2) and seconds on
+// the caller's clock. The CiA 402 drive emulator (src/can) converts to counts.
+//
+// This header and drive_model.cpp use only the standard library (no OpenCV,
+// no DDS) so that the CAN stack and its statically linked kernel test can link
+// them (library verge_drive).
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+namespace verge {
+
+struct DriveLimits {
+  double max_velocity = 60.0;   // deg/s
+  double max_accel = 400.0;     // deg/s^2
+  double max_decel = 400.0;     // deg/s^2
+};
+
+// The parts of a move after the trapezoid: settling and reached-position error.
+// Documented in docs/SIMULATOR.md (issue 3 tunes these to the paper's Table 1).
+struct SettlingModel {
+  double settle_base_s = 0.0;        // always spent settling after the profile ends
+  double settle_jitter_s = 0.0;      // + uniform [0, jitter] seconds
+  double position_error_sd = 0.0;    // reached position = target + N(0, sd) (deg)
+  double slow_move_probability = 0.0;  // a rare slow move (e.g. a stiction recovery)
+  double slow_move_extra_s = 0.0;      // + uniform [0, extra] seconds when it happens
+};
+
+class DriveModel {
+ public:
+  DriveModel(DriveLimits limits, SettlingModel settling, uint64_t seed);
+
+  // Starts a move at clock time `t_s` from where the axis is at `t_s` towards
+  // `target`, with profile velocity/accel/decel (clamped to the limits; a
+  // non-positive value means the limit). Any move under way is replaced.
+  void StartMove(double t_s, double target, double velocity, double accel, double decel);
+  // Stops as fast as `decel` allows (quick stop / halt); a non-positive decel means max_decel.
+  void Stop(double t_s, double decel);
+
+  double Position(double t_s) const;
+  double Velocity(double t_s) const;
+  // True once the profile has ended and the axis has settled (CiA 402 bit 10).
+  bool TargetReached(double t_s) const { return t_s >= reached_at_s_; }
+  // When TargetReached() becomes true for the current move.
+  double reached_at_s() const { return reached_at_s_; }
+  double commanded_target() const { return target_; }
+  // Sets the position with no motion (power-on, homing).
+  void SetPosition(double t_s, double position);
+
+  const DriveLimits& limits() const { return limits_; }
+  const SettlingModel& settling() const { return settling_; }
+
+ private:
+  // The trapezoid: from p0 at t0 with signed direction dir, phases accel/cruise/decel.
+  struct Profile {
+    double t0 = 0, p0 = 0, v0 = 0;   // start time, position and velocity
+    double p_end = 0;                // where the profile ends (target + error)
+    double a = 0, d = 0, v = 0;      // accel, decel, cruise speed (magnitudes)
+    double t_acc = 0, t_cruise = 0, t_dec = 0;
+    int dir = 0;
+  };
+  static Profile Plan(double t0, double p0, double v0, double p_end, double v, double a, double d);
+  double Eval(double t_s, double* velocity) const;
+
+  DriveLimits limits_;
+  SettlingModel settling_;
+  std::mt19937_64 rng_;
+  Profile profile_;
+  double target_ = 0.0;
+  double reached_at_s_ = 0.0;
+};
+
+}  // namespace verge
