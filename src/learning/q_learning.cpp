@@ -1,0 +1,128 @@
+#include "learning/q_learning.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "common/error.h"
+
+namespace verge {
+
+PQuantizer PQuantizer::Default() { return PQuantizer{{0, 0.75, 1.5, 2.5, 4, 6, 9, 13, 18, 25, 34, 46}}; }
+
+int PQuantizer::Bin(double abs_p_px) const {
+  const double v = std::abs(abs_p_px);
+  auto it = std::upper_bound(edges_px.begin(), edges_px.end(), v);
+  return std::max(0, static_cast<int>(it - edges_px.begin()) - 1);
+}
+
+std::string PQuantizer::Label(int bin) const {
+  if (bin + 1 < bins()) return fmt::format("[{:g},{:g})", edges_px[bin], edges_px[bin + 1]);
+  return fmt::format("[{:g},inf)", edges_px[bin]);
+}
+
+void LearningConfig::Validate(const std::string& where) const {
+  if (max_cycles < 1 || max_cycles > 64) throw InputError(where, fmt::format("max_cycles must be 1..64, got {}", max_cycles));
+  if (actions_deg.empty() || actions_deg.size() > 32) throw InputError(where, "actions_deg must hold 1..32 actions");
+  for (double a : actions_deg) {
+    if (!(a > 0 && a <= 30)) throw InputError(where, fmt::format("action {:g} deg is not in (0, 30]", a));
+  }
+  const auto& e = quantizer.edges_px;
+  if (e.empty() || e[0] != 0) throw InputError(where, "quantizer edges must start at 0");
+  for (size_t i = 1; i < e.size(); ++i) {
+    if (!(e[i] > e[i - 1]) || !std::isfinite(e[i])) throw InputError(where, "quantizer edges must increase and be finite");
+  }
+  if (!(tau0 > 0) || !(tau_decay > 0 && tau_decay <= 1)) throw InputError(where, "need tau0 > 0 and 0 < tau_decay <= 1");
+  if (!(epsilon >= 0 && epsilon <= 1)) throw InputError(where, "epsilon must be in [0, 1]");
+  if (!(min_alpha >= 0 && min_alpha <= 1)) throw InputError(where, "min_alpha must be in [0, 1]");
+  if (shaping_trials_per_length < 0 || training_trials < 0) throw InputError(where, "trial counts must be >= 0");
+}
+
+QTable::QTable(LearningConfig config) : config_(std::move(config)) {
+  config_.Validate("learning configuration");
+  executed_dim_ = config_.state_has_executed ? config_.max_cycles : 1;
+  const size_t states = size_t(config_.quantizer.bins()) * 2 * config_.max_cycles * executed_dim_;
+  visits_s_.assign(states, 0);
+  q_.assign(states * num_actions(), 0.0);
+  visits_sa_.assign(states * num_actions(), 0);
+}
+
+QState QTable::MakeState(double p_px, bool neighbours, int s_r, int executed) const {
+  QState s;
+  s.p_bin = config_.quantizer.Bin(std::abs(p_px));
+  s.neighbours = neighbours;
+  s.s_r = std::clamp(s_r, 0, config_.max_cycles - 1);
+  s.executed = config_.state_has_executed ? std::clamp(executed, 0, config_.max_cycles - 1) : 0;
+  return s;
+}
+
+size_t QTable::StateIndex(const QState& s) const {
+  return ((size_t(s.p_bin) * 2 + (s.neighbours ? 1 : 0)) * config_.max_cycles + s.s_r) * executed_dim_ +
+         (config_.state_has_executed ? s.executed : 0);
+}
+
+int QTable::GreedyAction(const QState& s) const {
+  const double* row = &q_[StateIndex(s) * num_actions()];
+  return static_cast<int>(std::max_element(row, row + num_actions()) - row);
+}
+
+double QTable::MaxQ(const QState& s) const { return q(s, GreedyAction(s)); }
+
+void QTable::Update(const QState& s, int a, double reward, const std::optional<QState>& next) {
+  const size_t i = StateIndex(s) * num_actions() + a;
+  const uint32_t k = ++visits_sa_[i];
+  double alpha = 1.0 / k;
+  if (config_.min_alpha > 0) alpha = std::max(alpha, config_.min_alpha);
+  const double target = reward + (next ? MaxQ(*next) : 0.0);
+  q_[i] += alpha * (target - q_[i]);
+}
+
+Explorer::Explorer(const QTable& table, uint64_t seed) : table_(table), rng_(seed) {}
+
+double Explorer::Temperature(const QState& s) const {
+  const auto& c = table_.config();
+  return c.tau0 * std::pow(c.tau_decay, double(table_.state_visits(s)));
+}
+
+int Explorer::Select(const QState& s) {
+  const auto& c = table_.config();
+  const int n = table_.num_actions();
+  if (c.exploration == LearningConfig::Exploration::kEpsilonGreedy) {
+    if (std::uniform_real_distribution<double>(0, 1)(rng_) < c.epsilon) {
+      return std::uniform_int_distribution<int>(0, n - 1)(rng_);
+    }
+    return table_.GreedyAction(s);
+  }
+  const double tau = Temperature(s);
+  if (!(tau > 1e-9)) return table_.GreedyAction(s);
+  const double qmax = table_.MaxQ(s);
+  std::vector<double> w(n);
+  double sum = 0;
+  for (int a = 0; a < n; ++a) sum += (w[a] = std::exp((table_.q(s, a) - qmax) / tau));
+  double u = std::uniform_real_distribution<double>(0, sum)(rng_);
+  for (int a = 0; a < n; ++a) {
+    if ((u -= w[a]) <= 0) return a;
+  }
+  return n - 1;
+}
+
+std::string Explorer::SaveRng() const {
+  std::ostringstream ss;
+  ss << rng_;
+  return ss.str();
+}
+
+void Explorer::LoadRng(const std::string& state) {
+  std::istringstream ss(state);
+  ss >> rng_;
+  if (ss.fail()) throw InputError("random generator state", "cannot be parsed");
+}
+
+int ShapingSchedule::LengthOf(int64_t trial, std::mt19937_64& rng) const {
+  if (per_ > 0 && trial < shaping_trials()) return static_cast<int>(trial / per_) + 1;
+  return std::uniform_int_distribution<int>(1, k_)(rng);
+}
+
+}  // namespace verge

@@ -1,0 +1,130 @@
+// Q-learning of time-constrained vergence strategies (paper section 4).
+//
+// State s = <|p_px| quantised, neighbour bit p-bar, s_r> (optionally also the
+// number of cycles already executed: the paper's suggested improvement, end of
+// section 5.2). s_r in 0..K-1 is the number of cycles remaining after the
+// current one. Actions are magnitudes of change of the total vergence angle,
+// {0.1, 0.2, 0.5, 1, 2, 5} deg; the direction is sign(p_px) (see
+// AdjustmentDirection). Reward -|p_px| at the end of a trial, 0 within it;
+// non-discounted update  dQ(s,a) = alpha [r + max_a' Q(s',a') - Q(s,a)],
+// alpha = 1/k(s,a) (optionally floored at a fixed minimum alpha).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace verge {
+
+// Bins of |p_px| (pixels). Bin i holds [edges[i], edges[i+1]); the last bin is
+// [edges.back(), infinity). edges[0] must be 0 and edges must increase.
+struct PQuantizer {
+  std::vector<double> edges_px;
+  // Default: fine near the fovea, where the paper's accuracy is decided (one
+  // 0.1 deg action moves each image by ~0.54 px here), coarse in the periphery.
+  static PQuantizer Default();
+  int bins() const { return static_cast<int>(edges_px.size()); }
+  int Bin(double abs_p_px) const;
+  std::string Label(int bin) const;  // e.g. "[1,2)"
+};
+
+struct LearningConfig {
+  int max_cycles = 5;  // K: policies for budgets 1..K; s_r in 0..K-1
+  std::vector<double> actions_deg{0.1, 0.2, 0.5, 1.0, 2.0, 5.0};
+  PQuantizer quantizer = PQuantizer::Default();
+  bool state_has_executed = false;  // the paper's suggested extra state variable
+  enum class Exploration { kSoftmax, kEpsilonGreedy } exploration = Exploration::kSoftmax;
+  double tau0 = 1000.0;        // softmax temperature tau = tau0 * tau_decay^k_s (paper 4.2)
+  double tau_decay = 0.99;
+  double epsilon = 0.1;        // the paper's 10 % random actions (section 4.1)
+  double min_alpha = 0.0;      // > 0: alpha = max(1/k, min_alpha), for adaptation (section 6)
+  int shaping_trials_per_length = 1000;  // 1000 trials of each length 1..K first (section 4.2)
+  int training_trials = 9667;            // the paper's training run
+
+  // Throws InputError naming `where` on an inconsistent configuration.
+  void Validate(const std::string& where) const;
+};
+
+struct QState {
+  int p_bin = 0;
+  bool neighbours = false;  // p and p' adjacent (the reliability bit)
+  int s_r = 0;              // cycles remaining after this one, 0..K-1
+  int executed = 0;         // cycles executed before this one (only with state_has_executed)
+};
+
+// The Q-table with its visit counts: everything needed to resume learning.
+class QTable {
+ public:
+  explicit QTable(LearningConfig config);
+
+  const LearningConfig& config() const { return config_; }
+  int num_actions() const { return static_cast<int>(config_.actions_deg.size()); }
+  size_t num_states() const { return visits_s_.size(); }
+
+  QState MakeState(double p_px, bool neighbours, int s_r, int executed) const;
+  size_t StateIndex(const QState& s) const;
+
+  double q(const QState& s, int a) const { return q_[StateIndex(s) * num_actions() + a]; }
+  uint32_t visits(const QState& s, int a) const { return visits_sa_[StateIndex(s) * num_actions() + a]; }
+  uint32_t state_visits(const QState& s) const { return visits_s_[StateIndex(s)]; }
+  int GreedyAction(const QState& s) const;
+  double MaxQ(const QState& s) const;
+
+  // Counts a visit of s (k_s, which anneals the softmax temperature).
+  void CountStateVisit(const QState& s) { ++visits_s_[StateIndex(s)]; }
+  // One update with alpha = 1/k(s,a) (k includes this update).
+  // next == nullopt: the trial ended; target = reward. Else target = reward + max_a' Q(next, a').
+  void Update(const QState& s, int a, double reward, const std::optional<QState>& next);
+
+  // Raw access for persistence.
+  std::vector<double>& raw_q() { return q_; }
+  std::vector<uint32_t>& raw_visits_sa() { return visits_sa_; }
+  std::vector<uint32_t>& raw_visits_s() { return visits_s_; }
+  const std::vector<double>& raw_q() const { return q_; }
+  const std::vector<uint32_t>& raw_visits_sa() const { return visits_sa_; }
+  const std::vector<uint32_t>& raw_visits_s() const { return visits_s_; }
+
+ private:
+  LearningConfig config_;
+  int executed_dim_ = 1;
+  std::vector<double> q_;
+  std::vector<uint32_t> visits_sa_;
+  std::vector<uint32_t> visits_s_;
+};
+
+// Exploration during training; evaluation is greedy (tau = 0).
+class Explorer {
+ public:
+  Explorer(const QTable& table, uint64_t seed);
+  // Softmax: P(a) ~ exp(Q(s,a)/tau), tau = tau0 * decay^k_s; or 10 % random.
+  int Select(const QState& s);
+  double Temperature(const QState& s) const;
+  // The random generator's state, for exact resumption.
+  std::string SaveRng() const;
+  void LoadRng(const std::string& state);
+
+ private:
+  const QTable& table_;
+  std::mt19937_64 rng_;
+};
+
+// The shaping schedule (section 4.2): trials 0..999 have length 1, 1000..1999
+// length 2, ..., then random lengths in 1..K.
+class ShapingSchedule {
+ public:
+  ShapingSchedule(int max_cycles, int trials_per_length) : k_(max_cycles), per_(trials_per_length) {}
+  // The length of trial number `trial` (0-based); `rng` is used after shaping.
+  int LengthOf(int64_t trial, std::mt19937_64& rng) const;
+  int64_t shaping_trials() const { return int64_t(k_) * per_; }
+
+ private:
+  int k_, per_;
+};
+
+// Direction of a vergence adjustment from p_px (section 4.1: the sign of p).
+// At p_px == 0 the rule is +1 (converge): documented in docs/LEARNING.md.
+inline int AdjustmentDirection(double p_px) { return p_px < 0 ? -1 : +1; }
+
+}  // namespace verge

@@ -1,0 +1,34 @@
+// The Q-table file: versioned, self-describing (quantisation, actions, K and
+// every learning parameter), holding everything needed to resume learning
+// exactly (Q values, visit counts k(s,a) and k_s, the number of trials done,
+// i.e. the position in the shaping schedule, and the exploration generator's
+// state), checksummed and written atomically. See docs/LEARNING.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "learning/q_learning.h"
+
+namespace verge {
+
+struct LearnerState {
+  QTable table;
+  int64_t trials_done = 0;     // position in the shaping schedule
+  uint64_t seed = 0;           // base seed: trial i's scene and length derive from (seed, i)
+  std::string explorer_rng;    // Explorer::SaveRng()
+  std::string scenario;        // name of the scenario trained on (informational)
+};
+
+inline constexpr int kQTableFileVersion = 1;
+
+void SaveLearnerState(const std::string& path, const LearnerState& state);
+// Throws InputError naming `path` if the file is missing, corrupt, truncated,
+// of another version, or internally inconsistent.
+LearnerState LoadLearnerState(const std::string& path);
+// Throws InputError naming `path` if `file` was made with a configuration that
+// differs from `wanted` in anything that shapes the table (K, actions, bins,
+// state variables).
+void RequireCompatible(const LearningConfig& file, const LearningConfig& wanted, const std::string& path);
+
+}  // namespace verge

@@ -1,0 +1,1 @@
+verge_add_test(test_learning SOURCES test_q_learning.cpp test_qtable_file.cpp LIBS verge_learning)

@@ -1,0 +1,131 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "learning/q_learning.h"
+
+namespace verge {
+namespace {
+
+TEST(QLearning, AlphaOneOverKMakesQTheMeanOfRewards) {
+  QTable t{LearningConfig{}};
+  const QState s = t.MakeState(3.0, true, 0, 0);
+  std::vector<double> rewards{-1, -4, -2.5, -7, -0.5, -3};
+  for (double r : rewards) t.Update(s, 2, r, std::nullopt);
+  const double mean = std::accumulate(rewards.begin(), rewards.end(), 0.0) / rewards.size();
+  EXPECT_NEAR(t.q(s, 2), mean, 1e-12);
+  EXPECT_EQ(t.visits(s, 2), rewards.size());
+  EXPECT_EQ(t.q(s, 1), 0.0);
+}
+
+TEST(QLearning, MinimumAlphaWeightsRecentRewards) {
+  LearningConfig c;
+  c.min_alpha = 0.5;
+  QTable t{c};
+  const QState s = t.MakeState(3.0, true, 0, 0);
+  for (int i = 0; i < 20; ++i) t.Update(s, 0, -10, std::nullopt);
+  t.Update(s, 0, 0, std::nullopt);
+  EXPECT_NEAR(t.q(s, 0), -5.0, 1e-9);  // plain 1/k would give -10*20/21
+}
+
+TEST(QLearning, NonTerminalTargetIsMaxOfNextState) {
+  QTable t{LearningConfig{}};
+  const QState last = t.MakeState(1.0, true, 0, 1);
+  t.Update(last, 0, -3, std::nullopt);
+  t.Update(last, 1, -1, std::nullopt);  // max over actions is -1 (others still 0!)
+  // Untouched actions are 0, so the max is 0: make all visited.
+  for (int a = 2; a < t.num_actions(); ++a) t.Update(last, a, -5, std::nullopt);
+  const QState first = t.MakeState(10.0, false, 1, 0);
+  t.Update(first, 4, 0.0, last);
+  EXPECT_NEAR(t.q(first, 4), -1.0, 1e-12);
+}
+
+TEST(QLearning, StateQuantisationAndSymmetry) {
+  QTable t{LearningConfig{}};
+  const auto& q = t.config().quantizer;
+  EXPECT_EQ(q.Bin(0.0), 0);
+  EXPECT_EQ(q.Bin(0.74), 0);
+  EXPECT_EQ(q.Bin(0.75), 1);
+  EXPECT_EQ(q.Bin(1000.0), q.bins() - 1);
+  // |p|: the sign does not change the state (the paper's symmetry).
+  EXPECT_EQ(t.StateIndex(t.MakeState(-5, true, 2, 0)), t.StateIndex(t.MakeState(5, true, 2, 0)));
+  EXPECT_NE(t.StateIndex(t.MakeState(5, false, 2, 0)), t.StateIndex(t.MakeState(5, true, 2, 0)));
+  EXPECT_NE(t.StateIndex(t.MakeState(5, true, 1, 0)), t.StateIndex(t.MakeState(5, true, 2, 0)));
+  EXPECT_EQ(AdjustmentDirection(-0.1), -1);
+  EXPECT_EQ(AdjustmentDirection(0.0), +1);
+}
+
+TEST(QLearning, ExecutedCyclesVariableSplitsStates) {
+  LearningConfig c;
+  c.state_has_executed = true;
+  QTable t{c};
+  EXPECT_NE(t.StateIndex(t.MakeState(5, true, 1, 0)), t.StateIndex(t.MakeState(5, true, 1, 2)));
+  QTable plain{LearningConfig{}};
+  EXPECT_EQ(t.num_states(), plain.num_states() * 5);
+}
+
+TEST(Shaping, ThousandTrialsOfEachLengthThenRandom) {
+  ShapingSchedule sched(5, 1000);
+  std::mt19937_64 rng(1);
+  for (int64_t i = 0; i < 5000; ++i) ASSERT_EQ(sched.LengthOf(i, rng), i / 1000 + 1) << i;
+  std::map<int, int> counts;
+  for (int64_t i = 5000; i < 9667; ++i) counts[sched.LengthOf(i, rng)]++;
+  ASSERT_EQ(counts.size(), 5u);
+  for (auto [len, n] : counts) {
+    EXPECT_GE(len, 1);
+    EXPECT_LE(len, 5);
+    EXPECT_NEAR(n, 4667 / 5.0, 150);
+  }
+}
+
+TEST(Softmax, TemperatureFollowsThePaperAndAnneals) {
+  QTable t{LearningConfig{}};
+  const QState s = t.MakeState(8, false, 0, 0);
+  Explorer e(t, 7);
+  EXPECT_DOUBLE_EQ(e.Temperature(s), 1000.0);
+  for (int i = 0; i < 100; ++i) t.CountStateVisit(s);
+  EXPECT_NEAR(e.Temperature(s), 1000.0 * std::pow(0.99, 100), 1e-9);
+}
+
+TEST(Softmax, UniformWhenHotGreedyWhenCold) {
+  QTable t{LearningConfig{}};
+  const QState s = t.MakeState(8, false, 0, 0);
+  for (int a = 0; a < t.num_actions(); ++a) t.Update(s, a, -10.0 + a, std::nullopt);  // best: last
+  Explorer e(t, 11);
+  std::vector<int> hot(t.num_actions());
+  for (int i = 0; i < 6000; ++i) hot[e.Select(s)]++;
+  for (int n : hot) EXPECT_NEAR(n, 1000, 150);  // tau = 1000 >> Q spread: about uniform
+  for (int i = 0; i < 2000; ++i) t.CountStateVisit(s);  // tau = 1000 * 0.99^2000 ~ 2e-6
+  for (int i = 0; i < 200; ++i) EXPECT_EQ(e.Select(s), t.num_actions() - 1);
+}
+
+TEST(EpsilonGreedy, TenPercentRandom) {
+  LearningConfig c;
+  c.exploration = LearningConfig::Exploration::kEpsilonGreedy;
+  QTable t{c};
+  const QState s = t.MakeState(8, false, 0, 0);
+  for (int a = 0; a < t.num_actions(); ++a) t.Update(s, a, -10.0 + a, std::nullopt);
+  Explorer e(t, 3);
+  int greedy = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) greedy += e.Select(s) == t.num_actions() - 1;
+  // 90 % greedy plus the 1/6 of random picks that hit the greedy action.
+  EXPECT_NEAR(greedy / double(n), 0.9 + 0.1 / 6, 0.01);
+}
+
+TEST(LearningConfig, InvalidConfigurationsAreRejected) {
+  LearningConfig c;
+  c.max_cycles = 0;
+  EXPECT_ANY_THROW(QTable{c});
+  c = LearningConfig{};
+  c.actions_deg = {0.1, -1};
+  EXPECT_ANY_THROW(QTable{c});
+  c = LearningConfig{};
+  c.quantizer.edges_px = {0, 2, 1};
+  EXPECT_ANY_THROW(QTable{c});
+}
+
+}  // namespace
+}  // namespace verge

@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "learning/qtable_file.h"
+
+namespace verge {
+namespace {
+
+class QTableFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("verge_qt_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+    path_ = (dir_ / "q.yaml").string();
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  LearnerState MakeState() {
+    LearnerState st{QTable(LearningConfig{})};
+    Explorer e(st.table, 5);
+    for (int i = 0; i < 200; ++i) {
+      const QState s = st.table.MakeState(i % 40, i % 3 == 0, i % 5, 0);
+      st.table.CountStateVisit(s);
+      st.table.Update(s, e.Select(s), -0.37 * (i % 11), std::nullopt);
+    }
+    st.trials_done = 1234;
+    st.seed = 99;
+    st.scenario = "default";
+    st.explorer_rng = e.SaveRng();
+    return st;
+  }
+
+  std::filesystem::path dir_;
+  std::string path_;
+};
+
+TEST_F(QTableFile, RoundTripIsExact) {
+  const LearnerState a = MakeState();
+  SaveLearnerState(path_, a);
+  const LearnerState b = LoadLearnerState(path_);
+  EXPECT_EQ(b.table.raw_q(), a.table.raw_q());
+  EXPECT_EQ(b.table.raw_visits_sa(), a.table.raw_visits_sa());
+  EXPECT_EQ(b.table.raw_visits_s(), a.table.raw_visits_s());
+  EXPECT_EQ(b.trials_done, 1234);
+  EXPECT_EQ(b.seed, 99u);
+  EXPECT_EQ(b.explorer_rng, a.explorer_rng);
+  // The generator resumes exactly where it was.
+  Explorer e1(a.table, 0), e2(b.table, 0);
+  e1.LoadRng(a.explorer_rng);
+  e2.LoadRng(b.explorer_rng);
+  const QState s = a.table.MakeState(2, true, 0, 0);
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(e1.Select(s), e2.Select(s));
+}
+
+TEST_F(QTableFile, TruncatedCorruptAndForeignFilesAreRefusedAndKept) {
+  SaveLearnerState(path_, MakeState());
+  const std::string good = ReadFile(path_);
+  auto expect_refused = [&](const std::string& bytes, const std::string& needle) {
+    WriteFileAtomic(path_, bytes);
+    try {
+      LoadLearnerState(path_);
+      ADD_FAILURE() << "accepted: " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path_), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(ReadFile(path_), bytes);  // refused, never rewritten
+  };
+  expect_refused(good.substr(0, good.size() / 2), "truncated");
+  std::string flipped = good;
+  flipped[flipped.size() / 3] ^= 0x01;
+  expect_refused(flipped, "corrupt");
+  expect_refused("", "empty");
+  expect_refused("hello: world\n", "truncated");
+}
+
+TEST_F(QTableFile, MismatchedConfigurationIsRefused) {
+  LearningConfig other;
+  other.max_cycles = 7;
+  EXPECT_THROW(RequireCompatible(LearningConfig{}, other, path_), InputError);
+  other = LearningConfig{};
+  other.actions_deg = {0.5, 1.0};
+  EXPECT_THROW(RequireCompatible(LearningConfig{}, other, path_), InputError);
+  EXPECT_NO_THROW(RequireCompatible(LearningConfig{}, LearningConfig{}, path_));
+}
+
+}  // namespace
+}  // namespace verge
