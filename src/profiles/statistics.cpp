@@ -1,0 +1,116 @@
+#include "profiles/statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+namespace verge {
+
+Interval WilsonInterval(int64_t s, int64_t n, double z) {
+  if (n <= 0) return {0.0, 1.0};
+  const double p = double(s) / n, z2 = z * z;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1 + z2 / n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+double StdDev(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+  double ss = 0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  return std::sqrt(ss / (v.size() - 1));
+}
+
+Interval BootstrapStdDevInterval(const std::vector<double>& v, int resamples, uint64_t seed) {
+  if (v.size() < 2 || resamples <= 0) return {0.0, 0.0};
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<size_t> pick(0, v.size() - 1);
+  std::vector<double> sds(resamples), sample(v.size());
+  for (int r = 0; r < resamples; ++r) {
+    for (auto& x : sample) x = v[pick(rng)];
+    sds[r] = StdDev(sample);
+  }
+  return {Quantile(sds, 0.025), Quantile(sds, 0.975)};
+}
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = std::clamp(q, 0.0, 1.0) * (v.size() - 1);
+  const size_t i = static_cast<size_t>(pos);
+  if (i + 1 >= v.size()) return v.back();
+  return v[i] + (pos - i) * (v[i + 1] - v[i]);
+}
+
+double TwoProportionPValue(int64_t s1, int64_t n1, int64_t s2, int64_t n2) {
+  if (n1 <= 0 || n2 <= 0) return 1.0;
+  const double p1 = double(s1) / n1, p2 = double(s2) / n2, p = double(s1 + s2) / (n1 + n2);
+  const double se = std::sqrt(p * (1 - p) * (1.0 / n1 + 1.0 / n2));
+  if (se <= 0) return p1 == p2 ? 1.0 : 0.0;
+  const double z = std::abs(p1 - p2) / se;
+  return std::erfc(z / std::sqrt(2.0));
+}
+
+BudgetStats ComputeBudgetStats(const std::vector<const TrialRecord*>& trials, int k, uint64_t seed) {
+  BudgetStats b;
+  b.k = k;
+  b.trials = static_cast<uint32_t>(trials.size());
+  int64_t successes = 0, scheduled = 0, dropped = 0;
+  std::vector<double> final_p_success, durations;
+  int min_col = 0, max_col = 0;
+  for (const TrialRecord* t : trials) {
+    scheduled += t->executed + t->dropped;
+    dropped += t->dropped;
+    durations.insert(durations.end(), t->cycle_durations_s.begin(), t->cycle_durations_s.end());
+    if (t->success) {
+      ++successes;
+      final_p_success.push_back(t->final_p_px);
+      min_col = std::min(min_col, t->final_p_col);
+      max_col = std::max(max_col, t->final_p_col);
+    }
+  }
+  b.success_rate = trials.empty() ? 0.0 : double(successes) / trials.size();
+  const Interval ci = WilsonInterval(successes, static_cast<int64_t>(trials.size()));
+  b.success_ci_low = ci.low;
+  b.success_ci_high = ci.high;
+  b.sigma_c = StdDev(final_p_success);
+  const Interval sci = BootstrapStdDevInterval(final_p_success, 400, seed);
+  b.sigma_c_ci_low = sci.low;
+  b.sigma_c_ci_high = sci.high;
+  b.accuracy_hist_min_col = min_col;
+  b.accuracy_hist.assign(static_cast<size_t>(max_col - min_col + 1), 0);
+  for (const TrialRecord* t : trials) {
+    if (t->success) b.accuracy_hist[static_cast<size_t>(t->final_p_col - min_col)]++;
+  }
+  if (!durations.empty()) {
+    b.cycle_mean_s = std::accumulate(durations.begin(), durations.end(), 0.0) / durations.size();
+    b.cycle_p50_s = Quantile(durations, 0.5);
+    b.cycle_p90_s = Quantile(durations, 0.9);
+    b.cycle_max_s = *std::max_element(durations.begin(), durations.end());
+  }
+  b.dropped_fraction = scheduled ? double(dropped) / scheduled : 0.0;
+  return b;
+}
+
+SuccessPredictor ComputeSuccessPredictor(const std::vector<TrialRecord>& trials) {
+  SuccessPredictor sp;
+  int64_t c_nb = 0, c_not = 0;
+  for (const auto& t : trials) {
+    if (!t.final_valid) continue;
+    const bool centred = std::abs(t.final_p_col) <= 1;
+    if (t.success) {
+      ++sp.n_neighbours;
+      c_nb += centred;
+    } else {
+      ++sp.n_not;
+      c_not += centred;
+    }
+  }
+  sp.p_centred_given_neighbours = sp.n_neighbours ? double(c_nb) / sp.n_neighbours : 0.0;
+  sp.p_centred_given_not = sp.n_not ? double(c_not) / sp.n_not : 0.0;
+  return sp;
+}
+
+}  // namespace verge

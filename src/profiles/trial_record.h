@@ -1,0 +1,27 @@
+// One evaluated trial: what the executor measured (the learner's view) and the
+// simulator's ground truth (evaluation only; the learner never sees it).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace verge {
+
+struct TrialRecord {
+  std::string policy;
+  int budget = 0;              // cycles granted (k)
+  int executed = 0;            // cycles executed
+  int dropped = 0;             // cycles dropped at their tick
+  bool final_valid = false;    // the final stereo match had a valid frame
+  bool success = false;        // the paper's success: final p and p' adjacent
+  int final_p_col = 0;         // final best column
+  double final_p_px = 0.0;     // final refined p in pixels
+  double true_error_deg = 0.0; // ground truth: total vergence error at the end
+  double true_offset_px = 0.0; // ground truth: per-image offset of the target at the end
+  std::string scene_class;
+  std::vector<double> cycle_durations_s;  // executed cycles, acquisition to move completion
+  std::vector<double> cycle_actions_deg;  // |adjustment| of each executed cycle
+};
+
+}  // namespace verge

@@ -1,0 +1,1 @@
+verge_add_test(test_profiles SOURCES test_statistics.cpp test_profile_file.cpp LIBS verge_profiles)
