@@ -2,6 +2,9 @@
 # -> learning -> profiles -> dds. Each folder builds one library verge_<folder>.
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 foreach(part common head vision sim can vergence learning profiles dds)
+  if(part STREQUAL "dds" AND NOT VERGE_WITH_DDS)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -5,7 +5,7 @@
 // section 5.2). s_r in 0..K-1 is the number of cycles remaining after the
 // current one. Actions are magnitudes of change of the total vergence angle,
 // {0.1, 0.2, 0.5, 1, 2, 5} deg; the direction is sign(p_px) (see
-// AdjustmentDirection). Reward -|p_px| at the end of a trial, 0 within it;
+// AdjustmentDirection in vergence/policy.h). Reward -|p_px| at the end of a trial, 0 within it;
 // non-discounted update  dQ(s,a) = alpha [r + max_a' Q(s',a') - Q(s,a)],
 // alpha = 1/k(s,a) (optionally floored at a fixed minimum alpha).
 #pragma once
@@ -122,9 +122,5 @@ class ShapingSchedule {
  private:
   int k_, per_;
 };
-
-// Direction of a vergence adjustment from p_px (section 4.1: the sign of p).
-// At p_px == 0 the rule is +1 (converge): documented in docs/LEARNING.md.
-inline int AdjustmentDirection(double p_px) { return p_px < 0 ? -1 : +1; }
 
 }  // namespace verge

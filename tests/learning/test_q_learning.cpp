@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "learning/q_learning.h"
+#include "vergence/policy.h"
 
 namespace verge {
 namespace {

@@ -1,0 +1,40 @@
+#include "learning/learned_policy.h"
+
+#include <cmath>
+
+namespace verge {
+
+GreedyQPolicy::GreedyQPolicy(const QTable& table, Mode mode, int nominal_budget, std::string name)
+    : table_(table), mode_(mode), nominal_(nominal_budget), name_(std::move(name)) {}
+
+double GreedyQPolicy::Adjustment(const Observation& obs) {
+  int s_r = obs.s_r;
+  if (mode_ == Mode::kIterated1) {
+    s_r = 0;
+  } else if (mode_ == Mode::kNominal) {
+    const int tick = obs.budget - 1 - obs.s_r;
+    s_r = std::max(0, nominal_ - 1 - tick);
+  }
+  const QState s = table_.MakeState(obs.p_px, obs.reliable, s_r, obs.executed);
+  last_action_ = table_.GreedyAction(s);
+  return AdjustmentDirection(obs.p_px) * table_.config().actions_deg[static_cast<size_t>(last_action_)];
+}
+
+LearningPolicy::LearningPolicy(QTable& table, Explorer& explorer) : table_(table), explorer_(explorer) {}
+
+double LearningPolicy::Adjustment(const Observation& obs) {
+  const QState s = table_.MakeState(obs.p_px, obs.reliable, obs.s_r, obs.executed);
+  if (pending_) table_.Update(pending_->s, pending_->a, 0.0, s);  // within-trial reward is 0
+  table_.CountStateVisit(s);
+  const int a = explorer_.Select(s);
+  pending_ = Pending{s, a};
+  return AdjustmentDirection(obs.p_px) * table_.config().actions_deg[static_cast<size_t>(a)];
+}
+
+void LearningPolicy::EndTrial(const Observation& final_obs, bool final_valid) {
+  last_reward_ = final_valid ? -std::abs(final_obs.p_px) : std::nan("");
+  if (pending_ && final_valid) table_.Update(pending_->s, pending_->a, last_reward_, std::nullopt);
+  pending_.reset();
+}
+
+}  // namespace verge

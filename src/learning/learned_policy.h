@@ -1,0 +1,60 @@
+// Policies backed by a Q-table (paper sections 4 and 5.2).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "learning/q_learning.h"
+#include "vergence/policy.h"
+
+namespace verge {
+
+// Greedy evaluation of a Q-table: Theta_f(p, p', s_r) = argmax_a Q(s, a).
+class GreedyQPolicy : public VergencePolicy {
+ public:
+  enum class Mode {
+    kSpecialised,  // s_r as the executor counts it: the length-k policy for a budget of k
+    kIterated1,    // the length-1 policy at every cycle (s_r = 0): "iterated length-1"
+    kNominal,      // acts as if the budget were `nominal_budget` ("short-cut length-5")
+  };
+  GreedyQPolicy(const QTable& table, Mode mode, int nominal_budget, std::string name);
+  std::string name() const override { return name_; }
+  double Adjustment(const Observation& obs) override;
+  // The action index chosen last (for telemetry), -1 before the first.
+  int last_action() const { return last_action_; }
+
+ private:
+  const QTable& table_;
+  Mode mode_;
+  int nominal_;
+  std::string name_;
+  int last_action_ = -1;
+};
+
+// Exploring, learning policy: training and online learning. At the start of
+// every cycle it completes the previous cycle's update with the observed
+// state s' (target max_a' Q(s', a')), counts the visit of s' and selects an
+// action by the configured exploration rule; at the end of a trial it applies
+// the terminal update with reward -|p_px| of the final match.
+class LearningPolicy : public VergencePolicy {
+ public:
+  LearningPolicy(QTable& table, Explorer& explorer);
+  std::string name() const override { return "learning"; }
+  void BeginTrial(int budget) override { pending_.reset(); }
+  double Adjustment(const Observation& obs) override;
+  void EndTrial(const Observation& final_obs, bool final_valid) override;
+  // The reward of the last trial (NaN if its final frame was invalid).
+  double last_reward() const { return last_reward_; }
+
+ private:
+  struct Pending {
+    QState s;
+    int a;
+  };
+  QTable& table_;
+  Explorer& explorer_;
+  std::optional<Pending> pending_;
+  double last_reward_ = 0.0;
+};
+
+}  // namespace verge

@@ -1,0 +1,1 @@
+verge_add_test(test_vergence SOURCES test_executor.cpp LIBS verge_vergence verge_learning)
