@@ -205,3 +205,37 @@ TEST(Executor, LearningPolicyUpdatesAlongTheTrial) {
 
 }  // namespace
 }  // namespace verge
+
+#include "vergence/baseline_policies.h"
+
+namespace verge {
+namespace {
+
+TEST(ThetaTable, InterpolatesAndKeepsTheSignOfP) {
+  ThetaTablePolicy t("theta-m", {{10, 1.0}, {0, 0.0}, {30, 4.0}});
+  EXPECT_NEAR(t.Lookup(5), 0.5, 1e-12);
+  EXPECT_NEAR(t.Lookup(20), 2.5, 1e-12);
+  EXPECT_NEAR(t.Lookup(40), 5.5, 1e-12);  // last slope extrapolated
+  Observation o;
+  o.p_px = -20;
+  EXPECT_NEAR(t.Adjustment(o), -2.5, 1e-12);
+  EXPECT_THROW(ThetaTablePolicy("x", {}), std::invalid_argument);
+}
+
+TEST(PdController, ProportionalPartInvertsTheGeometryAndDerivativeDamps) {
+  const double f = 620;
+  PdPolicy p(1.0, 0.0, f);
+  Observation o;
+  o.p_px = f * std::tan(0.5 * M_PI / 180);  // 1 deg of total vergence error
+  EXPECT_NEAR(p.Adjustment(o), 1.0, 1e-9);
+  PdPolicy pd(0.8, 0.3, f);
+  pd.BeginTrial(3);
+  const double u1 = pd.Adjustment(o);
+  o.p_px *= 0.5;
+  const double u2 = pd.Adjustment(o);
+  EXPECT_NEAR(u1, 0.8, 1e-9);
+  EXPECT_NEAR(u2, 0.8 * 0.5 + 0.3 * (0.5 - 1.0), 1e-9);
+}
+
+}  // namespace
+}  // namespace verge
