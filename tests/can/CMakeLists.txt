@@ -1,0 +1,5 @@
+verge_add_test(test_can
+  SOURCES test_can_frame.cpp test_sdo.cpp
+  LIBS verge_can
+  LABELS can
+  TIMEOUT 120)
