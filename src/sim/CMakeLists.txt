@@ -11,3 +11,7 @@ if(_sim_srcs)
   target_link_libraries(verge_sim PUBLIC verge_drive verge_head verge_common ${OpenCV_LIBS})
   verge_register_library(verge_sim)
 endif()
+if(TARGET verge_sim)
+  # DefaultTextureDir(): <source>/build/data/textures unless VERGE_TEXTURE_DIR is set.
+  target_compile_definitions(verge_sim PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

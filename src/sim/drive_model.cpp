@@ -5,6 +5,52 @@
 
 namespace verge {
 
+DriveConfig DefaultVergenceDrive() {
+  DriveConfig c;
+  c.limits.max_velocity = 250.0;   // deg/s of total vergence
+  c.limits.max_accel = 30000.0;    // deg/s^2
+  c.limits.max_decel = 30000.0;
+  c.settling.settle_base_s = 0.502;   // command latency + in-position dwell + servo settling
+  c.settling.settle_jitter_s = 0.010;
+  c.settling.position_error_sd = 0.02;  // deg of total vergence (about 0.1 px per image)
+  c.settling.slow_move_probability = 0.03;
+  c.settling.slow_move_extra_s = 0.35;
+  c.settling.stiction_extra_s = 1.0;
+  c.settling.stiction_scale = 0.3;
+  c.settling.slow_move_tail_exponent = 1.5;
+  return c;
+}
+
+DriveConfig DefaultPanDrive() {
+  DriveConfig c;
+  c.limits.max_velocity = 120.0;
+  c.limits.max_accel = 1200.0;
+  c.limits.max_decel = 1200.0;
+  c.settling.settle_base_s = 0.10;
+  c.settling.settle_jitter_s = 0.02;
+  c.settling.position_error_sd = 0.02;
+  return c;
+}
+
+DriveConfig DefaultTiltDrive() {
+  DriveConfig c = DefaultPanDrive();
+  c.limits.max_velocity = 90.0;
+  c.limits.max_accel = 900.0;
+  c.limits.max_decel = 900.0;
+  return c;
+}
+
+double ProfileDurationS(double distance, double v, double a, double d) {
+  distance = std::abs(distance);
+  if (distance <= 0) return 0.0;
+  const double d_acc = v * v / (2 * a), d_dec = v * v / (2 * d);
+  if (d_acc + d_dec >= distance) {
+    const double vp = std::sqrt(2 * distance * a * d / (a + d));
+    return vp / a + vp / d;
+  }
+  return v / a + v / d + (distance - d_acc - d_dec) / v;
+}
+
 DriveModel::DriveModel(DriveLimits limits, SettlingModel settling, uint64_t seed)
     : limits_(limits), settling_(settling), rng_(seed) {}
 
@@ -83,11 +129,18 @@ void DriveModel::StartMove(double t_s, double target, double velocity, double ac
   profile_ = Plan(t_s, p0, Velocity(t_s), target + err, v, a, d);
   double settle = settling_.settle_base_s;
   if (settling_.settle_jitter_s > 0) settle += std::uniform_real_distribution<double>(0, settling_.settle_jitter_s)(rng_);
+  last_move_slow_ = false;
   if (settling_.slow_move_probability > 0 &&
       std::uniform_real_distribution<double>(0, 1)(rng_) < settling_.slow_move_probability) {
-    settle += std::uniform_real_distribution<double>(0, settling_.slow_move_extra_s)(rng_);
+    const double bound = settling_.slow_move_extra_s +
+                         settling_.stiction_extra_s * std::exp(-std::abs(target - p0) / settling_.stiction_scale);
+    const double u = std::uniform_real_distribution<double>(0, 1)(rng_);
+    settle += bound * std::pow(u, settling_.slow_move_tail_exponent);
+    last_move_slow_ = true;
   }
-  reached_at_s_ = t_s + profile_.t_acc + profile_.t_cruise + profile_.t_dec + settle;
+  last_motion_s_ = profile_.t_acc + profile_.t_cruise + profile_.t_dec;
+  last_settle_s_ = settle;
+  reached_at_s_ = t_s + last_motion_s_ + settle;
 }
 
 void DriveModel::Stop(double t_s, double decel) {

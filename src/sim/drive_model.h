@@ -22,18 +22,53 @@ struct DriveLimits {
 };
 
 // The parts of a move after the trapezoid: settling and reached-position error.
-// Documented in docs/SIMULATOR.md (issue 3 tunes these to the paper's Table 1).
+// Documented in docs/SIMULATOR.md ("Drive side"); DefaultVergenceDrive() holds
+// the values that reproduce the paper's Table 1 together with the camera side.
+//
+// Settling time of a move of size |delta| (axis units):
+//   settle = settle_base_s + U(0, settle_jitter_s)
+//          + [with probability slow_move_probability]  E(|delta|) * U(0,1)^slow_move_tail_exponent
+//   E(|delta|) = slow_move_extra_s + stiction_extra_s * exp(-|delta| / stiction_scale)
+// The rare slow move is a stiction stall: the axis sticks short of the
+// in-position window and the position loop's integrator needs time to break it
+// free. Small moves suffer the longest stalls (their initial position error,
+// hence drive torque, is smallest), which is what Table 1's maxima show
+// (1.64 s and 1.74 s at 0.1 and 0.2 deg, about 1.23 s from 0.5 deg up).
 struct SettlingModel {
   double settle_base_s = 0.0;        // always spent settling after the profile ends
   double settle_jitter_s = 0.0;      // + uniform [0, jitter] seconds
   double position_error_sd = 0.0;    // reached position = target + N(0, sd) (deg)
   double slow_move_probability = 0.0;  // a rare slow move (e.g. a stiction recovery)
   double slow_move_extra_s = 0.0;      // + uniform [0, extra] seconds when it happens
+  // Additions (issue 3); the defaults keep the behaviour above.
+  double stiction_extra_s = 0.0;        // extra bound for small moves (see E above)
+  double stiction_scale = 1.0;          // axis units (deg) over which it decays
+  double slow_move_tail_exponent = 1.0; // 1: uniform; > 1: short stalls more common
 };
+
+// Limits and settling of one axis, and the presets of the simulated head.
+struct DriveConfig {
+  DriveLimits limits;
+  SettlingModel settling;
+};
+
+// The vergence axis (total vergence angle, deg): fast (250 deg/s, 30000 deg/s^2)
+// with a long in-position settle (0.502 s) and the stiction stall above; with
+// the camera side (sim/camera_timing.h) and kHostComputeS it reproduces the
+// paper's Table 1 and Figure 6 (docs/SIMULATOR.md derives the numbers).
+DriveConfig DefaultVergenceDrive();
+// Pan and tilt of the platform (moved between trials, not within a cycle).
+DriveConfig DefaultPanDrive();
+DriveConfig DefaultTiltDrive();
+
+// Duration of a trapezoidal (or triangular) profile over `distance` from rest
+// to rest with cruise velocity v, acceleration a and deceleration d (> 0).
+double ProfileDurationS(double distance, double v, double a, double d);
 
 class DriveModel {
  public:
   DriveModel(DriveLimits limits, SettlingModel settling, uint64_t seed);
+  DriveModel(const DriveConfig& config, uint64_t seed) : DriveModel(config.limits, config.settling, seed) {}
 
   // Starts a move at clock time `t_s` from where the axis is at `t_s` towards
   // `target`, with profile velocity/accel/decel (clamped to the limits; a
@@ -55,6 +90,12 @@ class DriveModel {
   const DriveLimits& limits() const { return limits_; }
   const SettlingModel& settling() const { return settling_; }
 
+  // What the last StartMove() drew (diagnostics and the timing model):
+  // the profile's duration, the settling time, whether it was a slow move.
+  double last_motion_s() const { return last_motion_s_; }
+  double last_settle_s() const { return last_settle_s_; }
+  bool last_move_slow() const { return last_move_slow_; }
+
  private:
   // The trapezoid: from p0 at t0 with signed direction dir, phases accel/cruise/decel.
   struct Profile {
@@ -73,6 +114,9 @@ class DriveModel {
   Profile profile_;
   double target_ = 0.0;
   double reached_at_s_ = 0.0;
+  double last_motion_s_ = 0.0;
+  double last_settle_s_ = 0.0;
+  bool last_move_slow_ = false;
 };
 
 }  // namespace verge

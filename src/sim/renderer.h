@@ -1,0 +1,74 @@
+// Stereo rendering of a Scene for a head pose: exact perspective of every
+// textured plane with bilinear sampling, per-pixel occlusion (the nearest
+// plane wins), then the camera's gain/offset and additive sensor noise.
+//
+// How it meets the 2.5 ms budget for a 512 x 480 pair (docs/BENCHMARKS-sim.md):
+//  - per plane and camera, texture coordinates times inverse depth are affine
+//    in (u, v) (a homography whose third row is 1/z), so a row costs two
+//    multiply-adds per coordinate and one division per pixel, in a loop the
+//    compiler vectorises;
+//  - the pixels of a row where a plane can be seen form one interval (solved
+//    from five linear inequalities), so only that span is touched;
+//  - occlusion compares 1/z per pixel, then each run of pixels owned by one
+//    plane is sampled with integer fixed-point (8-bit fraction) bilinear
+//    interpolation from the mip level whose texels are about pixel-sized;
+//  - sensor noise comes from a precomputed Gaussian table read at a random
+//    offset per row, gain/offset through a 256-entry table, in fixed point
+//    with 4 fractional bits.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <vector>
+
+#include "head/stereo_geometry.h"
+#include "sim/scene.h"
+
+namespace verge {
+
+struct RenderOptions {
+  bool sensor_noise = true;  // false: no noise, no gain/offset (for geometry tests)
+  bool use_mips = true;      // false: always sample texture level 0
+};
+
+class StereoRenderer {
+ public:
+  // `head` gives the cameras (its size is the output size); `seed` the noise.
+  StereoRenderer(const StereoHead& head, uint64_t seed);
+
+  // Renders both cameras at `pose`, with the scene's moving planes at clock
+  // time t_s. Outputs are (re)allocated as CV_8UC1 of the camera's size.
+  void Render(const Scene& scene, const HeadPose& pose, double t_s, cv::Mat* left, cv::Mat* right,
+              const RenderOptions& options = {});
+  void RenderEye(const Scene& scene, const HeadPose& pose, Eye eye, double t_s, cv::Mat* out,
+                 const RenderOptions& options = {});
+
+  const StereoHead& head() const { return head_; }
+
+ private:
+  // One plane as seen by one camera at one level: texture coordinate * W and
+  // W = 1/z_camera, each affine in (u, v): value = cu * u + cv * v + c0.
+  struct PlaneView {
+    double wu, wv, w0, xu, xv, x0, yu, yv, y0;
+    float xmax, ymax;  // clamp limits (level size - 1)
+    const uint8_t* texels;
+    size_t stride;
+  };
+  bool SetUpView(const Plane& plane, const CameraPose& cam, double t_s, bool use_mips, PlaneView* view) const;
+  void EnsureNoiseTable(double sd_grey);
+  uint64_t NextRandom();
+
+  StereoHead head_;
+  uint64_t rng_state_;
+  double noise_sd_ = -1.0;
+  std::vector<int32_t> noise16_;  // round(16 * N(0, sd)), cycled with random offsets
+  // Row scratch.
+  std::vector<float> best_w_;
+  std::vector<int8_t> owner_;
+  std::vector<int32_t> xi_, yi_;
+  std::vector<uint8_t> grey_;
+  std::vector<PlaneView> views_;
+};
+
+}  // namespace verge
