@@ -75,6 +75,10 @@ inline constexpr uint16_t kEmcyPdoLength = 0x8210;      // PDO not processed due
 inline constexpr uint16_t kEmcyFollowingError = 0x8611;
 inline constexpr uint16_t kEmcySoftwareLimit = 0xFF01;  // manufacturer specific: set-point outside 0x607D
 
+// Malformed traffic is logged at warn for the first few frames of a kind and
+// at debug after that (the counters count them all), so garbage cannot flood the log.
+inline bool WarnWorthy(uint64_t count) { return count <= 5; }
+
 inline void PutU16(uint8_t* p, uint16_t v) { p[0] = v & 0xFF; p[1] = v >> 8; }
 inline void PutU32(uint8_t* p, uint32_t v) {
   for (int i = 0; i < 4; ++i) p[i] = static_cast<uint8_t>(v >> (8 * i));

@@ -178,7 +178,7 @@ bool SdoClient::HandleFrame(const CanFrame& f) {
   auto lg = log::Get("sdo");
   if (f.dlc != 8) {
     ++counters_.malformed;
-    lg->warn("node {}: SDO response with DLC {} (expected 8) ignored", node_id_, f.dlc);
+    lg->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO response with DLC {} (expected 8) ignored", node_id_, f.dlc);
     return true;
   }
   if (!active_) {
@@ -355,7 +355,7 @@ bool SdoServer::HandleFrame(const CanFrame& f) {
   auto lg = log::Get("sdo");
   if (f.dlc != 8) {
     ++counters_.malformed;
-    lg->warn("node {}: SDO request with DLC {} (expected 8) ignored", node_id_, f.dlc);
+    lg->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO request with DLC {} (expected 8) ignored", node_id_, f.dlc);
     return true;
   }
   const uint8_t* d = f.data.data();
@@ -417,7 +417,7 @@ bool SdoServer::HandleFrame(const CanFrame& f) {
       }
       if (((d[0] >> 4) & 1) != toggle_) {
         ++counters_.malformed;
-        lg->warn("node {}: SDO download of {}: toggle bit not alternated", node_id_, Obj(index_, sub_));
+        lg->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO download of {}: toggle bit not alternated", node_id_, Obj(index_, sub_));
         Abort(index_, sub_, kAbortToggle);
         return true;
       }
@@ -487,7 +487,7 @@ bool SdoServer::HandleFrame(const CanFrame& f) {
       }
       if (((d[0] >> 4) & 1) != toggle_) {
         ++counters_.malformed;
-        lg->warn("node {}: SDO upload of {}: toggle bit not alternated", node_id_, Obj(index_, sub_));
+        lg->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO upload of {}: toggle bit not alternated", node_id_, Obj(index_, sub_));
         Abort(index_, sub_, kAbortToggle);
         return true;
       }
@@ -507,7 +507,7 @@ bool SdoServer::HandleFrame(const CanFrame& f) {
     }
     default:
       ++counters_.malformed;
-      lg->warn("node {}: SDO request with unknown command specifier {}", node_id_, cs);
+      lg->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO request with unknown command specifier {}", node_id_, cs);
       Abort(index, sub, kAbortCommand);
       return true;
   }
