@@ -30,7 +30,9 @@
 #include <chrono>
 #include <condition_variable>
 #include <functional>
+#include <map>
 #include <memory>
+#include <set>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -50,7 +52,10 @@ struct SampleMeta {
   double source_timestamp_unix_s = 0;  // when the writer wrote it
 };
 
-// A matched writer's liveliness changed (writer liveliness lease 1.5 s).
+// A matched writer's liveliness changed (writer liveliness lease 1.5 s), or
+// the writer went away altogether (alive == false, counts == -1: unmatched,
+// e.g. its process was killed and the participant lease expired). The
+// scheduler's "task's liveliness lost" is any event with alive == false.
 struct LivelinessEvent {
   std::string writer;  // GUID of the writer (hex), as SampleMeta::writer
   bool alive = false;  // false: liveliness lost (the writer's process died or hung)
@@ -316,18 +321,15 @@ class Reader : private fdds::DataReaderListener {
   }
 
   void Handle(const T& sample, const fdds::SampleInfo& info) {
+    std::lock_guard callback_lock(callback_mutex_);
+    const std::string writer = detail::HandleToString(info.publication_handle);
     if (!info.valid_data) {
-      if (info.instance_state == fdds::NOT_ALIVE_NO_WRITERS_INSTANCE_STATE ||
-          info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE) {
-        if (options_.on_instance_gone) {
-          T key;
-          if (reader_->get_key_value(&key, info.instance_handle) ==
-              eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-            options_.on_instance_gone(key, info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE
-                                               ? InstanceGone::kDisposed
-                                               : InstanceGone::kNoWriters);
-          }
-        }
+      // A writer unregistered or disposed an instance of a keyed topic.
+      const std::string instance = detail::HandleToString(info.instance_handle);
+      if (info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE) {
+        DropInstance(instance, InstanceGone::kDisposed);
+      } else {
+        DropWriterFromInstance(instance, writer);
       }
       return;
     }
@@ -353,10 +355,49 @@ class Reader : private fdds::DataReaderListener {
       std::lock_guard lock(stats_mutex_);
       ++stats_.accepted;
     }
-    if (options_.on_sample) {
-      options_.on_sample(sample, SampleMeta{detail::HandleToString(info.publication_handle),
-                                            detail::ToUnixSeconds(info.source_timestamp)});
+    if (info.instance_handle.isDefined() && options_.on_instance_gone) {
+      auto [it, inserted] = instances_.try_emplace(detail::HandleToString(info.instance_handle));
+      if (inserted) {
+        it->second.key = sample;
+        KeyOnly(it->second.key);
+      }
+      it->second.writers.insert(writer);
     }
+    if (options_.on_sample) {
+      options_.on_sample(sample, SampleMeta{writer, detail::ToUnixSeconds(info.source_timestamp)});
+    }
+  }
+
+  // Bookkeeping for on_instance_gone: which live writers wrote each instance.
+  // Fast DDS 2.9 does not deliver a sample when a lost writer leaves an
+  // instance without writers, so the reader tracks it itself.
+  struct Instance {
+    T key;
+    std::set<std::string> writers;
+  };
+  static void KeyOnly(msg::PerformanceProfile& p) { p.budgets().clear(); }
+  template <class U>
+  static void KeyOnly(U&) {}
+
+  void DropInstance(const std::string& instance, InstanceGone why) {
+    auto it = instances_.find(instance);
+    if (it == instances_.end()) return;
+    T key = std::move(it->second.key);
+    instances_.erase(it);
+    if (options_.on_instance_gone) options_.on_instance_gone(key, why);
+  }
+  void DropWriterFromInstance(const std::string& instance, const std::string& writer) {
+    auto it = instances_.find(instance);
+    if (it == instances_.end()) return;
+    it->second.writers.erase(writer);
+    if (it->second.writers.empty()) DropInstance(instance, InstanceGone::kNoWriters);
+  }
+  void DropWriter(const std::string& writer) {
+    std::vector<std::string> orphans;
+    for (auto& [instance, entry] : instances_) {
+      if (entry.writers.erase(writer) && entry.writers.empty()) orphans.push_back(instance);
+    }
+    for (const auto& instance : orphans) DropInstance(instance, InstanceGone::kNoWriters);
   }
 
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
@@ -365,13 +406,20 @@ class Reader : private fdds::DataReaderListener {
       matched_ = status.current_count;
     }
     cv_.notify_all();
-    if (options_.on_matched) {
-      options_.on_matched({detail::HandleToString(status.last_publication_handle),
-                           status.current_count_change > 0, status.current_count});
+    std::lock_guard callback_lock(callback_mutex_);
+    const std::string writer = detail::HandleToString(status.last_publication_handle);
+    if (options_.on_matched) options_.on_matched({writer, status.current_count_change > 0, status.current_count});
+    if (status.current_count_change < 0) {
+      // The writer went away (its participant's lease expired, or it was
+      // deleted). Fast DDS 2.9 reports no liveliness change for a writer
+      // removed with its participant: report it here.
+      if (options_.on_liveliness) options_.on_liveliness({writer, false, -1, -1});
+      DropWriter(writer);
     }
   }
 
   void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& status) override {
+    std::lock_guard callback_lock(callback_mutex_);
     if (options_.on_liveliness) {
       options_.on_liveliness({detail::HandleToString(status.last_publication_handle),
                               status.alive_count_change > 0, status.alive_count, status.not_alive_count});
@@ -392,6 +440,8 @@ class Reader : private fdds::DataReaderListener {
   std::atomic<int> matched_{0};
   mutable std::mutex stats_mutex_;
   ReaderStats stats_;
+  std::mutex callback_mutex_;  // one user callback at a time; guards instances_
+  std::map<std::string, Instance> instances_;
 };
 
 }  // namespace verge::dds

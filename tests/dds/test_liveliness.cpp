@@ -1,1 +1,90 @@
+// A task process killed with SIGKILL is noticed within 2 s: the participant
+// lease (loopback.xml) and the writers' liveliness lease (topics.xml).
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <optional>
+
+#include "dds/endpoint.h"
+#include "dds_test_util.h"
+
+extern char** environ;
+
+namespace verge::dds {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using testing::TestDomain;
+using testing::TestTask;
+using testing::WaitUntil;
+
+TEST(DdsLiveliness, KilledPeerIsNoticedWithinTwoSeconds) {
+  ParticipantOptions options;
+  options.domain_id = TestDomain();
+  options.name = "scheduler";
+  Participant scheduler(options);
+  const std::string task = TestTask("killed");
+
+  std::mutex mutex;
+  std::optional<Clock::time_point> peer_lost, liveliness_lost, instance_gone;
+  std::atomic<bool> got_profile{false};
+  scheduler.OnPeerEvent([&](const PeerEvent& e) {
+    if (e.name == "peer-" + task && e.kind == PeerEvent::Kind::kLost) {
+      std::lock_guard lock(mutex);
+      peer_lost = Clock::now();
+    }
+  });
+  Reader<msg::PerformanceProfile> reader(scheduler, {
+      .on_sample = [&](const msg::PerformanceProfile& p, const SampleMeta&) {
+        if (p.task().to_string() == task) got_profile = true;
+      },
+      .on_instance_gone = [&](const msg::PerformanceProfile& key, InstanceGone) {
+        if (key.task().to_string() != task) return;
+        std::lock_guard lock(mutex);
+        if (!instance_gone) instance_gone = Clock::now();
+      },
+      .on_liveliness = [&](const LivelinessEvent& e) {
+        if (e.alive) return;
+        std::lock_guard lock(mutex);
+        if (!liveliness_lost) liveliness_lost = Clock::now();
+      }});
+
+  const std::string domain = std::to_string(options.domain_id);
+  char* argv[] = {const_cast<char*>(DDS_TEST_PEER), const_cast<char*>(domain.c_str()),
+                  const_cast<char*>(task.c_str()), nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, DDS_TEST_PEER, nullptr, nullptr, argv, environ), 0);
+  const bool served = WaitUntil([&] { return got_profile.load(); }, 15.0);
+  if (!served) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    FAIL() << "the peer's profile never arrived";
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto killed_at = Clock::now();
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  ::waitpid(pid, nullptr, 0);
+
+  EXPECT_TRUE(WaitUntil([&] {
+    std::lock_guard lock(mutex);
+    return peer_lost && liveliness_lost && instance_gone;
+  }, 5.0));
+  std::lock_guard lock(mutex);
+  auto seconds = [&](const std::optional<Clock::time_point>& t) {
+    return t ? std::chrono::duration<double>(*t - killed_at).count() : 99.0;
+  };
+  EXPECT_LT(seconds(peer_lost), 2.0) << "participant lease";
+  EXPECT_LT(seconds(liveliness_lost), 2.0) << "writer liveliness";
+  EXPECT_LT(seconds(instance_gone), 2.0) << "profile instance without writers";
+  std::printf("noticed after: peer %.3f s, liveliness %.3f s, instance %.3f s\n", seconds(peer_lost),
+              seconds(liveliness_lost), seconds(instance_gone));
+}
+
+}  // namespace
+}  // namespace verge::dds
