@@ -20,11 +20,8 @@ void ClipHalfLine(double a, double b, double* lo, double* hi) {
 StereoRenderer::StereoRenderer(const StereoHead& head, uint64_t seed)
     : head_(head), rng_state_(seed * 0x9E3779B97F4A7C15ull + 0x1234567ull) {
   const int w = head_.camera().width_px;
-  best_w_.resize(w);
-  owner_.resize(w);
   xi_.resize(w);
   yi_.resize(w);
-  grey_.resize(w);
 }
 
 uint64_t StereoRenderer::NextRandom() {
@@ -59,16 +56,21 @@ bool StereoRenderer::SetUpView(const Plane& plane, const CameraPose& cam, double
   const Eigen::Vector3d a_vec = ex.dot(cam.position_m - c) * nc + rt * ex;
   const Eigen::Vector3d b_vec = ey.dot(cam.position_m - c) * nc + rt * ey;
 
-  // Mip level: texels per pixel at the plane centre's depth about 1..2 at level L.
+  // Mip level: about 1..2 texels per pixel at level L, at the plane centre's distance.
   size_t level = 0;
   const cv::Mat& base = plane.mips[0];
   if (use_mips && plane.mips.size() > 1) {
-    const double z = std::max(1e-3, (rt * (c - cam.position_m)).z());
+    // The distance from the head centre, not from this camera: both cameras
+    // then sample the same level (equal blur keeps the pair matchable).
+    const double z = std::max(1e-3, c.norm());
     const double texels_per_px = (base.cols - 1) / plane.width_m * z / k.focal_px;
     if (texels_per_px > 1.0) level = std::min<size_t>(plane.mips.size() - 1, size_t(std::floor(std::log2(texels_per_px))));
   }
   const cv::Mat& tex = plane.mips[level];
-  const double tw = tex.cols - 2, th = tex.rows - 2;  // level size - 1 (the mips are padded by one)
+  // Level-L texel coordinates are level-0 ones / 2^L (cv::pyrDown keeps texel
+  // 2i of a level at texel i of the next), so all levels register exactly.
+  const double scale = std::ldexp(1.0, -int(level));
+  const double tw = (base.cols - 2) * scale, th = (base.rows - 2) * scale;  // (level-0 size - 1) / 2^L
   // Texture coordinate x = (a / width + 0.5) * tw, times W.
   const Eigen::Vector3d sx = (a_vec / plane.width_m + 0.5 * nc) * tw;
   const Eigen::Vector3d sy = (b_vec / plane.height_m + 0.5 * nc) * th;
@@ -81,8 +83,10 @@ bool StereoRenderer::SetUpView(const Plane& plane, const CameraPose& cam, double
   to_uv(nc, &view->wu, &view->wv, &view->w0);
   to_uv(sx, &view->xu, &view->xv, &view->x0);
   to_uv(sy, &view->yu, &view->yv, &view->y0);
-  view->xmax = static_cast<float>(tw) - 1.0f / 512;
-  view->ymax = static_cast<float>(th) - 1.0f / 512;
+  view->xlim = tw;
+  view->ylim = th;
+  view->xmax = static_cast<float>(tex.cols - 2) - 1.0f / 512;  // unpadded level size - 1, minus a bit
+  view->ymax = static_cast<float>(tex.rows - 2) - 1.0f / 512;
   view->texels = tex.ptr<uint8_t>(0);
   view->stride = tex.step[0];
   return true;
@@ -104,7 +108,6 @@ void StereoRenderer::RenderEye(const Scene& scene, const HeadPose& pose, Eye eye
   for (const auto& p : scene.planes) {
     PlaneView v;
     if (SetUpView(p, cam, t_s, options.use_mips, &v)) views_.push_back(v);
-    if (views_.size() >= 127) break;
   }
 
   // Gain/offset table and noise, in 1/16 grey levels.
@@ -116,81 +119,105 @@ void StereoRenderer::RenderEye(const Scene& scene, const HeadPose& pose, Eye eye
   EnsureNoiseTable(noisy ? scene.sensor.noise_sd_grey : 0.0);
   const uint8_t bg = cv::saturate_cast<uint8_t>(scene.background_grey);
 
-  float* best_w = best_w_.data();
-  int8_t* owner = owner_.data();
   int32_t* xi = xi_.data();
   int32_t* yi = yi_.data();
-  uint8_t* grey = grey_.data();
+  const size_t np = views_.size();
+  std::vector<double>& lo = span_lo_;
+  std::vector<double>& hi = span_hi_;
+  std::vector<double>& rw0 = row_w0_;
+  lo.resize(np);
+  hi.resize(np);
+  rw0.resize(np);
+  std::vector<int>& breaks = breaks_;
 
   for (int v = 0; v < height; ++v) {
-    std::fill(best_w, best_w + width, 0.0f);
-    std::fill(owner, owner + width, int8_t(-1));
-    // Occlusion: the largest 1/z over the planes whose rectangle covers the pixel.
-    for (size_t i = 0; i < views_.size(); ++i) {
+    uint8_t* dst = out->ptr<uint8_t>(v);
+    const int32_t* noise = noisy ? noise16_.data() + (NextRandom() % kNoiseTableSize) : nullptr;
+    // Where each plane's rectangle is seen on this row: one interval, from five
+    // linear inequalities in u.
+    breaks.clear();
+    breaks.push_back(0);
+    breaks.push_back(width);
+    for (size_t i = 0; i < np; ++i) {
       const PlaneView& pv = views_[i];
       const double w0 = pv.w0 + pv.wv * v, x0 = pv.x0 + pv.xv * v, y0 = pv.y0 + pv.yv * v;
-      double lo = 0, hi = width - 1;
-      ClipHalfLine(w0 - 1e-9, pv.wu, &lo, &hi);                       // in front: W > 0
-      ClipHalfLine(x0, pv.xu, &lo, &hi);                              // x >= 0
-      ClipHalfLine((pv.xmax + 1.0 / 512) * w0 - x0, (pv.xmax + 1.0 / 512) * pv.wu - pv.xu, &lo, &hi);  // x <= tw
-      ClipHalfLine(y0, pv.yu, &lo, &hi);
-      ClipHalfLine((pv.ymax + 1.0 / 512) * w0 - y0, (pv.ymax + 1.0 / 512) * pv.wu - pv.yu, &lo, &hi);
-      if (!(lo <= hi)) continue;
-      const int u0 = std::max(0, int(std::ceil(lo))), u1 = std::min(width - 1, int(std::floor(hi)));
-      const float fw0 = float(w0), fwu = float(pv.wu);
-      const int8_t id = int8_t(i);
-      for (int u = u0; u <= u1; ++u) {
-        const float w = fw0 + fwu * float(u);
-        const bool nearer = w > best_w[u];
-        best_w[u] = nearer ? w : best_w[u];
-        owner[u] = nearer ? id : owner[u];
+      const double xm = pv.xlim, ym = pv.ylim;
+      double l = 0, h = width - 1;
+      ClipHalfLine(w0 - 1e-9, pv.wu, &l, &h);           // in front: W = 1/z > 0
+      ClipHalfLine(x0, pv.xu, &l, &h);                  // x >= 0
+      ClipHalfLine(xm * w0 - x0, xm * pv.wu - pv.xu, &l, &h);  // x <= tw
+      ClipHalfLine(y0, pv.yu, &l, &h);
+      ClipHalfLine(ym * w0 - y0, ym * pv.wu - pv.yu, &l, &h);
+      rw0[i] = w0;
+      if (!(l <= h)) {
+        lo[i] = 1, hi[i] = 0;  // empty
+        continue;
       }
+      lo[i] = std::ceil(l);
+      hi[i] = std::floor(h);
+      if (lo[i] > hi[i]) continue;
+      breaks.push_back(int(lo[i]));
+      breaks.push_back(int(hi[i]) + 1);
     }
-    // Sample each run of pixels owned by one plane.
-    for (int a = 0; a < width;) {
-      const int8_t id = owner[a];
-      int b = a + 1;
-      while (b < width && owner[b] == id) ++b;
+    // Occlusion: the nearer of two planes (larger 1/z) changes only where
+    // their 1/z, both linear in u, cross.
+    for (size_t i = 0; i < np; ++i)
+      for (size_t j = i + 1; j < np; ++j) {
+        const double dw = views_[i].wu - views_[j].wu;
+        if (dw == 0) continue;
+        const double ux = (rw0[j] - rw0[i]) / dw;
+        if (ux > 0 && ux < width) breaks.push_back(int(std::ceil(ux)));
+      }
+    std::sort(breaks.begin(), breaks.end());
+    for (size_t k = 0; k + 1 < breaks.size(); ++k) {
+      const int a = breaks[k], b = breaks[k + 1];
+      if (a >= b) continue;
+      // Every pixel of [a, b) is seen by the same planes in the same order: decide at pixel a.
+      int id = -1;
+      double best = 0;
+      for (size_t i = 0; i < np; ++i) {
+        if (a < lo[i] || a > hi[i]) continue;
+        const double w = rw0[i] + views_[i].wu * a;
+        if (w > best) best = w, id = int(i);
+      }
       if (id < 0) {
-        std::fill(grey + a, grey + b, bg);
+        if (noisy) {
+          const int32_t base = lut16[bg];
+          for (int u = a; u < b; ++u) dst[u] = uint8_t(std::min(255, std::max(0, (base + noise[u]) >> 4)));
+        } else {
+          std::fill(dst + a, dst + b, bg);
+        }
+        continue;
+      }
+      const PlaneView& pv = views_[id];
+      const float fw0 = float(rw0[id]), fwu = float(pv.wu);
+      const float fx0 = float(pv.x0 + pv.xv * v), fxu = float(pv.xu);
+      const float fy0 = float(pv.y0 + pv.yv * v), fyu = float(pv.yu);
+      const float xmax = pv.xmax, ymax = pv.ymax;
+      for (int u = a; u < b; ++u) {  // vectorised: exact perspective division per pixel
+        const float fu = float(u);
+        const float inv = 1.0f / (fw0 + fwu * fu);
+        float x = (fx0 + fxu * fu) * inv, y = (fy0 + fyu * fu) * inv;
+        x = std::min(std::max(x, 0.0f), xmax);
+        y = std::min(std::max(y, 0.0f), ymax);
+        xi[u] = int32_t(x * 256.0f);
+        yi[u] = int32_t(y * 256.0f);
+      }
+      const uint8_t* tex = pv.texels;
+      const size_t stride = pv.stride;
+      auto sample = [&](int u) {
+        const int32_t x = xi[u], y = yi[u];
+        const int32_t ax = x & 255, ay = y & 255;
+        const uint8_t* p = tex + size_t(y >> 8) * stride + (x >> 8);
+        const int32_t top = (int32_t(p[0]) << 8) + (int32_t(p[1]) - p[0]) * ax;
+        const int32_t bot = (int32_t(p[stride]) << 8) + (int32_t(p[stride + 1]) - p[stride]) * ax;
+        return ((top << 8) + (bot - top) * ay + (1 << 15)) >> 16;
+      };
+      if (noisy) {
+        for (int u = a; u < b; ++u) dst[u] = uint8_t(std::min(255, std::max(0, (lut16[sample(u)] + noise[u]) >> 4)));
       } else {
-        const PlaneView& pv = views_[id];
-        const float fw0 = float(pv.w0 + pv.wv * v), fwu = float(pv.wu);
-        const float fx0 = float(pv.x0 + pv.xv * v), fxu = float(pv.xu);
-        const float fy0 = float(pv.y0 + pv.yv * v), fyu = float(pv.yu);
-        const float xmax = pv.xmax, ymax = pv.ymax;
-        for (int u = a; u < b; ++u) {
-          const float fu = float(u);
-          const float inv = 1.0f / (fw0 + fwu * fu);
-          float x = (fx0 + fxu * fu) * inv, y = (fy0 + fyu * fu) * inv;
-          x = std::min(std::max(x, 0.0f), xmax);
-          y = std::min(std::max(y, 0.0f), ymax);
-          xi[u] = int32_t(x * 256.0f);
-          yi[u] = int32_t(y * 256.0f);
-        }
-        const uint8_t* tex = pv.texels;
-        const size_t stride = pv.stride;
-        for (int u = a; u < b; ++u) {
-          const int32_t x = xi[u], y = yi[u];
-          const int32_t ax = x & 255, ay = y & 255;
-          const uint8_t* p = tex + size_t(y >> 8) * stride + (x >> 8);
-          const int32_t top = (int32_t(p[0]) << 8) + (int32_t(p[1]) - p[0]) * ax;
-          const int32_t bot = (int32_t(p[stride]) << 8) + (int32_t(p[stride + 1]) - p[stride]) * ax;
-          grey[u] = uint8_t(((top << 8) + (bot - top) * ay + (1 << 15)) >> 16);
-        }
+        for (int u = a; u < b; ++u) dst[u] = uint8_t(sample(u));
       }
-      a = b;
-    }
-    // Camera response and sensor noise.
-    uint8_t* dst = out->ptr<uint8_t>(v);
-    if (noisy) {
-      const int32_t* noise = noise16_.data() + (NextRandom() % kNoiseTableSize);
-      for (int u = 0; u < width; ++u) {
-        const int32_t val = (lut16[grey[u]] + noise[u]) >> 4;
-        dst[u] = uint8_t(std::min(255, std::max(0, val)));
-      }
-    } else {
-      std::copy(grey, grey + width, dst);
     }
   }
 }

@@ -9,8 +9,9 @@
 //    compiler vectorises;
 //  - the pixels of a row where a plane can be seen form one interval (solved
 //    from five linear inequalities), so only that span is touched;
-//  - occlusion compares 1/z per pixel, then each run of pixels owned by one
-//    plane is sampled with integer fixed-point (8-bit fraction) bilinear
+//  - occlusion: two planes' 1/z are linear in u too, so the nearer plane
+//    changes only at span ends and crossings; each run of pixels owned by one
+//    plane (found per row from those few break points) is sampled with integer fixed-point (8-bit fraction) bilinear
 //    interpolation from the mip level whose texels are about pixel-sized;
 //  - sensor noise comes from a precomputed Gaussian table read at a random
 //    offset per row, gain/offset through a 256-entry table, in fixed point
@@ -51,6 +52,7 @@ class StereoRenderer {
   // W = 1/z_camera, each affine in (u, v): value = cu * u + cv * v + c0.
   struct PlaneView {
     double wu, wv, w0, xu, xv, x0, yu, yv, y0;
+    double xlim, ylim; // the plane's rectangle ends at x = xlim, y = ylim
     float xmax, ymax;  // clamp limits (level size - 1)
     const uint8_t* texels;
     size_t stride;
@@ -64,10 +66,9 @@ class StereoRenderer {
   double noise_sd_ = -1.0;
   std::vector<int32_t> noise16_;  // round(16 * N(0, sd)), cycled with random offsets
   // Row scratch.
-  std::vector<float> best_w_;
-  std::vector<int8_t> owner_;
   std::vector<int32_t> xi_, yi_;
-  std::vector<uint8_t> grey_;
+  std::vector<double> span_lo_, span_hi_, row_w0_;
+  std::vector<int> breaks_;
   std::vector<PlaneView> views_;
 };
 

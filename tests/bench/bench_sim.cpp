@@ -1,0 +1,97 @@
+// Simulator speed (issue 3): a 512 x 480 stereo pair (target plane, background
+// plane, sensor noise) must render in at most 2.5 ms median on one core.
+// Baseline for comparison: cv::warpPerspective per plane + cv::randn.
+// Figures: docs/BENCHMARKS-sim.md.
+#include <benchmark/benchmark.h>
+#include <opencv2/imgproc.hpp>
+
+#include <random>
+
+#include "head/stereo_geometry.h"
+#include "sim/camera_timing.h"
+#include "sim/renderer.h"
+#include "sim/scene.h"
+
+namespace {
+
+struct Fixture {
+  verge::Scene scene;
+  verge::HeadPose pose;
+  explicit Fixture(double distance_m, double yaw_deg = 0) {
+    verge::SceneSpec spec = verge::DefaultSceneSpec(verge::NoiseClass::kNatural);
+    spec.target.size_deg = 20;  // target and background both visible
+    spec.target.yaw_deg = {yaw_deg, yaw_deg};
+    std::mt19937_64 rng(3);
+    scene = verge::Instantiate(spec, rng, distance_m);
+    const verge::StereoHead head(scene.head);
+    pose.vergence_deg = head.VergenceForDistance(distance_m) + 1.0;
+  }
+};
+
+void BM_RenderStereoPair(benchmark::State& state) {
+  Fixture f(state.range(0) / 10.0, double(state.range(1)));
+  const verge::StereoHead head(f.scene.head);
+  verge::StereoRenderer renderer(head, 1);
+  cv::Mat left, right;
+  for (auto _ : state) {
+    renderer.Render(f.scene, f.pose, 0.0, &left, &right);
+    benchmark::DoNotOptimize(left.data);
+    benchmark::DoNotOptimize(right.data);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+// Args: target distance in dm, target slant in deg.
+BENCHMARK(BM_RenderStereoPair)->Args({10, 0})->Args({3, 0})->Args({60, 0})->Args({15, 30})->Unit(benchmark::kMillisecond);
+
+// The naive way, for comparison: warpPerspective per plane and camera, a mask
+// composite and randn noise.
+void BM_RenderStereoPairWarpPerspectiveBaseline(benchmark::State& state) {
+  Fixture f(1.0);
+  const verge::StereoHead head(f.scene.head);
+  const auto& k = head.camera();
+  const cv::Size size(k.width_px, k.height_px);
+  cv::Mat out[2], warped, mask, noise(size, CV_16S);
+  cv::Mat kmat = (cv::Mat_<double>(3, 3) << k.focal_px, 0, k.cx_px, 0, k.focal_px, k.cy_px, 0, 0, 1);
+  cv::RNG rng(1);
+  for (auto _ : state) {
+    for (int e = 0; e < 2; ++e) {
+      const auto cam = head.PoseOf(e == 0 ? verge::Eye::kLeft : verge::Eye::kRight, f.pose);
+      out[e] = cv::Mat(size, CV_8U, cv::Scalar(110));
+      for (int pi = int(f.scene.planes.size()) - 1; pi >= 0; --pi) {  // back to front
+        const auto& p = f.scene.planes[pi];
+        const cv::Mat& tex = p.mips[0];
+        // Texture pixel -> world -> image.
+        cv::Mat h(3, 3, CV_64F);
+        const Eigen::Matrix3d rt = cam.rotation.transpose();
+        const Eigen::Vector3d ex = rt * p.rotation.col(0) * (p.width_m / (tex.cols - 2));
+        const Eigen::Vector3d ey = rt * p.rotation.col(1) * (p.height_m / (tex.rows - 2));
+        const Eigen::Vector3d c0 = rt * (p.centre_m - cam.position_m) - 0.5 * (tex.cols - 2) * ex - 0.5 * (tex.rows - 2) * ey;
+        for (int r = 0; r < 3; ++r) {
+          h.at<double>(r, 0) = ex[r];
+          h.at<double>(r, 1) = ey[r];
+          h.at<double>(r, 2) = c0[r];
+        }
+        const cv::Mat hm = kmat * h;
+        cv::warpPerspective(tex, warped, hm, size, cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+        cv::warpPerspective(cv::Mat(tex.size(), CV_8U, cv::Scalar(255)), mask, hm, size, cv::INTER_NEAREST);
+        warped.copyTo(out[e], mask);
+      }
+      rng.fill(noise, cv::RNG::NORMAL, 0, 2);
+      cv::add(out[e], noise, out[e], cv::noArray(), CV_8U);
+    }
+    benchmark::DoNotOptimize(out[0].data);
+  }
+}
+BENCHMARK(BM_RenderStereoPairWarpPerspectiveBaseline)->Unit(benchmark::kMillisecond);
+
+void BM_SimulateTimingCycles(benchmark::State& state) {
+  const verge::CameraTiming camera;
+  for (auto _ : state) {
+    verge::DriveModel drive(verge::DefaultVergenceDrive(), 2);
+    auto s = verge::SimulateCycles(10000, camera, drive, verge::kHostComputeS, 3);
+    benchmark::DoNotOptimize(s.data());
+  }
+}
+BENCHMARK(BM_SimulateTimingCycles)->Unit(benchmark::kMillisecond);
+
+}  // namespace
