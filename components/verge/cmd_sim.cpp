@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -31,9 +32,9 @@ struct RenderArgs {
   std::string scene_file;
   std::string noise_class = "natural";
   std::string texture_dir;
-  std::string out_dir = ".";
-  double distance_m = -1;      // < 0: draw from the scene's range
-  double vergence_deg = -1;    // < 0: fixate the target
+  std::string out_dir = "sim-render";
+  std::optional<double> distance_m;    // unset: draw from the scene's range
+  std::optional<double> vergence_deg;  // unset: fixate the gaze point
   double vergence_error_deg = 0;
   double pan_deg = 0, tilt_deg = 0;
   double time_s = 0;
@@ -56,20 +57,20 @@ void RunRender(const RenderArgs& a) {
       throw verge::InputError("--class", "must be natural, low_contrast, periodic or moving, got '" + a.noise_class + "'");
     spec = verge::DefaultSceneSpec(it->second);
   }
-  if (a.distance_m != -1 && !(a.distance_m > 0))
-    throw verge::InputError("--distance", fmt::format("must be positive, got {:g} m", a.distance_m));
-  if (a.vergence_deg != -1 && !(a.vergence_deg >= spec.head.vergence_min_deg && a.vergence_deg <= spec.head.vergence_max_deg))
+  if (a.distance_m && !(*a.distance_m > 0))
+    throw verge::InputError("--distance", fmt::format("must be positive, got {:g} m", *a.distance_m));
+  if (a.vergence_deg && !(*a.vergence_deg >= spec.head.vergence_min_deg && *a.vergence_deg <= spec.head.vergence_max_deg))
     throw verge::InputError("--vergence", fmt::format("must be in [{:g}, {:g}] deg, got {:g}", spec.head.vergence_min_deg,
-                                                      spec.head.vergence_max_deg, a.vergence_deg));
+                                                      spec.head.vergence_max_deg, *a.vergence_deg));
   verge::RequireInRange(a.pan_deg, spec.head.pan_min_deg, spec.head.pan_max_deg, "--pan");
   verge::RequireInRange(a.tilt_deg, spec.head.tilt_min_deg, spec.head.tilt_max_deg, "--tilt");
   std::mt19937_64 rng(a.seed);
   const verge::Scene scene =
-      verge::Instantiate(spec, rng, a.distance_m > 0 ? std::optional<double>(a.distance_m) : std::nullopt);
+      verge::Instantiate(spec, rng, a.distance_m);
   const verge::StereoHead head(scene.head);
   verge::HeadPose pose{a.pan_deg, a.tilt_deg, 0};
-  if (a.vergence_deg >= 0) {
-    pose.vergence_deg = a.vergence_deg;
+  if (a.vergence_deg) {
+    pose.vergence_deg = *a.vergence_deg;
   } else {
     const auto p = scene.GazePoint(pose, a.time_s);
     pose.vergence_deg = (p ? head.VergenceForDistance(p->norm()) : 0.0) + a.vergence_error_deg;
@@ -102,7 +103,7 @@ struct TimingArgs {
   int cycles = 10000;
   uint64_t seed = 1;
   double schedule_s = 0.7;
-  std::string out_dir = ".";
+  std::string out_dir = "sim-timing";
   bool no_plot = false;
 };
 

@@ -10,9 +10,9 @@ target:
   texture: {type: photo, file: baboon.jpg}
 planes:
   - name: occluder
-    centre_m: [-0.35, 0.1, 0.45]
-    width_m: 0.3
-    height_m: 0.6
+    centre_m: [-0.12, 0.05, 0.45]
+    width_m: 0.12
+    height_m: 0.25
     yaw_deg: 20
     texture: {type: photo, file: building.jpg}
   - name: background
