@@ -1,5 +1,6 @@
 #include "scheduler/calibration.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace verge::sched {
@@ -8,7 +9,12 @@ CalibrationTracker::CalibrationTracker(double margin, int64_t min_outcomes, doub
     : margin_(margin), min_outcomes_(min_outcomes), alpha_(running_alpha) {}
 
 bool CalibrationTracker::Off(const CalibrationEntry& e) const {
-  return e.outcomes >= min_outcomes_ && std::abs(e.error()) > margin_;
+  // Off by more than the margin beyond sampling noise (1.96 standard errors
+  // of the observed rate), so that a well-calibrated task is rarely flagged.
+  if (e.outcomes < min_outcomes_) return false;
+  const double p = std::clamp(e.predicted_rate(), 0.0, 1.0);
+  const double noise = 1.96 * std::sqrt(p * (1 - p) / double(e.outcomes));
+  return std::abs(e.error()) > margin_ + noise;
 }
 
 bool CalibrationTracker::Record(const std::string& task, int k, double predicted, bool success) {

@@ -193,9 +193,11 @@ void SchedulerCore::OnLivelinessLost(const std::string& task, double now_s) {
 }
 
 void SchedulerCore::OnTime(double now_s) {
-  if (now_s < next_frame_start_s()) return;
   const double len = cfg_.frame_length_s();
+  // Tolerates rounding: n * len and start + len may differ in the last bit.
+  if (now_s < next_frame_start_s() - 1e-9 * len) return;
   const uint64_t n = static_cast<uint64_t>(std::floor((now_s - cfg_.first_frame_s) / len + 1e-9));
+  if (started_ && n <= frames_.back().frame) return;
   FrameRecord fr;
   fr.frame = n;
   fr.start_s = cfg_.first_frame_s + static_cast<double>(n) * len;

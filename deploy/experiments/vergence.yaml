@@ -1,0 +1,32 @@
+# The vergence task (specialised length-k policies, K = 5) among two synthetic
+# anytime tasks. Its profile is a table after the paper's Figure 10 (success
+# rate r rising to about 0.88, sigma_c falling except at k = 5) until the
+# learned profile exists. To use the learned one, written by `verge evaluate`:
+#   profile: {shape: file, file: ../../out/profiles.yaml, task: vergence}
+# (a path relative to this file; the serving policy is taken unless `policy:`
+# names another).
+# Run: verge experiment deploy/experiments/vergence.yaml
+name: vergence
+frames: 200
+seeds: 5
+policies: [exact, greedy, equal_share, requirement_first, deadline]
+scheduler:
+  horizon_slots: 12
+  period_s: 0.7
+  utility: {kind: expression, expression: "0.7*r + 0.3*acc", accuracy_scale_cols: 1}
+tasks:
+  - name: vergence
+    weight: 2.0
+    required_success: 0.8
+    profile:
+      shape: table
+      policy: specialised
+      success: [0.56, 0.71, 0.81, 0.85, 0.88]
+      sigma_c: [3.0, 2.4, 1.9, 1.6, 1.8]
+  - name: tracker
+    weight: 1.0
+    deadline_s: 4.5
+    profile: {shape: concave, r_max: 0.9, rate: 0.45, max_k: 8, sigma_c: 2}
+  - name: grasp_check
+    weight: 1.0
+    profile: {shape: step, step_k: 3, r_low: 0.1, r_high: 0.85, max_k: 6, sigma_c: 1.5}
