@@ -1,20 +1,52 @@
 // Symmetric column-wise stereo match on the foveal representation
-// (paper section 2, Figure 5). API fixed early so that the simulator and the
-// learner can code against it; the implementation is issue 2's.
+// (paper section 2, Figure 5). FoveaConfig and MatchResult are the API the
+// simulator and the learner code against.
+//
+// Geometry and sign convention. Offsets are full-resolution pixels from the
+// image centre ((W - 1) / 2, (H - 1) / 2), positive to the right (+x). For a
+// candidate offset c the left image's foveal block is centred at x = cx + c
+// and the right image's at x = cx - c (symmetric vergence, Figure 2); the
+// match scores the two central columns. So
+//
+//   p_px > 0: the best-matching feature lies p_px pixels to the right of the
+//             centre in the left image and p_px pixels to the left of the
+//             centre in the right image: the cameras must converge (increase
+//             the vergence angle). A feature at infinity seen by parallel
+//             cameras has p_px = 0; a nearer one has p_px > 0.
+//   p_px < 0: the cameras must diverge.
+//
+// The simulator defines the true per-image offset with the same sign: a
+// world point imaged at x = cx + s in the left image and x = cx - s in the
+// right image has true offset s (disparity x_left - x_right = 2 s).
+//
+// The match, step by step:
+//  1. Coarse: for every column k in [-K, K], K = search_px / cell_px, score the
+//     column pair at c = k * cell_px by the normalised cross-correlation (NCC)
+//     of the two concatenated column vectors (fovea.h). p_col is the best
+//     column, p2_col the second best (any other column).
+//  2. reliable (the paper's success bit, section 3 and 5.1): |p_col - p2_col| == 1
+//     and the image has texture (`textured`). Whether |p_col| <= 1 (the outcome
+//     the bit predicts) is a separate question the caller asks of p_col.
+//  3. Fine (refinement): NCC at every integer c within cell_px - 1 pixels of
+//     p_col * cell_px, then a parabola through the best integer offset and its
+//     two neighbours gives p_px (sub-pixel; |p_px| <= search_px + cell_px - 1).
+//
+// A column vector whose RMS (mean removed) is below min_feature_rms (grey
+// levels, scale-normalised derivative units) is flat: its NCC is undefined and
+// the column is left out. With fewer than two defined columns the image pair
+// is not textured: p_col = p2_col = 0, p_px = 0, scores 0, not reliable.
 #pragma once
 
 #include <opencv2/core.hpp>
 
+#include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
+
+#include "vision/fovea.h"
 
 namespace verge {
-
-struct FoveaConfig {
-  int levels = 4;        // L: number of resolution levels
-  int block = 4;         // B: each level is a B x B block of cells
-  int cell_px = 8;       // side of a finest-level cell in full-resolution pixels
-  int search_px = 64;    // symmetric search range: column centres c in [-search_px, +search_px]
-};
 
 struct MatchResult {
   int p_col = 0;          // best column index (0 = image centre; one column = cell_px pixels)
@@ -24,6 +56,45 @@ struct MatchResult {
   bool reliable = false;  // the paper's success bit: p and p' adjacent (|p_col - p2_col| == 1)
   double score = 0.0;     // NCC of the best pair
   double score2 = 0.0;    // NCC of the second-best pair
+  // Added by the vision part of issue 2:
+  bool textured = false;  // at least two columns had feature vectors above min_feature_rms
+};
+
+// The score curves behind a MatchResult (for plots, drawings and tests).
+struct MatchTrace {
+  std::vector<int> columns;         // -K..K
+  std::vector<double> scores;       // NCC per column; NaN where a vector is flat
+  std::vector<int> fine_offsets_px; // integer offsets of the fine search
+  std::vector<double> fine_scores;  // NCC per fine offset; NaN where flat
+};
+
+class FovealMatcher {
+ public:
+  // Validates `config` (InputError "fovea configuration: ..." on a bad field).
+  explicit FovealMatcher(const FoveaConfig& config = {});
+
+  const FoveaConfig& config() const { return config_; }
+
+  // The layout for one image size; cached (thread-safe), built on first use.
+  // Throws InputError ("image: is WxH, too small ...") below MinImageSize().
+  std::shared_ptr<const FoveaLayout> Layout(cv::Size image) const;
+  cv::Size MinImageSize() const { return FoveaLayout::MinImageSize(config_); }
+
+  // The foveal representation of one CV_8UC1 image.
+  FovealImage Foveate(const cv::Mat& gray) const;
+
+  // Foveates both images and matches them. Both CV_8UC1, the same size, at
+  // least MinImageSize(). Throws InputError naming "left image" or
+  // "right image" on an empty image, a wrong type, a size mismatch or a size
+  // too small. Thread-safe.
+  MatchResult Match(const cv::Mat& left_gray, const cv::Mat& right_gray, MatchTrace* trace = nullptr) const;
+  // Matches two foveated images of the same layout.
+  MatchResult Match(const FovealImage& left, const FovealImage& right, MatchTrace* trace = nullptr) const;
+
+ private:
+  FoveaConfig config_;
+  mutable std::mutex mutex_;
+  mutable std::shared_ptr<const FoveaLayout> cached_;
 };
 
 }  // namespace verge

@@ -1,0 +1,156 @@
+#include "vision/stereo_match.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/error.h"
+
+namespace verge {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Removes the mean and scales to unit length; false when the RMS (mean
+// removed) is below `min_rms`, i.e. the vector is flat and NCC undefined.
+bool Normalise(float* v, int n, double min_rms) {
+  double sum = 0;
+  for (int i = 0; i < n; ++i) sum += v[i];
+  const float mean = static_cast<float>(sum / n);
+  double ss = 0;
+  for (int i = 0; i < n; ++i) {
+    v[i] -= mean;
+    ss += double(v[i]) * v[i];
+  }
+  const double rms = std::sqrt(ss / n);
+  if (!(rms > min_rms) || ss <= 0) return false;
+  const float inv = static_cast<float>(1.0 / std::sqrt(ss));
+  for (int i = 0; i < n; ++i) v[i] *= inv;
+  return true;
+}
+
+std::string SizeText(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
+
+void CheckImage(const cv::Mat& m, const std::string& name) {
+  if (m.empty()) throw InputError(name, "is empty");
+  if (m.type() != CV_8UC1) throw InputError(name, "expected an 8-bit single-channel (gray) image");
+}
+
+}  // namespace
+
+FovealMatcher::FovealMatcher(const FoveaConfig& config) : config_(config) { ValidateFoveaConfig(config_); }
+
+std::shared_ptr<const FoveaLayout> FovealMatcher::Layout(cv::Size image) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!cached_ || cached_->image_size() != image) cached_ = FoveaLayout::Create(config_, image);
+  return cached_;
+}
+
+FovealImage FovealMatcher::Foveate(const cv::Mat& gray) const {
+  CheckImage(gray, "image");
+  return FovealImage(gray, Layout(gray.size()));
+}
+
+MatchResult FovealMatcher::Match(const cv::Mat& left_gray, const cv::Mat& right_gray, MatchTrace* trace) const {
+  CheckImage(left_gray, "left image");
+  CheckImage(right_gray, "right image");
+  if (left_gray.size() != right_gray.size())
+    throw InputError("right image", "is " + SizeText(right_gray) + " but the left image is " + SizeText(left_gray));
+  std::shared_ptr<const FoveaLayout> layout;
+  try {
+    layout = Layout(left_gray.size());
+  } catch (const InputError& e) {
+    throw InputError("left image", e.problem());
+  }
+  return Match(FovealImage(left_gray, layout), FovealImage(right_gray, layout), trace);
+}
+
+MatchResult FovealMatcher::Match(const FovealImage& left, const FovealImage& right, MatchTrace* trace) const {
+  const FoveaLayout& lay = left.layout();
+  if (&lay != &right.layout() && lay.image_size() != right.layout().image_size())
+    throw InputError("right image", "foveated with a different layout than the left image");
+  const FoveaConfig& cfg = lay.config();
+  const int dims = lay.column_dims();
+  const int cell = cfg.cell_px;
+  const int k_max = cfg.search_px / cell;
+  const double min_rms = cfg.min_feature_rms;
+  std::vector<float> a(dims), b(dims);
+
+  // NCC of the symmetric pair at offset c: left block at +c, right block at -c.
+  auto score_at = [&](int c) {
+    left.Column(c, a.data());
+    right.Column(-c, b.data());
+    if (!Normalise(a.data(), dims, min_rms) || !Normalise(b.data(), dims, min_rms)) return kNaN;
+    double dot = 0;
+    for (int i = 0; i < dims; ++i) dot += double(a[i]) * b[i];
+    return dot;
+  };
+
+  MatchResult r;
+  r.column_px = cell;
+  std::vector<double> scores(2 * k_max + 1);
+  int best = 0, second = 0, defined = 0;
+  double s1 = -std::numeric_limits<double>::infinity(), s2 = s1;
+  for (int k = -k_max; k <= k_max; ++k) {
+    const double s = score_at(k * cell);
+    scores[k + k_max] = s;
+    if (std::isnan(s)) continue;
+    ++defined;
+    if (s > s1) {
+      second = best;
+      s2 = s1;
+      best = k;
+      s1 = s;
+    } else if (s > s2) {
+      second = k;
+      s2 = s;
+    }
+  }
+  if (trace) {
+    trace->columns.clear();
+    for (int k = -k_max; k <= k_max; ++k) trace->columns.push_back(k);
+    trace->scores = scores;
+    trace->fine_offsets_px.clear();
+    trace->fine_scores.clear();
+  }
+  if (defined < 2) return r;  // no texture: stay put, not reliable
+
+  r.textured = true;
+  r.p_col = best;
+  r.p2_col = second;
+  r.score = s1;
+  r.score2 = s2;
+  r.reliable = std::abs(best - second) == 1;
+
+  // Refinement: integer offsets within cell_px - 1 of the best column centre,
+  // then a parabola through the best one and its neighbours.
+  const int max_off = lay.max_offset_px();
+  const int lo = std::max(-max_off, best * cell - (cell - 1));
+  const int hi = std::min(max_off, best * cell + (cell - 1));
+  std::vector<double> fine(hi - lo + 1);
+  int arg = best * cell;
+  double top = s1;
+  for (int c = lo; c <= hi; ++c) {
+    const double s = (c == best * cell) ? s1 : score_at(c);
+    fine[c - lo] = s;
+    if (!std::isnan(s) && s > top) {
+      top = s;
+      arg = c;
+    }
+  }
+  double delta = 0;
+  if (arg > lo && arg < hi) {
+    const double sm = fine[arg - 1 - lo], sp = fine[arg + 1 - lo];
+    const double denom = sm - 2 * top + sp;
+    if (!std::isnan(sm) && !std::isnan(sp) && denom < 0) delta = std::clamp(0.5 * (sm - sp) / denom, -0.5, 0.5);
+  }
+  r.p_px = arg + delta;
+  if (trace) {
+    for (int c = lo; c <= hi; ++c) trace->fine_offsets_px.push_back(c);
+    trace->fine_scores = fine;
+  }
+  return r;
+}
+
+}  // namespace verge
