@@ -80,6 +80,23 @@ void CanOpenMaster::WatchNode(uint8_t node_id, double timeout_s, std::function<v
   w.on_state = std::move(on_state);
   w.on_lost = std::move(on_lost);
   w.lost = false;
+  ArmConsumer(node_id);  // the window starts now: a node that never answers is lost too
+}
+
+void CanOpenMaster::ArmConsumer(uint8_t node) {
+  Watched& w = nodes_[node];
+  if (w.timer) loop_.Cancel(w.timer);
+  w.timer = 0;
+  if (w.timeout_s <= 0) return;
+  std::weak_ptr<bool> alive = alive_;
+  w.timer = loop_.CallAfter(w.timeout_s, [this, alive, node] {
+    if (alive.expired()) return;
+    Watched& ww = nodes_[node];
+    ww.timer = 0;
+    ww.lost = true;
+    log::Get("canopen")->warn("node {}: heartbeat lost (none for {} s)", node, ww.timeout_s);
+    if (ww.on_lost) ww.on_lost();
+  });
 }
 
 std::optional<NmtState> CanOpenMaster::node_state(uint8_t node_id) const {
@@ -126,19 +143,7 @@ void CanOpenMaster::OnHeartbeat(uint8_t node, const CanFrame& f) {
     lg->info("node {}: heartbeat back ({})", node, ToString(*w.state));
     w.lost = false;
   }
-  if (w.timer) loop_.Cancel(w.timer);
-  w.timer = 0;
-  if (w.timeout_s > 0) {
-    std::weak_ptr<bool> alive = alive_;
-    w.timer = loop_.CallAfter(w.timeout_s, [this, alive, node] {
-      if (alive.expired()) return;
-      Watched& ww = nodes_[node];
-      ww.timer = 0;
-      ww.lost = true;
-      log::Get("canopen")->warn("node {}: heartbeat lost (none for {} s)", node, ww.timeout_s);
-      if (ww.on_lost) ww.on_lost();
-    });
-  }
+  ArmConsumer(node);
   if (w.on_state) w.on_state(*w.state);
 }
 

@@ -70,7 +70,8 @@ class CanOpenMaster {
 
   // Heartbeat consumer for `node_id` (time 0: only track state). `on_state`
   // gets every heartbeat's state (boot-up included), `on_lost` fires once
-  // when none arrived for `timeout_s` after the first one.
+  // when none arrived for `timeout_s` (counted from this call, then from
+  // each heartbeat).
   void WatchNode(uint8_t node_id, double timeout_s, std::function<void(co::NmtState)> on_state,
                  std::function<void()> on_lost);
   std::optional<co::NmtState> node_state(uint8_t node_id) const;
@@ -92,6 +93,7 @@ class CanOpenMaster {
   };
   void Dispatch(const CanFrame& f);
   void OnHeartbeat(uint8_t node, const CanFrame& f);
+  void ArmConsumer(uint8_t node);
   void ScheduleHeartbeat();
   void ScheduleSync();
   void HandleBusState(BusState s);

@@ -28,19 +28,7 @@ std::vector<uint8_t> U32(uint32_t v) {
 
 Cia402Axis::Cia402Axis(CanOpenMaster& master, AxisConfig config) : master_(master), config_(std::move(config)) {
   const uint8_t id = config_.node_id;
-  master_.WatchNode(
-      id, config_.controller_consumer_ms / 1000.0,
-      [this](NmtState s) {
-        if (s == NmtState::kBootUp) {
-          bootup_seen_ = true;
-          status_seen_ = false;
-        }
-      },
-      [this] {
-        heartbeat_lost_ = true;
-        SetFault(kEmcyHeartbeat, NodeName(config_) + ": heartbeat lost (none within " +
-                                     std::to_string(config_.controller_consumer_ms) + " ms)");
-      });
+  WatchHeartbeat(0);  // state only until the boot has set the drive's 0x1017
   master_.OnEmcy(id, [this](const EmcyMessage& m) {
     ++counters_.emcy;
     if (m.error_code == kEmcyNoError) return;  // error reset
@@ -75,6 +63,22 @@ Cia402Axis::~Cia402Axis() {
   master_.OnEmcy(config_.node_id, nullptr);
 }
 
+void Cia402Axis::WatchHeartbeat(double timeout_s) {
+  master_.WatchNode(
+      config_.node_id, timeout_s,
+      [this](NmtState s) {
+        if (s == NmtState::kBootUp) {
+          bootup_seen_ = true;
+          status_seen_ = false;
+        }
+      },
+      [this] {
+        heartbeat_lost_ = true;
+        SetFault(kEmcyHeartbeat, NodeName(config_) + ": heartbeat lost (none within " +
+                                     std::to_string(config_.controller_consumer_ms) + " ms)");
+      });
+}
+
 void Cia402Axis::SetFault(uint16_t code, std::string message) {
   if (!fault_ || fault_->error_code == 0) {
     log::Get("axis")->warn("{}", message);
@@ -94,6 +98,7 @@ AxisResult Cia402Axis::Boot() {
   status_seen_ = false;
   fault_.reset();
   if (bus_off_) return AxisResult::kBusError;
+  WatchHeartbeat(0);
   master_.SendNmt(NmtCommand::kResetNode, config_.node_id);
   if (!WaitFor([this] { return bootup_seen_; }, config_.boot_timeout_s)) {
     char b[32];
@@ -103,6 +108,7 @@ AxisResult Cia402Axis::Boot() {
     return AxisResult::kTimeout;
   }
   if (const AxisResult r = Configure(); r != AxisResult::kOk) return r;
+  WatchHeartbeat(config_.controller_consumer_ms / 1000.0);
   master_.SendNmt(NmtCommand::kStart, config_.node_id);
   if (!WaitFor([this] { return status_seen_; }, config_.boot_timeout_s)) {
     fault_ = AxisFault{0, NodeName(config_) + ": no TPDO1 after NMT start"};
@@ -127,7 +133,13 @@ AxisResult Cia402Axis::Configure() {
     }
     return r.ok();
   };
-  const SdoResult type = sdo.Read(0x1000, 0);
+  // A power-on boot-up still in flight when the reset went out looks like the
+  // answer to it; the first request may then meet the node mid-reset, so the
+  // device type read is tried up to three times.
+  SdoResult type = sdo.Read(0x1000, 0);
+  for (int attempt = 1; attempt < 3 && type.abort_code == kAbortTimeout && !type.aborted_by_peer; ++attempt) {
+    type = sdo.Read(0x1000, 0);
+  }
   if (!type.ok()) {
     fault_ = AxisFault{0, NodeName(config_) + ": reading device type: " + type.error};
     return type.abort_code == kAbortTimeout ? AxisResult::kTimeout : AxisResult::kBusError;

@@ -75,6 +75,7 @@ class Cia402Axis final : public HeadAxis {
   void OnTpdo1(const CanFrame& f);
   void OnTpdo2(const CanFrame& f);
   void SetFault(uint16_t code, std::string message);
+  void WatchHeartbeat(double timeout_s);
 
   CanOpenMaster& master_;
   AxisConfig config_;
