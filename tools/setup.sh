@@ -36,6 +36,11 @@ fi
 # Real photographs for textures (OpenCV's example data; never committed).
 tools/fetch_textures.sh "$BUILD_DIR/data/textures"
 
+# Debian's stock kernel for the real-kernel CAN tests (tests/kernel): apt-get
+# download into a cache folder, dpkg -x into the build folder. Without it the
+# qemu tests are skipped (and fail under CI=true).
+tools/kernel/fetch_kernel.sh "$BUILD_DIR/kernel" || echo "[setup] Debian's kernel package could not be fetched; the qemu CAN tests will be skipped"
+
 echo "[setup] configuring and building Release in $BUILD_DIR/"
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release ${VERGE_CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD_DIR" -j "$JOBS"

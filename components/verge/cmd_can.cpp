@@ -1,0 +1,307 @@
+// `verge can`: bring-up of the CAN bus and its CiA 402 drives.
+//
+//   verge can nmt start --node 0x11 --bus socketcan:can0      (start|stop|preop|reset|reset-comm; --node 0 = all)
+//   verge can sdo-read --node 0x11 --index 0x1008 --type str --bus udp:127.0.0.1:20000
+//   verge can sdo-write --node 0x11 --index 0x6081 --value 45000 --type u32 --bus ...
+//   verge can dump --bus socketcan:vcan0 --log bus.log --duration 10   (live dump; candump -l format log)
+//   verge can emulate --axes deploy/axes --bus udp:127.0.0.1:20001:20000  (drive emulators, one per axis file)
+//   verge can move --axis deploy/axes/pan.yaml --to 10 --bus ...         (boot, enable, move, wait)
+//
+// The transport comes from --bus (src/can/bus_factory.h). Bad flags, specs or
+// axis files exit with status 2, SDO aborts, timeouts and failed moves with 1.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "can/axis_config.h"
+#include "can/bus_factory.h"
+#include "can/canopen_master.h"
+#include "can/cia402_axis.h"
+#include "can/drive_emulator.h"
+#include "can/memory_bus.h"
+#include "cli.h"
+#include "common/clock.h"
+#include "common/error.h"
+
+namespace {
+
+using namespace verge;
+using namespace verge::can;
+
+std::atomic<bool> g_interrupted{false};
+void OnSignal(int) { g_interrupted = true; }
+
+// Runs the loop until `done`, the deadline or Ctrl-C (checked every 50 ms).
+void RunInterruptible(EventLoop& loop, double duration_s, const std::function<bool()>& done = [] { return false; }) {
+  g_interrupted = false;
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  std::function<void()> tick = [&] {
+    if (g_interrupted) loop.Stop();
+    loop.CallAfter(0.05, tick);
+  };
+  loop.CallAfter(0.05, tick);
+  loop.RunUntil([&] { return done() || g_interrupted.load(); }, duration_s > 0 ? loop.Now() + duration_s : EventLoop::kForever);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+uint32_t ParseUnsigned(const std::string& text, const std::string& flag, uint64_t max) {
+  size_t used = 0;
+  unsigned long long v = 0;
+  try {
+    v = std::stoull(text, &used, 0);
+  } catch (const std::exception&) {
+    throw InputError(flag, "'" + text + "' is not a number (decimal or 0x hex)");
+  }
+  if (used != text.size() || v > max) throw InputError(flag, "'" + text + "' must be a number in 0.." + std::to_string(max));
+  return static_cast<uint32_t>(v);
+}
+
+uint8_t ParseNode(const std::string& text, bool allow_all) {
+  const uint32_t n = ParseUnsigned(text, "--node", 127);
+  if (n == 0 && !allow_all) throw InputError("--node", "must be a node id in 1..127");
+  return static_cast<uint8_t>(n);
+}
+
+std::vector<uint8_t> EncodeValue(const std::string& value, const std::string& type) {
+  auto le = [](uint64_t v, int n) {
+    std::vector<uint8_t> d(n);
+    for (int i = 0; i < n; ++i) d[i] = static_cast<uint8_t>(v >> (8 * i));
+    return d;
+  };
+  auto sgn = [&](int bits) {
+    long long v = 0;
+    size_t used = 0;
+    try {
+      v = std::stoll(value, &used, 0);
+    } catch (const std::exception&) {
+      throw InputError("--value", "'" + value + "' is not an integer");
+    }
+    const long long lo = -(1LL << (bits - 1)), hi = (1LL << (bits - 1)) - 1;
+    if (used != value.size() || v < lo || v > hi) throw InputError("--value", "'" + value + "' does not fit " + type);
+    return le(static_cast<uint64_t>(v), bits / 8);
+  };
+  if (type == "u8") return le(ParseUnsigned(value, "--value", 0xFF), 1);
+  if (type == "u16") return le(ParseUnsigned(value, "--value", 0xFFFF), 2);
+  if (type == "u32") return le(ParseUnsigned(value, "--value", 0xFFFFFFFFULL), 4);
+  if (type == "i8") return sgn(8);
+  if (type == "i16") return sgn(16);
+  if (type == "i32") return sgn(32);
+  if (type == "str") return std::vector<uint8_t>(value.begin(), value.end());
+  if (type == "hex") {
+    std::string problem;
+    auto f = ParseCandumpCompact("000#" + value, &problem);
+    if (!f) throw InputError("--value", "'" + value + "' is not hex bytes (up to 8)");
+    return std::vector<uint8_t>(f->data.begin(), f->data.begin() + f->dlc);
+  }
+  throw InputError("--type", "'" + type + "' is not one of u8 u16 u32 i8 i16 i32 str hex");
+}
+
+std::string DecodeValue(const SdoResult& r, const std::string& type) {
+  char b[64];
+  if (type == "str") return r.AsString();
+  if (type == "hex" || type.empty()) {
+    std::string s;
+    for (uint8_t c : r.data) {
+      std::snprintf(b, sizeof b, "%02X", c);
+      s += b;
+    }
+    if (type.empty() && r.data.size() <= 4) {
+      std::snprintf(b, sizeof b, " (%u, 0x%X)", r.AsU32(), r.AsU32());
+      s += b;
+    }
+    return s;
+  }
+  const uint32_t u = r.AsU32();
+  if (type == "u8" || type == "u16" || type == "u32") return std::to_string(u);
+  if (type == "i8") return std::to_string(static_cast<int8_t>(u));
+  if (type == "i16") return std::to_string(static_cast<int16_t>(u));
+  if (type == "i32") return std::to_string(static_cast<int32_t>(u));
+  throw InputError("--type", "'" + type + "' is not one of u8 u16 u32 i8 i16 i32 str hex");
+}
+
+// A quiet master for tools: no heartbeat, no SYNC unless asked.
+MasterConfig ToolMaster(double sdo_timeout_s, bool heartbeat) {
+  MasterConfig mc;
+  mc.heartbeat_period_s = heartbeat ? 0.05 : 0.0;
+  mc.sync_period_s = heartbeat ? 0.01 : 0.0;
+  mc.sdo_timeout_s = sdo_timeout_s;
+  return mc;
+}
+
+struct Common {
+  std::string bus;
+  double timeout_s = 1.0;
+};
+
+void AddCommon(CLI::App* cmd, Common& c) {
+  cmd->add_option("--bus", c.bus, "transport: socketcan:<if> or udp:<host>:<local>[:<remote>]")->required();
+  cmd->add_option("--timeout", c.timeout_s, "SDO timeout in seconds")->check(CLI::Range(0.001, 60.0));
+}
+
+verge::cli::Registrar reg("can", [](CLI::App& app) {
+  auto* can = app.add_subcommand("can", "CAN bus bring-up: NMT, SDO read/write, bus dump, drive emulators");
+  can->require_subcommand(1);
+
+  // nmt
+  {
+    static Common c;
+    static std::string command, node = "0";
+    auto* cmd = can->add_subcommand("nmt", "Send an NMT command (start, stop, preop, reset, reset-comm)");
+    cmd->add_option("command", command, "start | stop | preop | reset | reset-comm")->required();
+    cmd->add_option("--node", node, "node id 1..127, 0 = all nodes (default)");
+    AddCommon(cmd, c);
+    cmd->callback([] {
+      static const std::map<std::string, co::NmtCommand> kCmds = {
+          {"start", co::NmtCommand::kStart}, {"stop", co::NmtCommand::kStop},
+          {"preop", co::NmtCommand::kEnterPreOperational}, {"reset", co::NmtCommand::kResetNode},
+          {"reset-comm", co::NmtCommand::kResetCommunication}};
+      auto it = kCmds.find(command);
+      if (it == kCmds.end()) throw InputError("nmt " + command, "unknown NMT command (start, stop, preop, reset, reset-comm)");
+      const uint8_t id = ParseNode(node, true);
+      auto loop = EventLoop::MakeReal();
+      auto bus = MakeBus(*loop, c.bus);
+      CanOpenMaster master(*loop, *bus, ToolMaster(c.timeout_s, false));
+      if (!master.SendNmt(it->second, id)) throw std::runtime_error(c.bus + ": the NMT frame could not be sent");
+      // Report the heartbeats that follow (boot-up after a reset).
+      RunInterruptible(*loop, c.timeout_s);
+      std::cout << "NMT " << command << " -> node " << static_cast<int>(id) << "\n";
+      for (int n = 1; n <= 127; ++n) {
+        if (auto s = master.node_state(static_cast<uint8_t>(n))) {
+          std::cout << "  node " << n << ": " << co::ToString(*s) << "\n";
+        }
+      }
+    });
+  }
+
+  // sdo-read / sdo-write
+  {
+    static Common c;
+    static std::string node, index, sub = "0", type, value;
+    auto* rd = can->add_subcommand("sdo-read", "Read an object by SDO (upload)");
+    auto* wr = can->add_subcommand("sdo-write", "Write an object by SDO (download)");
+    for (auto* cmd : {rd, wr}) {
+      cmd->add_option("--node", node, "node id 1..127")->required();
+      cmd->add_option("--index", index, "object index, e.g. 0x6041")->required();
+      cmd->add_option("--sub", sub, "sub-index (default 0)");
+      AddCommon(cmd, c);
+    }
+    rd->add_option("--type", type, "u8 u16 u32 i8 i16 i32 str hex (default: hex and unsigned)");
+    wr->add_option("--type", type, "u8 u16 u32 i8 i16 i32 str hex")->required();
+    wr->add_option("--value", value, "the value to write")->required();
+    auto run = [](bool write) {
+      const uint8_t id = ParseNode(node, false);
+      const uint16_t idx = static_cast<uint16_t>(ParseUnsigned(index, "--index", 0xFFFF));
+      const uint8_t s = static_cast<uint8_t>(ParseUnsigned(sub, "--sub", 0xFF));
+      std::vector<uint8_t> data;
+      if (write) data = EncodeValue(value, type);
+      if (!write && !type.empty()) DecodeValue(SdoResult{}, type);  // checks --type before touching the bus
+      auto loop = EventLoop::MakeReal();
+      auto bus = MakeBus(*loop, c.bus);
+      CanOpenMaster master(*loop, *bus, ToolMaster(c.timeout_s, false));
+      const SdoResult r = write ? master.sdo(id).Write(idx, s, data) : master.sdo(id).Read(idx, s);
+      if (!r.ok()) throw std::runtime_error(r.error);
+      char b[48];
+      std::snprintf(b, sizeof b, "node %u 0x%04X:%u", id, idx, s);
+      std::cout << b << (write ? " written" : " = " + DecodeValue(r, type)) << "\n";
+    };
+    rd->callback([run] { run(false); });
+    wr->callback([run] { run(true); });
+  }
+
+  // dump
+  {
+    static Common c;
+    static std::string log_path;
+    static double duration_s = 0;
+    static bool quiet = false;
+    auto* cmd = can->add_subcommand("dump", "Live dump of the bus; optionally a log in candump's -l format");
+    AddCommon(cmd, c);
+    cmd->add_option("--log", log_path, "write every frame to this file as '(time) if ID#DATA' lines");
+    cmd->add_option("--duration", duration_s, "stop after this many seconds (default: until Ctrl-C)")->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--quiet", quiet, "no live dump on stdout (log only)");
+    cmd->callback([] {
+      auto loop = EventLoop::MakeReal();
+      auto bus = MakeBus(*loop, c.bus);
+      std::ofstream log;
+      if (!log_path.empty()) {
+        log.open(log_path);
+        if (!log) throw InputError(log_path, "cannot be opened for writing");
+      }
+      const std::string ifname = bus->name();
+      auto show = [&](const CanFrame& f) {
+        if (log) log << ToCandumpLog(f, ifname, UnixTimeNow()) << "\n";
+        if (!quiet) std::cout << ToCandumpHuman(f, ifname) << "\n";
+      };
+      bus->OnFrame(show);
+      bus->OnError([&](const ErrorFrameInfo&, const CanFrame& f) { show(f); });
+      RunInterruptible(*loop, duration_s);
+      std::cerr << "verge can dump: " << bus->stats().rx_frames << " frames, " << bus->stats().error_frames
+                << " error frames, bus " << ToString(bus->state()) << "\n";
+    });
+  }
+
+  // emulate
+  {
+    static Common c;
+    static std::string axes_dir = cli::SourceDir() + "/deploy/axes";
+    static double duration_s = 0;
+    auto* cmd = can->add_subcommand("emulate", "Run one CiA 402 drive emulator per axis file on the bus");
+    AddCommon(cmd, c);
+    cmd->add_option("--axes", axes_dir, "folder of axis files (default deploy/axes)");
+    cmd->add_option("--duration", duration_s, "stop after this many seconds (default: until Ctrl-C)")->check(CLI::NonNegativeNumber);
+    cmd->callback([] {
+      const auto axes = LoadAxisConfigs(axes_dir);
+      auto loop = EventLoop::MakeReal();
+      auto bus = MakeBus(*loop, c.bus);
+      // The drives share an in-memory bus bridged to the external one.
+      MemoryBusHub hub(*loop, 0, "emu");
+      auto bridge_port = hub.Connect();
+      BusBridge bridge(*bridge_port, *bus);
+      std::vector<std::unique_ptr<CanBus>> ports;
+      std::vector<std::unique_ptr<DriveEmulator>> drives;
+      for (const auto& a : axes) {
+        ports.push_back(hub.Connect());
+        drives.push_back(std::make_unique<DriveEmulator>(*loop, *ports.back(), a, a.node_id));
+        std::cerr << "emulating " << a.name << " as node " << static_cast<int>(a.node_id) << " on " << c.bus << "\n";
+      }
+      RunInterruptible(*loop, duration_s);
+    });
+  }
+
+  // move
+  {
+    static Common c;
+    static std::string axis_path;
+    static double to_deg = 0;
+    static bool relative = false;
+    auto* cmd = can->add_subcommand("move", "Boot and enable one axis from its file, move it, wait for target reached");
+    AddCommon(cmd, c);
+    cmd->add_option("--axis", axis_path, "axis file, e.g. deploy/axes/pan.yaml")->required();
+    cmd->add_option("--to", to_deg, "target angle in degrees")->required();
+    cmd->add_flag("--relative", relative, "--to is relative to the present target");
+    cmd->callback([] {
+      const AxisConfig cfg = LoadAxisConfig(axis_path);
+      auto loop = EventLoop::MakeReal();
+      auto bus = MakeBus(*loop, c.bus);
+      CanOpenMaster master(*loop, *bus, ToolMaster(c.timeout_s, true));
+      Cia402Axis axis(master, cfg);
+      auto check = [&](AxisResult r, const std::string& what) {
+        if (r == AxisResult::kOk) return;
+        throw std::runtime_error(cfg.name + ": " + what + ": " + ToString(r) + (axis.fault() ? " (" + axis.fault()->message + ")" : ""));
+      };
+      check(axis.Enable(cfg.boot_timeout_s + 5.0), "enable");
+      check(axis.MoveTo(to_deg, relative, 1.0), "move");
+      check(axis.WaitTargetReached(60.0), "target reached");
+      std::printf("%s at %.4f deg\n", cfg.name.c_str(), axis.actual_position_deg());
+      axis.Disable(1.0);
+    });
+  }
+});
+
+}  // namespace
