@@ -126,6 +126,11 @@ std::vector<float> Kernel(int order, double sigma, int radius, double phase) {
       for (int j = 0; j < order; ++j) corr += a_mat[j][order] / a_mat[j][j] * std::pow(x[i], j);
       k[i] -= corr * g[i];
     }
+    // Exact scale on the sampled grid: the response to x^n / n! is sigma^n.
+    double moment = 0, factorial = 1;
+    for (int j = 2; j <= order; ++j) factorial *= j;
+    for (int i = 0; i < n; ++i) moment += k[i] * std::pow(x[i], order) / factorial;
+    for (auto& v : k) v *= std::pow(sigma, order) / moment;
   }
   return std::vector<float>(k.begin(), k.end());
 }
@@ -163,6 +168,8 @@ void ValidateFoveaConfig(const FoveaConfig& c) {
         std::to_string(c.search_px));
   if (!(c.sigma_cells >= 0.1 && c.sigma_cells <= 1.0))
     bad("sigma_cells must be in 0.1..1.0 cell sides, got " + std::to_string(c.sigma_cells));
+  if (c.column_samples < 1 || c.column_samples > c.cell_px)
+    bad("column_samples must be 1..cell_px, got " + std::to_string(c.column_samples));
   if (!(c.min_feature_rms >= 0.0) || !std::isfinite(c.min_feature_rms))
     bad("min_feature_rms must be a finite value >= 0");
 }
@@ -372,14 +379,14 @@ void FilterLevel(const cv::Mat& img, const FoveaLayout::Level& lv, float* out) {
       Accumulate(v2 + t, lv.h[0][t], n, gyy);
       Accumulate(v0 + t, lv.h[3][t], n, gxxx);
     }
-    float* o = out + i * kFeaturesPerCell * n;
-    for (int m = 0; m < n; ++m) {
-      o[m] = gx[m];
-      o[n + m] = gy[m];
-      o[2 * n + m] = gxx[m];
-      o[3 * n + m] = c60 * gxx[m] + cs60 * gxy[m] + s60 * gyy[m];
-      o[4 * n + m] = c60 * gxx[m] - cs60 * gxy[m] + s60 * gyy[m];
-      o[5 * n + m] = gxxx[m];
+    float* o = out + i * kFeaturesPerCell * n;  // lattice point major: 6 features side by side
+    for (int m = 0; m < n; ++m, o += kFeaturesPerCell) {
+      o[0] = gx[m];
+      o[1] = gy[m];
+      o[2] = gxx[m];
+      o[3] = c60 * gxx[m] + cs60 * gxy[m] + s60 * gyy[m];
+      o[4] = c60 * gxx[m] - cs60 * gxy[m] + s60 * gyy[m];
+      o[5] = gxxx[m];
     }
   }
 }
@@ -421,12 +428,10 @@ void FovealImage::Column(int offset_px, float* out) const {
     for (size_t i = 0; i < lv.row_q.size(); ++i) {
       const float* row = base + i * kFeaturesPerCell * n;
       for (int j = 0; j < lv.cells_in_column; ++j) {
-        const int m = tap[j].index;
+        const float* r0 = row + tap[j].index * kFeaturesPerCell;
+        const float* r1 = r0 + kFeaturesPerCell;
         const float w = tap[j].weight;
-        for (int f = 0; f < kFeaturesPerCell; ++f) {
-          const float* r = row + f * n + m;
-          out[k++] = r[0] + w * (r[1] - r[0]);
-        }
+        for (int f = 0; f < kFeaturesPerCell; ++f) out[k++] = r0[f] + w * (r1[f] - r0[f]);
       }
     }
     tap += lv.cells_in_column;

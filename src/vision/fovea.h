@@ -44,6 +44,7 @@ struct FoveaConfig {
   // Added by the vision part of issue 2 (defaults documented in docs/VISION.md):
   double sigma_cells = 0.5;       // filter sigma as a fraction of a cell side (4 level px here)
   double min_feature_rms = 0.05;  // a column vector whose RMS (mean removed) is below this is flat
+  int column_samples = 2;  // grid offsets scored per column (evenly spaced inside it); 1 = its centre only
 };
 
 // Throws InputError("fovea configuration", ...) naming the bad field.
@@ -135,7 +136,7 @@ class FovealImage {
 
  private:
   std::shared_ptr<const FoveaLayout> layout_;
-  std::vector<float> responses_;  // per level: B rows x 6 features x lattice points
+  std::vector<float> responses_;  // per level: B rows x lattice points x 6 features
 };
 
 }  // namespace verge

@@ -89,11 +89,33 @@ MatchResult FovealMatcher::Match(const FovealImage& left, const FovealImage& rig
 
   MatchResult r;
   r.column_px = cell;
+  // A column's score is the best NCC over its sample offsets, evenly spaced
+  // inside the column (k * cell + d, |d| < cell / 2; d = 0 for one sample).
+  const int samples = cfg.column_samples;
+  std::vector<int> sample_d(samples);
+  for (int j = 0; j < samples; ++j)
+    sample_d[j] = static_cast<int>(std::lround((j + 0.5) * cell / samples - cell / 2.0));
   std::vector<double> scores(2 * k_max + 1);
+  std::vector<int> best_offset(2 * k_max + 1, 0);
+  if (trace) {
+    trace->sample_offsets_px.clear();
+    trace->sample_scores.clear();
+  }
   int best = 0, second = 0, defined = 0;
   double s1 = -std::numeric_limits<double>::infinity(), s2 = s1;
   for (int k = -k_max; k <= k_max; ++k) {
-    const double s = score_at(k * cell);
+    double s = kNaN;
+    for (int d : sample_d) {
+      const double v = score_at(k * cell + d);
+      if (trace) {
+        trace->sample_offsets_px.push_back(k * cell + d);
+        trace->sample_scores.push_back(v);
+      }
+      if (!std::isnan(v) && (std::isnan(s) || v > s)) {
+        s = v;
+        best_offset[k + k_max] = k * cell + d;
+      }
+    }
     scores[k + k_max] = s;
     if (std::isnan(s)) continue;
     ++defined;
@@ -123,16 +145,17 @@ MatchResult FovealMatcher::Match(const FovealImage& left, const FovealImage& rig
   r.score2 = s2;
   r.reliable = std::abs(best - second) == 1;
 
-  // Refinement: integer offsets within cell_px - 1 of the best column centre,
-  // then a parabola through the best one and its neighbours.
+  // Refinement: integer offsets within cell_px - 1 of the best column's best
+  // sample, then a parabola through the best one and its neighbours.
   const int max_off = lay.max_offset_px();
-  const int lo = std::max(-max_off, best * cell - (cell - 1));
-  const int hi = std::min(max_off, best * cell + (cell - 1));
+  const int start = best_offset[best + k_max];
+  const int lo = std::max(-max_off, start - (cell - 1));
+  const int hi = std::min(max_off, start + (cell - 1));
   std::vector<double> fine(hi - lo + 1);
-  int arg = best * cell;
+  int arg = start;
   double top = s1;
   for (int c = lo; c <= hi; ++c) {
-    const double s = (c == best * cell) ? s1 : score_at(c);
+    const double s = (c == start) ? s1 : score_at(c);
     fine[c - lo] = s;
     if (!std::isnan(s) && s > top) {
       top = s;

@@ -21,14 +21,16 @@
 //
 // The match, step by step:
 //  1. Coarse: for every column k in [-K, K], K = search_px / cell_px, score the
-//     column pair at c = k * cell_px by the normalised cross-correlation (NCC)
-//     of the two concatenated column vectors (fovea.h). p_col is the best
-//     column, p2_col the second best (any other column).
+//     column pair by the normalised cross-correlation (NCC) of the two
+//     concatenated column vectors (fovea.h) at `column_samples` offsets evenly
+//     spaced inside the column (default 2: c = k * cell_px -+ cell_px / 4; 1:
+//     the column centre only, as in the paper); the column's score is the best
+//     of them. p_col is the best column, p2_col the second best (any other).
 //  2. reliable (the paper's success bit, section 3 and 5.1): |p_col - p2_col| == 1
 //     and the image has texture (`textured`). Whether |p_col| <= 1 (the outcome
 //     the bit predicts) is a separate question the caller asks of p_col.
 //  3. Fine (refinement): NCC at every integer c within cell_px - 1 pixels of
-//     p_col * cell_px, then a parabola through the best integer offset and its
+//     the best sample offset of column p_col, then a parabola through the best integer offset and its
 //     two neighbours gives p_px (sub-pixel; |p_px| <= search_px + cell_px - 1).
 //
 // A column vector whose RMS (mean removed) is below min_feature_rms (grey
@@ -63,7 +65,9 @@ struct MatchResult {
 // The score curves behind a MatchResult (for plots, drawings and tests).
 struct MatchTrace {
   std::vector<int> columns;         // -K..K
-  std::vector<double> scores;       // NCC per column; NaN where a vector is flat
+  std::vector<double> scores;       // score per column (best of its samples); NaN where flat
+  std::vector<int> sample_offsets_px;  // every coarse sample offset, column by column
+  std::vector<double> sample_scores;   // NCC per sample offset; NaN where flat
   std::vector<int> fine_offsets_px; // integer offsets of the fine search
   std::vector<double> fine_scores;  // NCC per fine offset; NaN where flat
 };
