@@ -42,9 +42,9 @@ void CheckImage(const cv::Mat& m, const std::string& name) {
 FovealMatcher::FovealMatcher(const FoveaConfig& config) : config_(config) { ValidateFoveaConfig(config_); }
 
 std::shared_ptr<const FoveaLayout> FovealMatcher::Layout(cv::Size image) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!cached_ || cached_->image_size() != image) cached_ = FoveaLayout::Create(config_, image);
-  return cached_;
+  std::lock_guard<std::mutex> lock(cache_->mutex);
+  if (!cache_->layout || cache_->layout->image_size() != image) cache_->layout = FoveaLayout::Create(config_, image);
+  return cache_->layout;
 }
 
 FovealImage FovealMatcher::Foveate(const cv::Mat& gray) const {

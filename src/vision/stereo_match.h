@@ -79,7 +79,8 @@ class FovealMatcher {
 
   const FoveaConfig& config() const { return config_; }
 
-  // The layout for one image size; cached (thread-safe), built on first use.
+  // The layout for one image size; cached (thread-safe, shared by copies of
+  // this matcher), built on first use of a size.
   // Throws InputError ("image: is WxH, too small ...") below MinImageSize().
   std::shared_ptr<const FoveaLayout> Layout(cv::Size image) const;
   cv::Size MinImageSize() const { return FoveaLayout::MinImageSize(config_); }
@@ -96,9 +97,12 @@ class FovealMatcher {
   MatchResult Match(const FovealImage& left, const FovealImage& right, MatchTrace* trace = nullptr) const;
 
  private:
+  struct LayoutCache {
+    std::mutex mutex;
+    std::shared_ptr<const FoveaLayout> layout;
+  };
   FoveaConfig config_;
-  mutable std::mutex mutex_;
-  mutable std::shared_ptr<const FoveaLayout> cached_;
+  std::shared_ptr<LayoutCache> cache_ = std::make_shared<LayoutCache>();  // copies share it
 };
 
 }  // namespace verge
