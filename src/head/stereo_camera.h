@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 
 namespace verge {
@@ -27,6 +28,10 @@ class StereoCamera {
   // The first pair exposed at or after `t_s`, waiting (driving the clock) at
   // most until `deadline_s`. nullopt: no such frame in time (a frame timeout).
   virtual std::optional<StereoPair> WaitForPairExposedAfter(double t_s, double deadline_s) = 0;
+  // When the first pair exposed at or after `t_s` will be ready, if the camera
+  // knows (a fixed frame clock); NaN otherwise. Used to measure cycle
+  // durations the paper's way: from one pair at the host to the next one.
+  virtual double FirstReadyAfter(double t_s) const { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
 }  // namespace verge

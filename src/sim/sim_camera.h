@@ -30,6 +30,10 @@ class SimStereoCamera final : public StereoCamera {
   // ready after deadline_s.
   std::optional<StereoPair> WaitForPairExposedAfter(double t_s, double deadline_s) override;
 
+  double FirstReadyAfter(double t_s) const override {
+    return timing_.ReadyS(timing_.FirstFrameStartingAtOrAfter(t_s));
+  }
+
   void SetScene(const Scene& scene) { scene_ = &scene; }
   const Scene& scene() const { return *scene_; }
   const CameraTiming& timing() const { return timing_; }

@@ -31,6 +31,7 @@ bool BudgetExecutor::Perceive(double after_s, double deadline_s, CycleRecord& re
     return false;
   }
   rec.frame_exposure_s = pair->exposure_s;
+  rec.frame_ready_s = pair->ready_s;
   if (std::string why = CheckFrame(*pair); !why.empty()) {
     rec.invalid_reason = why;
     return false;
@@ -67,7 +68,8 @@ BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double sta
     if (moving_cycle >= 0) {
       CycleRecord& c = out.cycles[static_cast<size_t>(moving_cycle)];
       c.move_done_s = move_done_s;
-      c.duration_s = move_done_s - c.frame_exposure_s;
+      const double next_ready = camera_.FirstReadyAfter(move_done_s);
+      c.duration_s = std::isfinite(next_ready) ? next_ready - c.frame_ready_s : move_done_s - c.frame_exposure_s;
       if (observer) observer(c);
     }
     moving_cycle = -1;

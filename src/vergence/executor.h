@@ -33,7 +33,7 @@ using MatchFn = std::function<MatchResult(const cv::Mat& left, const cv::Mat& ri
 
 struct ExecutorConfig {
   double tick_period_s = 0.7;       // paper: cycles scheduled every 0.7 s
-  double host_compute_s = 0.004;    // modelled host time to foveate, match and decide (virtual clock only)
+  double host_compute_s = 0.030;    // modelled host time per cycle (virtual clock only; sim/camera_timing.h kHostComputeS)
   double frame_timeout_s = 0.3;     // no frame by then: the cycle is invalid
   double setpoint_timeout_s = 0.05; // set-point acknowledge timeout
   double move_timeout_s = 4.0;      // a move not reached by then is a fault
@@ -48,8 +48,12 @@ struct CycleRecord {
   bool dropped = false;         // its predecessor's move was not finished at the tick
   bool valid = false;           // a usable frame and match were obtained
   std::string invalid_reason;   // why not (frame timeout, black frame, axis fault, ...)
-  double tick_s = 0, frame_exposure_s = 0, move_done_s = 0;
-  double duration_s = 0;        // frame exposure to move completion
+  double tick_s = 0, frame_exposure_s = 0, frame_ready_s = 0, move_done_s = 0;
+  // The cycle's duration as the paper measures it (Table 1, Figure 6): from
+  // its pair at the host to the next pair exposed after the move completed
+  // (cycles begin at frame times); move completion minus exposure when the
+  // camera cannot tell its frame times.
+  double duration_s = 0;
   Observation obs;
   double adjustment_deg = 0.0;  // commanded change of total vergence
   AxisResult axis = AxisResult::kOk;

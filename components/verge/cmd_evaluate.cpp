@@ -1,0 +1,275 @@
+// `verge calibrate` and `verge evaluate` (paper section 5): the hand
+// calibration and PD tuning, then the evaluation protocol (8715 trials of
+// random length per policy, the same trials for every policy), the
+// performance profiles, the success predictor and the cycle durations.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "cli.h"
+#include "common/atomic_file.h"
+#include "common/clock.h"
+#include "common/error.h"
+#include "learning/qtable_file.h"
+#include "profiles/profile_file.h"
+#include "profiles/statistics.h"
+#include "progress.h"
+#include "rig/calibrator.h"
+#include "rig/evaluator.h"
+#include "rig/scenario.h"
+#include "rig/sim_rig.h"
+#include "sim/camera_timing.h"
+#include "sim/scene.h"
+
+namespace verge::cli {
+std::string DefaultScenarioPath();
+
+namespace {
+
+RigConfig DefaultRig(uint64_t seed) {
+  RigConfig rc;
+  rc.vergence_axis = DefaultRigAxis();
+  rc.seed = seed;
+  return rc;
+}
+
+Calibration RunCalibration(const Scenario& scenario, const CalibrationOptions& o, const std::string& out_dir) {
+  SimRig rig(scenario, DefaultRig(o.seed));
+  std::cerr << "[calibrate] " << o.runs << " reference scenes, increments up to " << o.max_delta_deg
+            << " deg; then a PD gain search\n";
+  Calibration cal = Calibrate(rig, o);
+  std::filesystem::create_directories(out_dir);
+  SaveCalibration(out_dir + "/calibration.yaml", cal);
+  WriteCalibrationCsv(out_dir + "/calibration.csv", cal);
+  return cal;
+}
+
+struct CalArgs {
+  std::string scenario, out = "out/calibrate";
+  CalibrationOptions opt;
+};
+
+Registrar reg_cal("calibrate", [](CLI::App& app) {
+  auto a = std::make_shared<CalArgs>();
+  auto* cmd = app.add_subcommand("calibrate", "Hand-calibrate Theta_m and Theta_s (paper 5.2) and tune the PD baseline");
+  cmd->add_option("--scenario", a->scenario, "scenario YAML (default deploy/scenarios/default.yaml)");
+  cmd->add_option("--out", a->out, "output folder: calibration.yaml, calibration.csv")->capture_default_str();
+  cmd->add_option("--runs", a->opt.runs, "reference scenes")->capture_default_str()->check(CLI::Range(1, 10000));
+  cmd->add_option("--max-delta", a->opt.max_delta_deg, "largest increment (deg of total vergence)")->capture_default_str()->check(CLI::Range(0.5, 25.0));
+  cmd->add_option("--seed", a->opt.seed, "seed")->capture_default_str();
+  cmd->callback([a] {
+    const Scenario s = LoadScenario(a->scenario.empty() ? DefaultScenarioPath() : a->scenario, DefaultTextureDir());
+    const Calibration cal = RunCalibration(s, a->opt, a->out);
+    std::cout << "Theta_m: " << cal.baselines.theta_m.size() << " points, Theta_s: " << cal.baselines.theta_s.size()
+              << " points, PD kp=" << cal.baselines.pd_kp << " kd=" << cal.baselines.pd_kd << " -> " << a->out
+              << "/calibration.yaml\n";
+  });
+});
+
+struct EvalArgs {
+  std::string scenario, qtable = "out/train/qtable.yaml", calibration, out = "out/evaluate";
+  EvalOptions opt;
+  std::string policies;
+};
+
+std::string Fmt(double v) { return std::isnan(v) ? "nan" : fmt::format("{:.4f}", v); }
+
+void RunEvaluate(EvalArgs& a) {
+  if (a.opt.trials < 1 || a.opt.trials > 10'000'000) throw InputError("--trials", "must be in 1..10000000");
+  if (!a.policies.empty()) {
+    a.opt.policies.clear();
+    std::string cur;
+    for (char c : a.policies + ",") {
+      if (c == ',') {
+        if (!cur.empty()) a.opt.policies.push_back(cur);
+        cur.clear();
+      } else {
+        cur += c;
+      }
+    }
+  }
+  const std::string scenario_path = a.scenario.empty() ? DefaultScenarioPath() : a.scenario;
+  const Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
+  const LearnerState learner = LoadLearnerState(a.qtable);
+  const int K = learner.table.config().max_cycles;
+  std::filesystem::create_directories(a.out);
+  Baselines baselines;
+  const bool needs_cal = std::any_of(a.opt.policies.begin(), a.opt.policies.end(),
+                                     [](const std::string& p) { return p == "theta-m" || p == "theta-s" || p == "pd"; });
+  if (needs_cal) {
+    std::string cal_path = a.calibration;
+    if (cal_path.empty() && std::filesystem::exists("out/calibrate/calibration.yaml")) cal_path = "out/calibrate/calibration.yaml";
+    baselines = cal_path.empty() ? RunCalibration(scenario, CalibrationOptions{}, a.out).baselines
+                                 : LoadCalibration(cal_path).baselines;
+  }
+  Evaluator ev(scenario, DefaultRig(a.opt.seed), &learner.table, baselines, K);
+  Progress progress("evaluate", "trials");
+  const auto trials = ev.Run(a.opt, [&](int64_t d, int64_t t) { progress.Update(d, t); });
+  const double wall = progress.elapsed_s();
+
+  // trials.csv and cycles.csv
+  std::string tcsv = "policy,budget,executed,dropped,final_valid,success,final_p_col,final_p_px,true_error_deg,true_offset_px,scene_class\n";
+  std::string ccsv = "policy,budget,index,action_deg,duration_s,dropped\n";
+  for (const auto& t : trials) {
+    tcsv += fmt::format("{},{},{},{},{},{},{},{:.3f},{},{},{}\n", t.policy, t.budget, t.executed, t.dropped,
+                        t.final_valid ? 1 : 0, t.success ? 1 : 0, t.final_p_col, t.final_p_px, Fmt(t.true_error_deg),
+                        Fmt(t.true_offset_px), t.scene_class);
+    if (t.policy == a.opt.policies.front()) {
+      for (size_t i = 0; i < t.cycle_durations_s.size(); ++i) {
+        ccsv += fmt::format("{},{},{},{:g},{:.4f},0\n", t.policy, t.budget, i, t.cycle_actions_deg[i], t.cycle_durations_s[i]);
+      }
+    }
+  }
+  WriteFileAtomic(a.out + "/trials.csv", tcsv);
+  WriteFileAtomic(a.out + "/cycles.csv", ccsv);
+
+  // Profiles and the summary table.
+  auto profiles = ProfilesFromTrials(trials, "vergence", K, UnixTimeNow());
+  SaveProfiles(a.out + "/profiles.yaml", profiles);
+  std::string scsv = "policy,k,trials,r,r_low,r_high,sigma_c,sigma_c_low,sigma_c_high,true_err_median_deg,true_err_p90_deg,true_offset_median_px,true_offset_p90_px,centred_rate,dropped_fraction\n";
+  std::cout << fmt::format("{:<12} {:>2} {:>6} {:>22} {:>22} {:>10} {:>9}\n", "policy", "k", "trials", "r [95% CI]",
+                           "sigma_c px [95% CI]", "|err| med", "|err| p90");
+  std::map<std::pair<std::string, int>, std::vector<const TrialRecord*>> groups;
+  for (const auto& t : trials) groups[{t.policy, t.budget}].push_back(&t);
+  for (const auto& p : profiles) {
+    for (const auto& b : p.budgets) {
+      std::vector<double> err, off;
+      int centred = 0, valid = 0;
+      for (const TrialRecord* t : groups[{p.policy, b.k}]) {
+        if (!std::isnan(t->true_error_deg)) err.push_back(std::abs(t->true_error_deg));
+        if (!std::isnan(t->true_offset_px)) off.push_back(std::abs(t->true_offset_px));
+        if (t->final_valid) ++valid, centred += std::abs(t->final_p_col) <= 1;
+      }
+      const double emed = Quantile(err, 0.5), e90 = Quantile(err, 0.9);
+      scsv += fmt::format("{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n",
+                          p.policy, b.k, b.trials, b.success_rate, b.success_ci_low, b.success_ci_high, b.sigma_c,
+                          b.sigma_c_ci_low, b.sigma_c_ci_high, emed, e90, Quantile(off, 0.5), Quantile(off, 0.9),
+                          valid ? double(centred) / valid : 0.0, b.dropped_fraction);
+      std::cout << fmt::format("{:<12} {:>2} {:>6} {:>6.3f} [{:.3f}, {:.3f}] {:>6.2f} [{:>5.2f}, {:>5.2f}] {:>9.3f}° {:>8.3f}°\n",
+                               p.policy, b.k, b.trials, b.success_rate, b.success_ci_low, b.success_ci_high, b.sigma_c,
+                               b.sigma_c_ci_low, b.sigma_c_ci_high, emed, e90);
+    }
+  }
+  WriteFileAtomic(a.out + "/summary.csv", scsv);
+
+  // Paper 5.1: the success predictor, on the specialised policies.
+  std::vector<TrialRecord> spec;
+  for (const auto& t : trials) {
+    if (t.policy == "specialised") spec.push_back(t);
+  }
+  if (!spec.empty()) {
+    const SuccessPredictor sp = ComputeSuccessPredictor(spec);
+    std::cout << fmt::format("\nsuccess predictor (paper 5.1: 0.782 / 0.095): P(|p|<=1 | neighbours) = {:.3f} (n={}), "
+                             "P(|p|<=1 | not neighbours) = {:.3f} (n={})\n",
+                             sp.p_centred_given_neighbours, sp.n_neighbours, sp.p_centred_given_not, sp.n_not);
+  }
+
+  // Specialised vs the baselines, per k >= 2: is the difference significant?
+  std::string cmp = "k,baseline,r_special,r_baseline,r_p_value,sigma_special,sigma_baseline,sigma_ci_overlap,verdict\n";
+  auto find = [&](const std::string& pol) -> const PerformanceProfile* {
+    for (const auto& p : profiles) {
+      if (p.policy == pol) return &p;
+    }
+    return nullptr;
+  };
+  if (const PerformanceProfile* s = find("specialised")) {
+    std::cout << "\nspecialised vs baselines (k >= 2): better on r or sigma_c, significant at 95 %?\n";
+    for (const std::string base : {"iterated-1", "theta-m", "theta-s", "pd"}) {
+      const PerformanceProfile* b = find(base);
+      if (!b) continue;
+      for (int k = 2; k <= K; ++k) {
+        const BudgetStats& x = s->budgets[static_cast<size_t>(k - 1)];
+        const BudgetStats& y = b->budgets[static_cast<size_t>(k - 1)];
+        const double pv = TwoProportionPValue(std::llround(x.success_rate * x.trials), x.trials,
+                                              std::llround(y.success_rate * y.trials), y.trials);
+        const bool overlap = !(x.sigma_c_ci_high < y.sigma_c_ci_low || y.sigma_c_ci_high < x.sigma_c_ci_low);
+        std::string verdict;
+        if (x.success_rate > y.success_rate && pv < 0.05) {
+          verdict = "better r (significant)";
+        } else if (x.sigma_c < y.sigma_c && !overlap) {
+          verdict = "better sigma_c (significant)";
+        } else if (x.success_rate > y.success_rate || x.sigma_c < y.sigma_c) {
+          verdict = "better, not significant";
+        } else {
+          verdict = "not better";
+        }
+        cmp += fmt::format("{},{},{:.4f},{:.4f},{:.4g},{:.4f},{:.4f},{},{}\n", k, base, x.success_rate, y.success_rate, pv,
+                           x.sigma_c, y.sigma_c, overlap ? 1 : 0, verdict);
+        std::cout << fmt::format("  k={} vs {:<10}: r {:.3f} vs {:.3f} (p={:.3g}), sigma_c {:.2f} vs {:.2f} -> {}\n", k,
+                                 base, x.success_rate, y.success_rate, pv, x.sigma_c, y.sigma_c, verdict);
+      }
+    }
+  }
+  WriteFileAtomic(a.out + "/comparisons.csv", cmp);
+
+  // Table 1: cycle durations by adjustment, from the whole path.
+  std::map<double, std::vector<double>> dur;
+  for (const auto& t : trials) {
+    if (t.policy != a.opt.policies.front()) continue;
+    for (size_t i = 0; i < t.cycle_durations_s.size(); ++i) dur[t.cycle_actions_deg[i]].push_back(t.cycle_durations_s[i]);
+  }
+  std::cout << "\ncycle durations through executor, CAN and drive emulator (" << a.opt.policies.front()
+            << " policy) beside the paper's Table 1:\n  delta  n      min    max   (paper min  max)\n";
+  for (const auto& row : kPaperTable1) {
+    auto it = dur.find(row.adjustment_deg);
+    if (it == dur.end() || it->second.empty()) {
+      std::cout << fmt::format("  {:>4g}   -      -      -     ({:.3f} {:.3f})\n", row.adjustment_deg, row.min_s, row.max_s);
+      continue;
+    }
+    const auto [mn, mx] = std::minmax_element(it->second.begin(), it->second.end());
+    std::cout << fmt::format("  {:>4g}  {:>5}  {:.3f}  {:.3f}  ({:.3f} {:.3f})\n", row.adjustment_deg, it->second.size(), *mn,
+                             *mx, row.min_s, row.max_s);
+  }
+  std::cout << fmt::format("\nevaluated {} trials ({} policies x {}) in {:.1f} s -> {}\n", trials.size(),
+                           a.opt.policies.size(), a.opt.trials, wall, a.out);
+}
+
+Registrar reg_eval("evaluate", [](CLI::App& app) {
+  auto a = std::make_shared<EvalArgs>();
+  auto* cmd = app.add_subcommand("evaluate", "Evaluate every policy on the same trials; write profiles and statistics (paper 5)");
+  cmd->add_option("--scenario", a->scenario, "scenario YAML (default deploy/scenarios/default.yaml)");
+  cmd->add_option("--qtable", a->qtable, "Q-table from verge train")->capture_default_str();
+  cmd->add_option("--calibration", a->calibration, "calibration.yaml from verge calibrate (default: out/calibrate/, else run it)");
+  cmd->add_option("--out", a->out, "output folder")->capture_default_str();
+  cmd->add_option("--trials", a->opt.trials, "trials per policy (the paper: 8715)")->capture_default_str();
+  cmd->add_option("--seed", a->opt.seed, "seed of the evaluation trials")->capture_default_str();
+  cmd->add_option("--threads", a->opt.threads, "worker threads")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_option("--policies", a->policies, "comma-separated subset of: specialised,iterated-1,shortcut-5,theta-m,theta-s,pd");
+  cmd->callback([a] { RunEvaluate(*a); });
+});
+
+struct ReportArgs {
+  std::string train = "out/train", evaluate = "out/evaluate", out = "out/report";
+};
+
+Registrar reg_report("report", [](CLI::App& app) {
+  auto a = std::make_shared<ReportArgs>();
+  auto* cmd = app.add_subcommand("report", "Write the reproduction figures (paper Figures 6-11) as PNG");
+  cmd->add_option("--train", a->train, "folder of verge train")->capture_default_str();
+  cmd->add_option("--evaluate", a->evaluate, "folder of verge evaluate")->capture_default_str();
+  cmd->add_option("--out", a->out, "folder for the PNG figures")->capture_default_str();
+  cmd->callback([a] {
+    for (const auto& d : {a->train, a->evaluate}) {
+      if (!std::filesystem::is_directory(d)) throw InputError(d, "no such folder (run verge train / verge evaluate first)");
+    }
+    // The script reads one folder: gather the CSVs (copies, the inputs stay).
+    const std::string run = a->out + "/.inputs";
+    std::filesystem::create_directories(run);
+    for (const auto& [dir, files] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+             {a->train, {"learning_curve.csv", "policy.csv"}},
+             {a->evaluate, {"trials.csv", "cycles.csv", "summary.csv"}}}) {
+      for (const auto& f : files) {
+        if (std::filesystem::exists(dir + "/" + f)) {
+          std::filesystem::copy_file(dir + "/" + f, run + "/" + f, std::filesystem::copy_options::overwrite_existing);
+        }
+      }
+    }
+    RunPlotScript("report.py", {run, a->out});
+  });
+});
+
+}  // namespace
+}  // namespace verge::cli

@@ -1,0 +1,98 @@
+// `verge train`: learns the vergence strategies Theta(p, p', s_r) on the
+// simulated rig with the paper's protocol (9667 trials, shaping) and writes the
+// Q-table, the learning curve and the policy surface.
+#include <filesystem>
+#include <iostream>
+
+#include "cli.h"
+#include "common/error.h"
+#include "learning/qtable_file.h"
+#include "progress.h"
+#include "rig/scenario.h"
+#include "rig/sim_rig.h"
+#include "rig/trainer.h"
+#include "sim/scene.h"
+
+namespace verge::cli {
+
+std::string DefaultScenarioPath() { return SourceDir() + "/deploy/scenarios/default.yaml"; }
+
+namespace {
+
+struct TrainArgs {
+  std::string scenario;
+  std::string out = "out/train";
+  int64_t trials = 9667;
+  uint64_t seed = 1;
+  std::string exploration = "softmax";
+  double min_alpha = 0.0;
+  bool with_executed = false;
+  int max_cycles = 5;
+  int checkpoint_every = 1000;
+  bool fresh = false;
+};
+
+void RunTrain(const TrainArgs& a) {
+  if (a.trials < 1 || a.trials > 10'000'000) throw InputError("--trials", "must be in 1..10000000");
+  if (a.exploration != "softmax" && a.exploration != "epsilon") throw InputError("--exploration", "must be softmax or epsilon");
+  const std::string scenario_path = a.scenario.empty() ? DefaultScenarioPath() : a.scenario;
+  const Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
+
+  LearningConfig cfg;
+  cfg.max_cycles = a.max_cycles;
+  cfg.exploration = a.exploration == "softmax" ? LearningConfig::Exploration::kSoftmax
+                                                : LearningConfig::Exploration::kEpsilonGreedy;
+  cfg.min_alpha = a.min_alpha;
+  cfg.state_has_executed = a.with_executed;
+  cfg.training_trials = static_cast<int>(a.trials);
+  cfg.Validate("command line");
+
+  std::filesystem::create_directories(a.out);
+  const std::string qpath = a.out + "/qtable.yaml";
+  LearnerState state{QTable(cfg)};
+  if (std::filesystem::exists(qpath) && !a.fresh) {
+    LearnerState loaded = LoadLearnerState(qpath);  // refuses corrupt files; they are never overwritten
+    RequireCompatible(loaded.table.config(), cfg, qpath);
+    state = std::move(loaded);
+    std::cerr << "[train] resuming " << qpath << " at trial " << state.trials_done << "\n";
+  } else if (std::filesystem::exists(qpath) && a.fresh) {
+    LoadLearnerState(qpath);  // --fresh replaces only a valid table, never an unreadable one
+  }
+  state.scenario = scenario.name;
+
+  RigConfig rc;
+  rc.vergence_axis = DefaultRigAxis();
+  rc.seed = a.seed;
+  SimRig rig(scenario, rc);
+  TrainOptions opt;
+  opt.trials = a.trials;
+  opt.seed = a.seed;
+  opt.checkpoint_path = qpath;
+  opt.checkpoint_every = a.checkpoint_every;
+  Progress progress("train", "trials");
+  Trainer trainer(rig, state, opt);
+  const auto curve = trainer.Run([&](int64_t done, int64_t total) { progress.Update(done, total); });
+  WriteLearningCurveCsv(a.out + "/learning_curve.csv", curve);
+  WritePolicyCsv(a.out + "/policy.csv", state.table);
+  std::cout << "trained " << curve.size() << " trials in " << progress.elapsed_s() << " s (scenario " << scenario.name
+            << ", " << scenario.hard_share() * 100 << " % hard); Q-table: " << qpath << "\n";
+}
+
+Registrar reg("train", [](CLI::App& app) {
+  auto a = std::make_shared<TrainArgs>();
+  auto* cmd = app.add_subcommand("train", "Learn vergence strategies on the simulated head (paper section 4)");
+  cmd->add_option("--scenario", a->scenario, "scenario YAML (default deploy/scenarios/default.yaml)");
+  cmd->add_option("--out", a->out, "output folder: qtable.yaml, learning_curve.csv, policy.csv")->capture_default_str();
+  cmd->add_option("--trials", a->trials, "training trials (the paper: 9667)")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "seed of the trials")->capture_default_str();
+  cmd->add_option("--exploration", a->exploration, "softmax (tau = 1000 * 0.99^k_s) or epsilon (10 % random)")->capture_default_str();
+  cmd->add_option("--min-alpha", a->min_alpha, "fixed minimum step size (0: alpha = 1/k)")->capture_default_str();
+  cmd->add_flag("--with-executed", a->with_executed, "state also holds the cycles already executed (paper 5.2)");
+  cmd->add_option("--max-cycles", a->max_cycles, "K: longest budget with its own policy")->capture_default_str();
+  cmd->add_option("--checkpoint-every", a->checkpoint_every, "trials between checkpoints")->capture_default_str();
+  cmd->add_flag("--fresh", a->fresh, "start from an empty table even if OUT/qtable.yaml exists");
+  cmd->callback([a] { RunTrain(*a); });
+});
+
+}  // namespace
+}  // namespace verge::cli

@@ -1,0 +1,155 @@
+#include "rig/evaluator.h"
+
+#include <algorithm>
+#include <atomic>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "common/error.h"
+#include "learning/learned_policy.h"
+#include "profiles/statistics.h"
+#include "rig/trainer.h"
+
+namespace verge {
+
+const std::vector<std::string>& KnownPolicies() {
+  static const std::vector<std::string> k{"specialised", "iterated-1", "shortcut-5", "theta-m", "theta-s", "pd"};
+  return k;
+}
+
+std::unique_ptr<VergencePolicy> MakePolicy(const std::string& name, const QTable* table, const Baselines& b,
+                                           double focal_px) {
+  auto need_table = [&] {
+    if (!table) throw InputError("--policies", "policy '" + name + "' needs a Q-table (--qtable)");
+  };
+  if (name == "specialised") {
+    need_table();
+    return std::make_unique<GreedyQPolicy>(*table, GreedyQPolicy::Mode::kSpecialised, 0, name);
+  }
+  if (name == "iterated-1") {
+    need_table();
+    return std::make_unique<GreedyQPolicy>(*table, GreedyQPolicy::Mode::kIterated1, 0, name);
+  }
+  if (name == "shortcut-5") {
+    need_table();
+    return std::make_unique<GreedyQPolicy>(*table, GreedyQPolicy::Mode::kNominal, table->config().max_cycles, name);
+  }
+  if (name == "theta-m" || name == "theta-s") {
+    const auto& pts = name == "theta-m" ? b.theta_m : b.theta_s;
+    if (pts.empty()) throw InputError("--policies", "policy '" + name + "' needs a calibration (--calibration)");
+    return std::make_unique<ThetaTablePolicy>(name, pts);
+  }
+  if (name == "pd") return std::make_unique<PdPolicy>(b.pd_kp, b.pd_kd, focal_px);
+  std::string list;
+  for (const auto& k : KnownPolicies()) list += (list.empty() ? "" : ", ") + k;
+  throw InputError("--policies", "unknown policy '" + name + "' (known: " + list + ")");
+}
+
+int EvalBudget(uint64_t seed, int64_t trial, int max_cycles) {
+  std::mt19937_64 rng(TrialSeed(seed, trial) ^ 0x5EEDULL);
+  return std::uniform_int_distribution<int>(1, max_cycles)(rng);
+}
+
+TrialRecord RunTrial(SimRig& rig, VergencePolicy& policy, const std::string& policy_name, int budget,
+                     uint64_t trial_seed) {
+  const TrialSetup setup = rig.BeginTrial(trial_seed);
+  const BudgetOutcome out = rig.RunBudget(budget, policy);
+  TrialRecord r;
+  r.policy = policy_name;
+  r.budget = budget;
+  r.executed = out.executed;
+  r.dropped = out.dropped;
+  r.final_valid = out.final_valid;
+  r.success = out.final_valid && out.final_match.reliable;
+  r.final_p_col = out.final_match.p_col;
+  r.final_p_px = out.final_match.p_px;
+  r.scene_class = setup.scene_class;
+  if (const auto& t = rig.last_truth()) {
+    r.true_error_deg = t->vergence_error_deg;
+    r.true_offset_px = t->offset_px;
+  } else {
+    r.true_error_deg = std::nan("");
+    r.true_offset_px = std::nan("");
+  }
+  for (const auto& c : out.cycles) {
+    if (!c.valid) continue;
+    r.cycle_durations_s.push_back(c.duration_s);
+    r.cycle_actions_deg.push_back(std::abs(c.adjustment_deg));
+  }
+  return r;
+}
+
+Evaluator::Evaluator(const Scenario& scenario, RigConfig rig, const QTable* table, Baselines baselines, int max_cycles)
+    : scenario_(scenario), rig_(std::move(rig)), table_(table), baselines_(std::move(baselines)), max_cycles_(max_cycles) {}
+
+std::vector<TrialRecord> Evaluator::Run(const EvalOptions& options, const Progress& progress) {
+  // Check every policy can be made before starting threads.
+  const double focal = StereoHead(scenario_.classes.front().spec.head).camera().focal_px;
+  for (const auto& p : options.policies) MakePolicy(p, table_, baselines_, focal);
+  const int64_t total = options.trials * static_cast<int64_t>(options.policies.size());
+  std::vector<std::vector<TrialRecord>> per_policy(options.policies.size());
+  std::atomic<int64_t> done{0};
+  std::atomic<size_t> next{0};
+  std::mutex progress_mutex;
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto worker = [&] {
+    try {
+      SimRig rig(scenario_, rig_);
+      for (size_t i; (i = next++) < options.policies.size();) {
+        const std::string& name = options.policies[i];
+        auto policy = MakePolicy(name, table_, baselines_, focal);
+        auto& out = per_policy[i];
+        out.reserve(static_cast<size_t>(options.trials));
+        for (int64_t t = 0; t < options.trials; ++t) {
+          int budget = EvalBudget(options.seed, t, max_cycles_);
+          out.push_back(RunTrial(rig, *policy, name, budget, TrialSeed(options.seed, t)));
+          const int64_t d = ++done;
+          if (progress) {
+            std::lock_guard lock(progress_mutex);
+            progress(d, total);
+          }
+        }
+      }
+    } catch (...) {
+      std::lock_guard lock(error_mutex);
+      if (!error) error = std::current_exception();
+      next = options.policies.size();
+    }
+  };
+  const int n = std::max(1, std::min<int>(options.threads, static_cast<int>(options.policies.size())));
+  std::vector<std::thread> threads;
+  for (int i = 0; i < n; ++i) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  std::vector<TrialRecord> all;
+  for (auto& v : per_policy) all.insert(all.end(), v.begin(), v.end());
+  return all;
+}
+
+std::vector<PerformanceProfile> ProfilesFromTrials(const std::vector<TrialRecord>& trials, const std::string& task,
+                                                   int max_cycles, double computed_at_unix_s) {
+  std::map<std::string, std::vector<std::vector<const TrialRecord*>>> by;
+  std::vector<std::string> order;
+  for (const auto& t : trials) {
+    auto [it, inserted] = by.try_emplace(t.policy, std::vector<std::vector<const TrialRecord*>>(max_cycles));
+    if (inserted) order.push_back(t.policy);
+    if (t.budget >= 1 && t.budget <= max_cycles) it->second[static_cast<size_t>(t.budget - 1)].push_back(&t);
+  }
+  std::vector<PerformanceProfile> out;
+  for (const auto& name : order) {
+    PerformanceProfile p;
+    p.task = task;
+    p.policy = name;
+    p.serving = name == "specialised";
+    p.computed_at_unix_s = computed_at_unix_s;
+    for (int k = 1; k <= max_cycles; ++k) {
+      p.budgets.push_back(ComputeBudgetStats(by[name][static_cast<size_t>(k - 1)], k, 17 + k));
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace verge
