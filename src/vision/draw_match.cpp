@@ -78,6 +78,12 @@ cv::Mat DrawMatch(const cv::Mat& left, const cv::Mat& right, const FoveaLayout& 
                 "magenta: refined p_px   cells: %d levels x %dx%d",
                 lay.config().levels, lay.config().block, lay.config().block);
   cv::putText(canvas, line, {12, 58}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {200, 200, 200}, 1, cv::LINE_AA);
+  for (int l = 0; l < lay.config().levels; ++l) {  // level colour legend, thick: cells in the matched column
+    const int x = width - 90 * (lay.config().levels - l) - 10;
+    cv::rectangle(canvas, {x, 14}, {x + 18, 32}, kLevelColour[l % 6], cv::FILLED);
+    cv::putText(canvas, "level " + std::to_string(l), {x + 22, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {220, 220, 220}, 1,
+                cv::LINE_AA);
+  }
 
   // The coarse score curve: NCC against column index.
   const int top = banner + lv.rows + 20, bottom = top + chart - 50, left_x = 60, right_x = width - 30;
