@@ -25,7 +25,7 @@ const Pair& TestPair() {
   return pair;
 }
 
-void BM_FoveateBothAndMatch(benchmark::State& state) {
+void BM_Vision_FoveateBothAndMatch(benchmark::State& state) {
   const Pair& p = TestPair();
   verge::FovealMatcher matcher;
   matcher.Match(p.left, p.right);  // builds the cached layout for 512 x 480
@@ -34,9 +34,9 @@ void BM_FoveateBothAndMatch(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK(BM_FoveateBothAndMatch)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Vision_FoveateBothAndMatch)->Unit(benchmark::kMicrosecond);
 
-void BM_FoveateOne(benchmark::State& state) {
+void BM_Vision_FoveateOne(benchmark::State& state) {
   const Pair& p = TestPair();
   verge::FovealMatcher matcher;
   matcher.Foveate(p.left);
@@ -45,9 +45,9 @@ void BM_FoveateOne(benchmark::State& state) {
     benchmark::DoNotOptimize(f);
   }
 }
-BENCHMARK(BM_FoveateOne)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Vision_FoveateOne)->Unit(benchmark::kMicrosecond);
 
-void BM_StereoBM_64x15(benchmark::State& state) {
+void BM_Vision_StereoBM_64x15(benchmark::State& state) {
   const Pair& p = TestPair();
   cv::setNumThreads(1);
   auto bm = cv::StereoBM::create(64, 15);
@@ -57,9 +57,9 @@ void BM_StereoBM_64x15(benchmark::State& state) {
     benchmark::DoNotOptimize(disp.data);
   }
 }
-BENCHMARK(BM_StereoBM_64x15)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Vision_StereoBM_64x15)->Unit(benchmark::kMicrosecond);
 
-void BM_StereoSGBM_64x15(benchmark::State& state) {
+void BM_Vision_StereoSGBM_64x15(benchmark::State& state) {
   const Pair& p = TestPair();
   cv::setNumThreads(1);
   auto sgbm = cv::StereoSGBM::create(0, 64, 15);
@@ -69,6 +69,6 @@ void BM_StereoSGBM_64x15(benchmark::State& state) {
     benchmark::DoNotOptimize(disp.data);
   }
 }
-BENCHMARK(BM_StereoSGBM_64x15)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Vision_StereoSGBM_64x15)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
