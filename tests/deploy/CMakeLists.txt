@@ -6,3 +6,19 @@ verge_add_test(test_launch
   TIMEOUT 120)
 add_dependencies(test_launch verge_launch)
 target_compile_definitions(test_launch PRIVATE VERGE_LAUNCH_BIN="$<TARGET_FILE:verge_launch>")
+
+if(VERGE_WITH_DDS)
+  # Stand-ins for the scheduler and the vergence component (and intruders and
+  # listeners) in the field and security tests; bin/deploy_peer.
+  add_executable(deploy_peer deploy_peer.cpp)
+  target_link_libraries(deploy_peer PRIVATE verge_dds CLI11::CLI11)
+endif()
+
+if(VERGE_WITH_DDS)
+  verge_add_test(test_deploy_security
+    SOURCES test_security.cpp
+    LABELS deploy dds
+    TIMEOUT 90)
+  add_dependencies(test_deploy_security deploy_peer)
+  target_compile_definitions(test_deploy_security PRIVATE DEPLOY_PEER="$<TARGET_FILE:deploy_peer>")
+endif()
