@@ -14,20 +14,26 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Removes the mean and scales to unit length; false when the RMS (mean
 // removed) is below `min_rms`, i.e. the vector is flat and NCC undefined.
-bool Normalise(float* v, int n, double min_rms) {
-  double sum = 0;
+bool Normalise(float* __restrict v, int n, double min_rms) {
+  float sum = 0;
   for (int i = 0; i < n; ++i) sum += v[i];
-  const float mean = static_cast<float>(sum / n);
-  double ss = 0;
+  const float mean = sum / n;
+  float ss = 0;
   for (int i = 0; i < n; ++i) {
     v[i] -= mean;
-    ss += double(v[i]) * v[i];
+    ss += v[i] * v[i];
   }
-  const double rms = std::sqrt(ss / n);
-  if (!(rms > min_rms) || ss <= 0) return false;
-  const float inv = static_cast<float>(1.0 / std::sqrt(ss));
+  const double rms = std::sqrt(double(ss) / n);
+  if (!(rms > min_rms) || !(ss > 0)) return false;
+  const float inv = static_cast<float>(1.0 / std::sqrt(double(ss)));
   for (int i = 0; i < n; ++i) v[i] *= inv;
   return true;
+}
+
+float Dot(const float* __restrict a, const float* __restrict b, int n) {
+  float dot = 0;
+  for (int i = 0; i < n; ++i) dot += a[i] * b[i];
+  return dot;
 }
 
 std::string SizeText(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
@@ -82,9 +88,7 @@ MatchResult FovealMatcher::Match(const FovealImage& left, const FovealImage& rig
     left.Column(c, a.data());
     right.Column(-c, b.data());
     if (!Normalise(a.data(), dims, min_rms) || !Normalise(b.data(), dims, min_rms)) return kNaN;
-    double dot = 0;
-    for (int i = 0; i < dims; ++i) dot += double(a[i]) * b[i];
-    return dot;
+    return static_cast<double>(Dot(a.data(), b.data(), dims));
   };
 
   MatchResult r;
