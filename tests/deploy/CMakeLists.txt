@@ -22,3 +22,12 @@ if(VERGE_WITH_DDS)
   add_dependencies(test_deploy_security deploy_peer)
   target_compile_definitions(test_deploy_security PRIVATE DEPLOY_PEER="$<TARGET_FILE:deploy_peer>")
 endif()
+
+if(VERGE_WITH_DDS)
+  verge_add_test(test_deploy_multihost
+    SOURCES test_multihost.cpp
+    LABELS deploy dds netns
+    TIMEOUT 90)
+  add_dependencies(test_deploy_multihost deploy_peer verge_launch)
+  target_compile_definitions(test_deploy_multihost PRIVATE VERGE_LAUNCH_BIN="$<TARGET_FILE:verge_launch>")
+endif()
