@@ -80,10 +80,9 @@ void SetpointAck(benchmark::State& state, bool udp) {
     }
     ack_s += rig.axis->last_setpoint_ack_s() - rig.axis->last_setpoint_sent_s();
     ++n;
-    state.PauseTiming();
-    rig.axis->WaitTargetReached(2.0);
-    state.ResumeTiming();
   }
+  // Change-set-immediately set-points: the drive takes each new one while
+  // moving, so the loop measures the handshake alone, not the motion.
   state.counters["clock_latency_us"] = n ? 1e6 * ack_s / static_cast<double>(n) : 0.0;
 }
 
@@ -99,6 +98,6 @@ BENCHMARK(BM_CanSdoSegmented_Memory);
 BENCHMARK(BM_CanSetpointAck_Memory);
 BENCHMARK(BM_CanSdoExpedited_Udp)->UseRealTime();
 BENCHMARK(BM_CanSdoSegmented_Udp)->UseRealTime();
-BENCHMARK(BM_CanSetpointAck_Udp)->UseRealTime()->Iterations(2000);
+BENCHMARK(BM_CanSetpointAck_Udp)->UseRealTime();
 
 }  // namespace
