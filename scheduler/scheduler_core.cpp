@@ -35,7 +35,7 @@ SchedulerConfig SchedulerConfig::FromYaml(const YAML::Node& n, const std::string
   SchedulerConfig c;
   if (!n || n.IsNull()) return c;
   RejectUnknownKeys(n, {"horizon_slots", "period_s", "policy", "utility", "use_conditional_profiles", "max_k",
-                        "calibration_margin", "calibration_min_outcomes"},
+                        "calibration_margin", "calibration_min_outcomes", "frame_start_tolerance_slots"},
                     where);
   c.horizon_slots = YamlGet<int>(n, "horizon_slots", where, c.horizon_slots);
   RequireInRange(c.horizon_slots, 1, 100000, where + ": horizon_slots");
@@ -50,6 +50,9 @@ SchedulerConfig SchedulerConfig::FromYaml(const YAML::Node& n, const std::string
                                         where + ": calibration_margin");
   c.calibration_min_outcomes = YamlGet<int>(n, "calibration_min_outcomes", where, c.calibration_min_outcomes);
   RequireInRange(c.calibration_min_outcomes, 1, 1e9, where + ": calibration_min_outcomes");
+  c.frame_start_tolerance_slots =
+      RequireInRange(YamlGet<double>(n, "frame_start_tolerance_slots", where, c.frame_start_tolerance_slots), 0, 0.9,
+                     where + ": frame_start_tolerance_slots");
   return c;
 }
 
@@ -105,7 +108,9 @@ const PerformanceProfile* SchedulerCore::PlanningProfile(const std::string& task
   return it == tasks_.end() ? nullptr : PlanningProfileOf(*it->second, now_s);
 }
 
-Verdict SchedulerCore::OnProfile(const PerformanceProfile& p, double now_s) {
+Verdict SchedulerCore::OnProfile(const PerformanceProfile& p, double now_s) { return OnProfile(p, now_s, now_s); }
+
+Verdict SchedulerCore::OnProfile(const PerformanceProfile& p, double now_s, double published_s) {
   if (std::string why = ValidateProfile(p, cfg_.max_k); !why.empty()) return Reject(now_s, "profile", p.task, why);
   auto& slot = tasks_[p.task];
   if (!slot) slot = std::make_unique<TaskState>();
@@ -120,7 +125,7 @@ Verdict SchedulerCore::OnProfile(const PerformanceProfile& p, double now_s) {
     ts.overall[p.policy] = p;
   } else {
     ts.conditional = p;
-    ts.conditional_received_s = now_s;
+    ts.conditional_received_s = std::min(published_s, now_s);
   }
   const PerformanceProfile* after = PlanningProfileOf(ts, now_s);
   if (!was_alive || (after && cfg_.utility.Curve(*after) != before_curve)) Plan(now_s, "profile");
@@ -205,7 +210,8 @@ void SchedulerCore::OnTime(double now_s) {
   frames_.push_back(std::move(fr));
   started_ = true;
   ReportFrames(false);
-  Plan(now_s, "frame");
+  const double start = frames_.back().start_s;
+  Plan(now_s - start < cfg_.frame_start_tolerance_slots * cfg_.period_s ? start : now_s, "frame");
 }
 
 FrameRecord* SchedulerCore::FindFrame(uint64_t frame) {

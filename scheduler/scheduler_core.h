@@ -54,11 +54,15 @@ struct SchedulerConfig {
   int max_k = 64;  // the largest budget accepted in a profile or a request
   double calibration_margin = 0.1;
   int calibration_min_outcomes = 30;
+  // Real time: OnTime() runs a little after the frame start. A frame that
+  // started less than this many slots ago is still planned from slot 0 (its
+  // first grant then starts that much in the past). 0 on a virtual clock.
+  double frame_start_tolerance_slots = 0.0;
   uint32_t epoch = 1;
   // Reads the keys of a `scheduler:` map (all optional; unknown keys are
   // errors naming `where`): horizon_slots, period_s, policy, utility,
   // use_conditional_profiles, max_k, calibration_margin,
-  // calibration_min_outcomes.
+  // calibration_min_outcomes, frame_start_tolerance_slots.
   static SchedulerConfig FromYaml(const YAML::Node& node, const std::string& where);
   double frame_length_s() const { return horizon_slots * period_s; }
 };
@@ -151,6 +155,10 @@ class SchedulerCore {
   ~SchedulerCore();
 
   Verdict OnProfile(const PerformanceProfile& profile, double now_s);  // also marks the task alive
+  // As above, with the age of a conditional profile measured from
+  // `published_s` (<= now_s; the scheduler process passes the sample's source
+  // timestamp on its clock) instead of its receipt.
+  Verdict OnProfile(const PerformanceProfile& profile, double now_s, double published_s);
   Verdict OnRequest(const TaskRequest& request, double now_s);
   Verdict OnOutcome(const TaskOutcome& outcome, double now_s);
   void OnTaskJoined(const std::string& task, double now_s);

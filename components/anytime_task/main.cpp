@@ -1,0 +1,67 @@
+// anytime_task: a synthetic anytime task competing for the scheduler's cycles
+// over DDS (issue 7). See anytime_task_process.h.
+//
+//   anytime_task [--config deploy/config/anytime_concave.yaml] [--task NAME] [--domain N]
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <iostream>
+
+#include "anytime_task_process.h"
+#include "common/error.h"
+#include "common/log.h"
+#include "dds/participant.h"
+#include "stop_signals.h"
+
+int main(int argc, char** argv) {
+  using namespace verge;
+  std::atomic<sched::AnytimeTaskProcess*> process_ptr{nullptr};
+  process::StopSignals signals([&](int) {
+    if (auto* p = process_ptr.load()) p->stop();
+  });
+
+  CLI::App app{"anytime_task: a synthetic anytime task (profile from YAML) served by the scheduler over DDS"};
+  std::string config, task, log_level;
+  int domain = -1;
+  double time_scale = 1.0, duration = 0.0;
+  uint64_t seed = 0;
+  app.add_option("--config", config, "task YAML (deploy/config/anytime_*.yaml); default: a concave profile, K = 10");
+  app.add_option("--task", task, "task name (overrides the config's `task`)");
+  app.add_option("--domain", domain, "DDS domain id (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
+  app.add_option("--time-scale", time_scale, "the scheduler's time scale (for state_period_s; default 1)");
+  app.add_option("--seed", seed, "random seed (overrides the config's)");
+  app.add_option("--duration", duration, "stop after this many wall seconds (0: no limit)");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    log::Init("anytime_task", log_level);
+    sched::AnytimeTaskOptions options;
+    if (!config.empty()) {
+      options = sched::AnytimeTaskOptions::FromYaml(config, task);
+    } else if (!task.empty()) {
+      options.task = task;
+    }
+    if (!(time_scale > 0 && time_scale <= 1000)) throw InputError("--time-scale", "must be in (0, 1000]");
+    if (duration < 0) throw InputError("--duration", "must not be negative");
+    options.time_scale = time_scale;
+    options.duration_s = duration;
+    if (seed) options.seed = seed;
+    options.domain_id = domain >= 0 ? domain : verge::dds::DomainIdFromEnvironment(0);
+    sched::AnytimeTaskProcess process(std::move(options));
+    process_ptr = &process;
+    if (signals.received()) return kExitOk;
+    process.run();
+    process_ptr = nullptr;
+    return kExitOk;
+  } catch (const InputError& e) {
+    std::cerr << "anytime_task: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "anytime_task: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}

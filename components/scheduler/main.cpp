@@ -1,0 +1,77 @@
+// scheduler: allocates perception-action cycles among the tasks on the DDS
+// domain (issue 7). See scheduler_process.h and docs/SCHEDULER.md.
+//
+//   scheduler [--config deploy/config/scheduler.yaml] [--domain N] [--time-scale X]
+//             [--frames N] [--policy NAME] [--csv FILE] [--log-level info]
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "common/error.h"
+#include "common/log.h"
+#include "dds/participant.h"
+#include "scheduler/allocation.h"
+#include "scheduler_process.h"
+#include "stop_signals.h"
+
+int main(int argc, char** argv) {
+  using namespace verge;
+  std::atomic<sched::SchedulerProcess*> process_ptr{nullptr};
+  std::atomic<bool> stop_early{false};
+  // Before any other thread exists.
+  process::StopSignals signals([&](int) {
+    stop_early = true;
+    if (auto* p = process_ptr.load()) p->stop();
+  });
+
+  CLI::App app{"scheduler: allocates perception-action cycles among competing anytime tasks over DDS"};
+  std::string config, csv, policy, log_level;
+  int domain = -1, frames = -1;
+  double time_scale = 0, duration = -1;
+  app.add_option("--config", config, "scheduler YAML (default: built-in defaults; see deploy/config/scheduler.yaml)");
+  app.add_option("--domain", domain, "DDS domain id (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
+  app.add_option("--time-scale", time_scale, "clock seconds per wall second (default 1, or the config's)");
+  app.add_option("--frames", frames, "stop after N frames (0: until SIGINT/SIGTERM)");
+  app.add_option("--duration", duration, "stop after this many wall seconds (0: no limit)");
+  app.add_option("--policy", policy, "allocation policy: " + [] {
+    std::string s;
+    for (const auto& n : sched::PolicyNames()) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  }());
+  app.add_option("--csv", csv, "write the frame log (one CSV row per frame) to FILE");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    log::Init("scheduler", log_level);
+    sched::SchedulerProcessOptions options;
+    if (!config.empty()) options = sched::SchedulerProcessOptions::FromYaml(config);
+    if (time_scale != 0) {
+      if (!(time_scale > 0 && time_scale <= 1000)) throw InputError("--time-scale", "must be in (0, 1000]");
+      options.time_scale = time_scale;
+    }
+    if (frames >= 0) options.frames = frames;
+    if (duration >= 0) options.duration_s = duration;
+    if (!policy.empty()) {
+      sched::MakePolicy(policy, "--policy");
+      options.scheduler.policy = policy;
+    }
+    if (!csv.empty()) options.csv_path = csv;
+    options.domain_id = domain >= 0 ? domain : verge::dds::DomainIdFromEnvironment(0);
+    sched::SchedulerProcess process(std::move(options));
+    process_ptr = &process;
+    if (stop_early) return kExitOk;
+    process.run();
+    process_ptr = nullptr;
+    return kExitOk;
+  } catch (const InputError& e) {
+    std::cerr << "scheduler: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "scheduler: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}

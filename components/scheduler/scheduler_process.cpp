@@ -1,0 +1,341 @@
+#include "scheduler_process.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+
+#include "common/atomic_file.h"
+#include "common/clock.h"
+#include "common/error.h"
+#include "common/event_loop.h"
+#include "common/log.h"
+#include "common/yaml_util.h"
+#include "dds/convert.h"
+#include "dds/endpoint.h"
+#include "dds/grant_tracker.h"
+#include "dds/validate.h"
+#include "scheduler/frame_log.h"
+
+namespace verge::sched {
+namespace {
+
+std::shared_ptr<spdlog::logger> Log() { return log::Get("scheduler"); }
+
+// Final columns travel as pixels (TaskOutcome.final_p_px); the accuracy
+// histograms of profiles are in columns one finest cell (8 px) wide.
+constexpr double kPxPerColumn = 8.0;
+
+}  // namespace
+
+SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path);
+  RejectUnknownKeys(root, {"scheduler", "time_scale", "frames", "duration_s", "first_frame_s", "request_grace_s", "csv",
+                           "qos_profile"},
+                    path);
+  SchedulerProcessOptions o;
+  o.scheduler = SchedulerConfig::FromYaml(root["scheduler"], path + ": scheduler");
+  o.time_scale = RequireInRange(YamlGet<double>(root, "time_scale", path, o.time_scale), 1e-3, 1000, path + ": time_scale");
+  o.frames = YamlGet<int>(root, "frames", path, o.frames);
+  RequireInRange(o.frames, 0, 1e9, path + ": frames");
+  o.duration_s = RequireInRange(YamlGet<double>(root, "duration_s", path, o.duration_s), 0, 1e9, path + ": duration_s");
+  o.first_frame_s =
+      RequireInRange(YamlGet<double>(root, "first_frame_s", path, o.first_frame_s), 0, 3600, path + ": first_frame_s");
+  o.request_grace_s =
+      RequireInRange(YamlGet<double>(root, "request_grace_s", path, o.request_grace_s), 0, 600, path + ": request_grace_s");
+  o.csv_path = YamlGet<std::string>(root, "csv", path, o.csv_path);
+  o.qos_profile = YamlGet<std::string>(root, "qos_profile", path, o.qos_profile);
+  return o;
+}
+
+struct SchedulerProcess::Impl {
+  SchedulerProcessOptions opt;
+  std::unique_ptr<EventLoop> loop;
+  SchedulerCore core;
+  double unix0 = 0, clock0 = 0;  // the same instant on both clocks
+  SchedulerRunSummary summary;
+  std::ofstream csv;
+  std::map<std::string, std::string> writer_task;  // writer GUID -> task (loop thread)
+  struct Pending {
+    TaskRequest request;
+    EventLoop::TimerId timer = 0;
+  };
+  std::map<std::string, Pending> pending_requests;  // waiting for the task's first profile
+  std::atomic<int64_t> rejected_samples{0};
+  bool stopping = false;
+
+  // Endpoints last: they are destroyed first, so no callback outlives the rest.
+  std::unique_ptr<dds::Participant> participant;
+  std::unique_ptr<dds::Writer<dds::msg::CycleGrant>> grants;
+  std::unique_ptr<dds::Reader<dds::msg::PerformanceProfile>> profiles;
+  std::unique_ptr<dds::Reader<dds::msg::CycleRequest>> requests;
+  std::unique_ptr<dds::Reader<dds::msg::TaskOutcome>> outcomes;
+
+  explicit Impl(SchedulerProcessOptions o) : opt(std::move(o)), loop(EventLoop::MakeReal(opt.time_scale)), core(Config(opt)) {}
+
+  static SchedulerConfig Config(const SchedulerProcessOptions& o) {
+    SchedulerConfig c = o.scheduler;
+    c.first_frame_s = o.first_frame_s;
+    // OnTime() runs a little after each frame start; plan it from slot 0.
+    if (c.frame_start_tolerance_slots == 0.0) c.frame_start_tolerance_slots = 0.25;
+    // A grant id's epoch tells one scheduler run from the next: the start
+    // time in milliseconds (modulo 2^32; a restart within the same
+    // millisecond is not a concern).
+    c.epoch = static_cast<uint32_t>(static_cast<uint64_t>(UnixTimeNow() * 1000.0) & 0xffffffffULL);
+    if (c.epoch == 0) c.epoch = 1;
+    return c;
+  }
+
+  double ToUnix(double clock_s) const { return unix0 + (clock_s - clock0) / opt.time_scale; }
+  double FromUnix(double unix_s) const { return clock0 + (unix_s - unix0) * opt.time_scale; }
+
+  void Pump() {
+    for (const CycleGrant& g : core.TakeGrants()) {
+      dds::msg::CycleGrant m;
+      m.id(dds::MakeGrantId(g.id.epoch, g.id.sequence));
+      m.revision(g.revision);
+      m.task(g.task);
+      m.cycles(static_cast<uint16_t>(std::clamp(g.cycles, 0, dds::kMaxCyclesPerGrant)));
+      m.start_unix_s(ToUnix(g.start_s));
+      m.period_s(g.period_s / opt.time_scale);
+      m.deadline_unix_s(ToUnix(g.deadline_s));
+      m.issued_at_unix_s(UnixTimeNow());
+      if (grants->Write(m)) {
+        ++summary.grants_published;
+      } else {
+        ++summary.grant_write_failures;
+      }
+      Log()->debug("grant task={} id={}:{} revision={} cycles={} start_in_s={:.3f}", g.task, g.id.epoch, g.id.sequence,
+                   g.revision, g.cycles, m.start_unix_s() - UnixTimeNow());
+    }
+  }
+
+  void CountCoreVerdict(const Verdict& v) {
+    if (!v.accepted) ++summary.rejected_by_core;
+  }
+
+  void Remember(const std::string& writer, const std::string& task) { writer_task[writer] = task; }
+
+  void OnProfile(const PerformanceProfile& p, const std::string& writer, double source_unix_s) {
+    Remember(writer, p.task);
+    const double now = loop->Now();
+    const Verdict v = core.OnProfile(p, now, std::min(now, FromUnix(source_unix_s)));
+    CountCoreVerdict(v);
+    if (v.accepted) {
+      if (auto it = pending_requests.find(p.task); it != pending_requests.end()) {
+        loop->Cancel(it->second.timer);
+        const TaskRequest r = it->second.request;
+        pending_requests.erase(it);
+        CountCoreVerdict(core.OnRequest(r, now));
+      }
+    }
+    Pump();
+  }
+
+  TaskRequest Convert(const dds::msg::CycleRequest& m) const {
+    TaskRequest r;
+    r.task = m.task().to_string();
+    r.weight = m.weight();
+    if (m.required_success_rate() > 0) r.required_success = m.required_success_rate();
+    // A standing request's absolute deadline is taken relative to the
+    // current frame's start: it applies in every frame at that offset.
+    if (m.deadline_unix_s() != 0.0) {
+      const FrameRecord* f = core.current_frame();
+      const double frame_start = f ? f->start_s : core.next_frame_start_s();
+      r.deadline_after_frame_start_s = std::max(0.0, FromUnix(m.deadline_unix_s()) - frame_start);
+    }
+    // max_cycles is at most kMaxCyclesPerGrant (validated); 0 means "no cap".
+    r.max_k = m.max_cycles() == 0 ? -1 : static_cast<int>(m.max_cycles());
+    return r;
+  }
+
+  void OnRequest(const dds::msg::CycleRequest& m, const std::string& writer) {
+    const TaskRequest r = Convert(m);
+    Remember(writer, r.task);
+    const double now = loop->Now();
+    if (!core.PlanningProfile(r.task, now)) {
+      // The profile may still be on its way (the topics are not ordered).
+      auto& pending = pending_requests[r.task];
+      if (pending.timer) loop->Cancel(pending.timer);
+      pending.request = r;
+      const std::string task = r.task;
+      pending.timer = loop->CallAfter(opt.request_grace_s * opt.time_scale, [this, task] {
+        auto it = pending_requests.find(task);
+        if (it == pending_requests.end()) return;
+        const TaskRequest late = it->second.request;
+        pending_requests.erase(it);
+        CountCoreVerdict(core.OnRequest(late, loop->Now()));  // rejected unless the task appeared
+        Pump();
+      });
+      return;
+    }
+    CountCoreVerdict(core.OnRequest(r, now));
+    Pump();
+  }
+
+  void OnOutcome(const dds::msg::TaskOutcome& m, const std::string& writer) {
+    const std::string task = m.task().to_string();
+    Remember(writer, task);
+    if (m.grant_id().epoch() > std::numeric_limits<uint32_t>::max()) {
+      Log()->warn("rejected outcome task={} reason=\"grant epoch {} is not one of this scheduler's\"", task,
+                  m.grant_id().epoch());
+      ++summary.rejected_by_core;
+      return;
+    }
+    TaskOutcome o;
+    o.task = task;
+    o.grant = {static_cast<uint32_t>(m.grant_id().epoch()), m.grant_id().seq()};
+    o.cycles_executed = m.cycles_executed();
+    o.success = m.success();
+    o.final_p_cols = m.final_p_px() / kPxPerColumn;
+    const Verdict v = core.OnOutcome(o, loop->Now());
+    CountCoreVerdict(v);
+    if (v.accepted) ++summary.outcomes_accepted;
+    Pump();
+  }
+
+  void OnLiveliness(const dds::LivelinessEvent& e) {
+    const auto it = writer_task.find(e.writer);
+    if (it == writer_task.end()) return;  // a writer that never sent a sample
+    const std::string task = it->second;
+    if (e.alive_count == -1) writer_task.erase(it);  // unmatched: gone for good
+    if (e.alive) {
+      core.OnTaskJoined(task, loop->Now());
+    } else {
+      core.OnLivelinessLost(task, loop->Now());
+    }
+    Pump();
+  }
+
+  void OnProfileGone(const dds::msg::PerformanceProfile& key, dds::InstanceGone why) {
+    if (why != dds::InstanceGone::kDisposed || !key.condition().to_string().empty()) return;
+    core.OnTaskLeft(key.task().to_string(), loop->Now());
+    Pump();
+  }
+
+  void OnFrame(const FrameRecord& f) {
+    ++summary.frames;
+    summary.predicted_sum += f.predicted_utility;
+    summary.realised_sum += f.realised_utility;
+    if (csv.is_open()) {
+      csv << FrameLogRow(f);
+      csv.flush();
+    }
+  }
+
+  void FrameTick() {
+    if (stopping) return;
+    const FrameRecord* cur = core.current_frame();
+    const uint64_t next = cur ? cur->frame + 1 : 0;
+    if (opt.frames > 0 && next >= static_cast<uint64_t>(opt.frames)) {
+      // The last frame is over: wait briefly for its outcomes, then stop.
+      stopping = true;
+      loop->CallAfter(std::max(0.3 * opt.time_scale, 0.1 * opt.scheduler.frame_length_s()), [this] { loop->Stop(); });
+      return;
+    }
+    core.OnTime(loop->Now());
+    Pump();
+    loop->CallAt(core.next_frame_start_s(), [this] { FrameTick(); });
+  }
+
+  void CreateEndpoints() {
+    dds::ParticipantOptions po;
+    po.domain_id = opt.domain_id;
+    po.profile = opt.qos_profile;
+    po.name = "scheduler";
+    participant = std::make_unique<dds::Participant>(po);
+    grants = std::make_unique<dds::Writer<dds::msg::CycleGrant>>(*participant);
+    auto on_rejected = [this](const std::string&) { ++rejected_samples; };
+    auto liveliness = [this](const dds::LivelinessEvent& e) { loop->Post([this, e] { OnLiveliness(e); }); };
+    const int max_budgets = std::min(opt.scheduler.max_k, static_cast<int>(dds::msg::kMaxBudgets));
+    profiles = std::make_unique<dds::Reader<dds::msg::PerformanceProfile>>(
+        *participant,
+        dds::Reader<dds::msg::PerformanceProfile>::Options{
+            .on_sample =
+                [this](const dds::msg::PerformanceProfile& m, const dds::SampleMeta& meta) {
+                  PerformanceProfile p = dds::FromMsg(m);
+                  loop->Post([this, p = std::move(p), meta] { OnProfile(p, meta.writer, meta.source_timestamp_unix_s); });
+                },
+            .validate =
+                [max_budgets](const dds::msg::PerformanceProfile& m) {
+                  dds::ValidationContext c;
+                  c.max_k = max_budgets;
+                  return dds::Validate(m, c);
+                },
+            .on_instance_gone =
+                [this](const dds::msg::PerformanceProfile& key, dds::InstanceGone why) {
+                  loop->Post([this, key, why] { OnProfileGone(key, why); });
+                },
+            .on_liveliness = liveliness,
+            .on_rejected = on_rejected});
+    requests = std::make_unique<dds::Reader<dds::msg::CycleRequest>>(
+        *participant, dds::Reader<dds::msg::CycleRequest>::Options{
+                          .on_sample =
+                              [this](const dds::msg::CycleRequest& m, const dds::SampleMeta& meta) {
+                                loop->Post([this, m, meta] { OnRequest(m, meta.writer); });
+                              },
+                          .on_liveliness = liveliness,
+                          .on_rejected = on_rejected});
+    outcomes = std::make_unique<dds::Reader<dds::msg::TaskOutcome>>(
+        *participant, dds::Reader<dds::msg::TaskOutcome>::Options{
+                          .on_sample =
+                              [this](const dds::msg::TaskOutcome& m, const dds::SampleMeta& meta) {
+                                loop->Post([this, m, meta] { OnOutcome(m, meta.writer); });
+                              },
+                          .on_liveliness = liveliness,
+                          .on_rejected = on_rejected});
+  }
+};
+
+SchedulerProcess::SchedulerProcess(SchedulerProcessOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {
+  Impl& m = *impl_;
+  if (!m.opt.csv_path.empty()) {
+    m.csv.open(m.opt.csv_path, std::ios::out | std::ios::trunc);
+    if (!m.csv) throw InputError(m.opt.csv_path, "cannot be written (frame log)");
+    m.csv << FrameLogHeader();
+    m.csv.flush();
+  }
+  m.core.SetFrameSink([&m](const FrameRecord& f) { m.OnFrame(f); });
+  m.unix0 = UnixTimeNow();
+  m.clock0 = m.loop->Now();
+  m.CreateEndpoints();
+}
+
+SchedulerProcess::~SchedulerProcess() {
+  // Endpoints first (their callbacks post to the loop), then the rest.
+  impl_->outcomes.reset();
+  impl_->requests.reset();
+  impl_->profiles.reset();
+  impl_->grants.reset();
+  impl_->participant.reset();
+}
+
+void SchedulerProcess::stop() { impl_->loop->Stop(); }
+
+SchedulerRunSummary SchedulerProcess::run() {
+  Impl& m = *impl_;
+  Log()->info("start domain={} policy={} horizon_slots={} period_s={} time_scale={} epoch={} frames={}",
+              m.opt.domain_id, m.core.config().policy, m.core.config().horizon_slots, m.core.config().period_s,
+              m.opt.time_scale, m.core.config().epoch, m.opt.frames);
+  m.loop->CallAt(m.core.next_frame_start_s(), [&m] { m.FrameTick(); });
+  if (m.opt.duration_s > 0) m.loop->CallAfter(m.opt.duration_s * m.opt.time_scale, [&m] { m.loop->Stop(); });
+  m.loop->Run();
+  m.core.Finish();
+  m.summary.rejected_samples = m.rejected_samples.load();
+  m.summary.calibration_flagged = m.core.calibration().flagged_tasks();
+  std::string flagged;
+  for (const auto& t : m.summary.calibration_flagged) flagged += (flagged.empty() ? "" : ",") + t;
+  Log()->info("stop frames={} grants_published={} grant_write_failures={} outcomes={} rejected_samples={} "
+              "rejected_by_core={} predicted_utility_mean={:.4f} realised_utility_mean={:.4f} calibration_flagged={}",
+              m.summary.frames, m.summary.grants_published, m.summary.grant_write_failures, m.summary.outcomes_accepted,
+              m.summary.rejected_samples, m.summary.rejected_by_core,
+              m.summary.frames ? m.summary.predicted_sum / double(m.summary.frames) : 0.0,
+              m.summary.frames ? m.summary.realised_sum / double(m.summary.frames) : 0.0, flagged.empty() ? "-" : flagged);
+  return m.summary;
+}
+
+}  // namespace verge::sched

@@ -1,0 +1,82 @@
+// The scheduler process (issue 7): SchedulerCore served over Fast DDS.
+//
+// Subscribes to performance profiles, cycle requests and task outcomes (and
+// the liveliness of their writers), publishes cycle grants, and runs the core
+// on a real-time event loop whose clock may run `time_scale` times faster
+// than the wall clock (tests, soaks). Every DDS callback only converts the
+// sample and posts it to the loop; the core is touched on the loop thread
+// alone.
+//
+// Clocks: the core plans on the loop's clock (seconds from the process start,
+// scaled). Samples carry Unix seconds: a grant's start and deadline are
+// mapped to Unix time and its period to wall seconds (period_s / time_scale),
+// so a task needs no notion of the scale. The age of a conditional profile is
+// measured from the sample's source timestamp (SampleMeta), not its receipt.
+//
+// Tasks: a task is known by the writers of its samples. When a writer of a
+// task loses liveliness (or goes away with its killed process), the task's
+// liveliness is lost (the core withdraws or cuts its grants and re-plans);
+// when it comes back, it has joined again. A disposed overall profile
+// instance means the task left. A request that arrives before its task's
+// first profile (the two topics are not ordered) waits `request_grace_s`
+// wall seconds for it and is then rejected as from an unknown task.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "scheduler/scheduler_core.h"
+
+namespace verge::sched {
+
+struct SchedulerProcessOptions {
+  SchedulerConfig scheduler;
+  double time_scale = 1.0;       // clock seconds per wall second
+  int frames = 0;                // stop after this many frames (0: until SIGINT/SIGTERM)
+  double duration_s = 0.0;       // stop after this many wall seconds (0: no limit)
+  double first_frame_s = 1.0;    // clock time of frame 0 (time for discovery)
+  double request_grace_s = 2.0;  // wall seconds a request waits for its task's profile
+  std::string csv_path;          // frame log (CSV), "" none
+  int domain_id = 0;
+  std::string qos_profile = "loopback";
+
+  // Reads a scheduler YAML file (deploy/config/scheduler.yaml): `scheduler:`
+  // (SchedulerConfig::FromYaml) and time_scale, frames, duration_s,
+  // first_frame_s, request_grace_s, csv, qos_profile. Relative `csv` paths
+  // are relative to the working folder. Throws InputError naming the file and key.
+  static SchedulerProcessOptions FromYaml(const std::string& path);
+};
+
+// Totals of one run (also logged at the end).
+struct SchedulerRunSummary {
+  int64_t frames = 0;
+  int64_t grants_published = 0;  // grant samples written (revisions included)
+  int64_t grant_write_failures = 0;
+  int64_t outcomes_accepted = 0;
+  int64_t rejected_samples = 0;  // refused by DDS validation (bad fields)
+  int64_t rejected_by_core = 0;  // refused by the core (unknown task or grant, k > max_k, ...)
+  double predicted_sum = 0, realised_sum = 0;
+  std::vector<std::string> calibration_flagged;
+};
+
+class SchedulerProcess {
+ public:
+  // Throws InputError on bad options, std::runtime_error when DDS fails.
+  explicit SchedulerProcess(SchedulerProcessOptions options);
+  ~SchedulerProcess();
+  SchedulerProcess(const SchedulerProcess&) = delete;
+  SchedulerProcess& operator=(const SchedulerProcess&) = delete;
+
+  // Serves until stop(), `frames` frames or `duration_s`. Returns the summary.
+  SchedulerRunSummary run();
+  // Thread-safe (e.g. from a signal thread).
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace verge::sched

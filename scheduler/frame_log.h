@@ -1,0 +1,26 @@
+// The frame log of the scheduler process (CSV, one row per frame), and its
+// reader for `verge experiment --live` and the multi-process tests.
+//
+//   frame,start_s,policy,plans,predicted_utility,realised_utility,grants,outcomes,
+//   requirements,requirements_met,deadline_misses,shortened,decision_us,tasks
+//
+// decision_us: the wall-clock time of every plan of the frame, ';'-separated.
+// tasks: "name:cycles:realised:condition" per task, ';'-separated; realised is
+// the weighted realised utility or '-' when no outcome arrived; condition is
+// the planning profile's condition ("" overall).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scheduler/scheduler_core.h"
+
+namespace verge::sched {
+
+std::string FrameLogHeader();  // with the trailing newline
+std::string FrameLogRow(const FrameRecord& f);  // with the trailing newline
+// Reads a frame log back (the task plans hold task, cycles, realised and
+// condition only). Throws InputError naming the file and line.
+std::vector<FrameRecord> ReadFrameLog(const std::string& path);
+
+}  // namespace verge::sched

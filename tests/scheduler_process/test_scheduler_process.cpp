@@ -1,0 +1,172 @@
+// Multi-process tests of the scheduler (issue 7): the scheduler and anytime
+// task processes on a private DDS domain, time-scaled (clock x 5: a frame of
+// 10 slots x 0.7 s takes 1.4 s of wall time). Every child is SIGKILLed at the
+// end of its test, pass or fail (ChildProcess), and dies with the test process.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+
+#include "child_process.h"
+#include "common/clock.h"
+#include "dds/endpoint.h"
+#include "dds_test_util.h"
+#include "scheduler/frame_log.h"
+
+namespace verge::sched {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ChildProcess;
+using dds::testing::WaitUntil;
+
+constexpr double kTimeScale = 5.0;
+constexpr int kHorizon = 10;
+
+std::string Bin(const std::string& name) { return std::string(VERGE_BINARY_DIR) + "/bin/" + name; }
+std::string Config(const std::string& name) { return std::string(VERGE_SOURCE_DIR) + "/deploy/config/" + name; }
+
+struct Deployment {
+  fs::path dir;
+  int domain = 0;
+  std::string pid_suffix;
+  std::string task_a, task_b;
+  std::unique_ptr<ChildProcess> scheduler, a, b;
+
+  explicit Deployment(const std::string& test) {
+    domain = dds::testing::TestDomain();
+    pid_suffix = std::to_string(::getpid());
+    dir = fs::temp_directory_path() / ("verge_schedp_" + test + "_" + pid_suffix);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    task_a = "concave-" + pid_suffix;
+    task_b = "table-" + pid_suffix;
+    std::ofstream(dir / "scheduler.yaml") << "scheduler: {horizon_slots: " << kHorizon
+                                          << ", period_s: 0.7, policy: exact, max_k: 16}\n"
+                                             "first_frame_s: 1.0\nrequest_grace_s: 1.0\n";
+  }
+  ~Deployment() {
+    // Kill everything first, then tidy up (logs stay when a test failed).
+    for (auto* c : {scheduler.get(), a.get(), b.get()})
+      if (c) c->Kill();
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+  }
+  std::string csv() const { return (dir / "frames.csv").string(); }
+
+  void Start(int frames) {
+    const std::string d = std::to_string(domain), scale = std::to_string(kTimeScale);
+    const std::vector<std::string> env{"SKIP_DEFAULT_XML_FILE=1", "VERGE_LOG=info"};
+    scheduler = std::make_unique<ChildProcess>(
+        std::vector<std::string>{Bin("scheduler"), "--config", (dir / "scheduler.yaml").string(), "--domain", d,
+                                 "--time-scale", scale, "--frames", std::to_string(frames), "--csv", csv(),
+                                 "--duration", "50"},
+        (dir / "scheduler.log").string(), env);
+    a = std::make_unique<ChildProcess>(
+        std::vector<std::string>{Bin("anytime_task"), "--config", Config("anytime_concave.yaml"), "--task", task_a,
+                                 "--domain", d, "--time-scale", scale, "--duration", "50"},
+        (dir / "a.log").string(), env);
+    b = std::make_unique<ChildProcess>(
+        std::vector<std::string>{Bin("anytime_task"), "--config", Config("anytime_table.yaml"), "--task", task_b,
+                                 "--domain", d, "--time-scale", scale, "--duration", "50"},
+        (dir / "b.log").string(), env);
+  }
+
+  std::vector<FrameRecord> Frames() const {
+    if (!fs::exists(csv())) return {};
+    return ReadFrameLog(csv());
+  }
+  std::string Diagnostics() const {
+    std::string s = "scheduler log (" + (dir / "scheduler.log").string() + "):\n";
+    std::string log = scheduler ? scheduler->Log() : "";
+    if (log.size() > 6000) log = "..." + log.substr(log.size() - 6000);
+    return s + log;
+  }
+};
+
+const TaskPlan* PlanOf(const FrameRecord& f, const std::string& task) {
+  for (const auto& tp : f.tasks)
+    if (tp.task == task) return &tp;
+  return nullptr;
+}
+int CyclesOf(const FrameRecord& f, const std::string& task) {
+  const TaskPlan* tp = PlanOf(f, task);
+  return tp ? tp->cycles : 0;
+}
+
+// Frames in which both tasks had cycles and every outcome came back.
+int FramesServingBoth(const std::vector<FrameRecord>& frames, const std::string& a, const std::string& b,
+                      uint64_t from_frame = 0) {
+  int n = 0;
+  for (const auto& f : frames) {
+    if (f.frame < from_frame) continue;
+    const TaskPlan* pa = PlanOf(f, a);
+    const TaskPlan* pb = PlanOf(f, b);
+    if (pa && pb && pa->cycles > 0 && pb->cycles > 0 && pa->realised && pb->realised && f.outcomes == f.grants) ++n;
+  }
+  return n;
+}
+
+TEST(SchedulerProcess, ServesTwoTasksAndGivesAKilledTasksCyclesToTheOther) {
+  Deployment dep("kill");
+  dep.Start(/*frames=*/14);
+
+  // Every task receives grants and its outcomes come back.
+  ASSERT_TRUE(WaitUntil([&] { return FramesServingBoth(dep.Frames(), dep.task_a, dep.task_b) >= 2; }, 20.0))
+      << dep.Diagnostics();
+  const auto before = dep.Frames();
+  int a_before = 0;
+  for (const auto& f : before) a_before = std::max(a_before, CyclesOf(f, dep.task_a));
+  for (const auto& f : before) {
+    EXPECT_LE(CyclesOf(f, dep.task_a) + CyclesOf(f, dep.task_b), kHorizon);
+  }
+  ASSERT_LT(a_before, kHorizon) << "task B must hold some of the cycles before it is killed";
+
+  // SIGKILL task B: noticed within the liveliness lease (1.5 s + announcement).
+  const auto killed_at = std::chrono::steady_clock::now();
+  dep.b->Kill();
+  const std::string lost = "liveliness lost task=" + dep.task_b;
+  ASSERT_TRUE(WaitUntil([&] { return dep.scheduler->Log().find(lost) != std::string::npos; }, 5.0))
+      << dep.Diagnostics();
+  const double noticed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  EXPECT_LT(noticed_s, 3.0);
+  std::cout << "killed task noticed after " << noticed_s << " s (wall)\n";
+
+  // The frame planned last before the loss was noticed: N. Frame N + 1 gives
+  // B's cycles to A.
+  const std::string log = dep.scheduler->Log();
+  const std::string upto = log.substr(0, log.find(lost));
+  const std::regex plan_re("plan frame=(\\d+)");
+  uint64_t n = 0;
+  for (auto it = std::sregex_iterator(upto.begin(), upto.end(), plan_re); it != std::sregex_iterator(); ++it)
+    n = std::max<uint64_t>(n, std::stoull((*it)[1]));
+  ASSERT_TRUE(WaitUntil([&] {
+    for (const auto& f : dep.Frames())
+      if (f.frame == n + 1) return true;
+    return false;
+  }, 10.0)) << dep.Diagnostics();
+  for (const auto& f : dep.Frames()) {
+    if (f.frame != n + 1) continue;
+    EXPECT_EQ(CyclesOf(f, dep.task_b), 0) << "frame " << f.frame;
+    EXPECT_EQ(CyclesOf(f, dep.task_a), kHorizon) << "frame " << f.frame << ": A had " << a_before << " before";
+    EXPECT_GT(CyclesOf(f, dep.task_a), a_before);
+    EXPECT_EQ(f.outcomes, f.grants) << "frame " << f.frame;
+  }
+
+  // Clean shutdown on SIGTERM.
+  dep.scheduler->Signal(SIGTERM);
+  dep.a->Signal(SIGTERM);
+  const auto s = dep.scheduler->Wait(5.0);
+  const auto a = dep.a->Wait(5.0);
+  ASSERT_TRUE(s.has_value()) << "scheduler did not stop on SIGTERM";
+  ASSERT_TRUE(a.has_value()) << "anytime_task did not stop on SIGTERM";
+  EXPECT_TRUE(WIFEXITED(*s) && WEXITSTATUS(*s) == 0) << dep.Diagnostics();
+  EXPECT_TRUE(WIFEXITED(*a) && WEXITSTATUS(*a) == 0) << dep.a->Log();
+  EXPECT_NE(dep.scheduler->Log().find("msg=\"stop frames="), std::string::npos);
+}
+
+}  // namespace
+}  // namespace verge::sched
