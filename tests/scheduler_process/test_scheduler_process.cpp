@@ -105,7 +105,7 @@ int FramesServingBoth(const std::vector<FrameRecord>& frames, const std::string&
     if (f.frame < from_frame) continue;
     const TaskPlan* pa = PlanOf(f, a);
     const TaskPlan* pb = PlanOf(f, b);
-    if (pa && pb && pa->cycles > 0 && pb->cycles > 0 && pa->realised && pb->realised && f.outcomes == f.grants) ++n;
+    if (pa && pb && pa->cycles > 0 && pb->cycles > 0 && pa->realised && pb->realised) ++n;
   }
   return n;
 }
@@ -122,6 +122,7 @@ TEST(SchedulerProcess, ServesTwoTasksAndGivesAKilledTasksCyclesToTheOther) {
   for (const auto& f : before) a_before = std::max(a_before, CyclesOf(f, dep.task_a));
   for (const auto& f : before) {
     EXPECT_LE(CyclesOf(f, dep.task_a) + CyclesOf(f, dep.task_b), kHorizon);
+    if (FramesServingBoth({f}, dep.task_a, dep.task_b)) EXPECT_EQ(f.outcomes, f.grants) << "frame " << f.frame;
   }
   ASSERT_LT(a_before, kHorizon) << "task B must hold some of the cycles before it is killed";
 
@@ -166,6 +167,89 @@ TEST(SchedulerProcess, ServesTwoTasksAndGivesAKilledTasksCyclesToTheOther) {
   EXPECT_TRUE(WIFEXITED(*s) && WEXITSTATUS(*s) == 0) << dep.Diagnostics();
   EXPECT_TRUE(WIFEXITED(*a) && WEXITSTATUS(*a) == 0) << dep.a->Log();
   EXPECT_NE(dep.scheduler->Log().find("msg=\"stop frames="), std::string::npos);
+}
+
+// Bad profiles, requests and outcomes from a raw participant are rejected
+// with a logged reason naming what was wrong; the two real tasks keep being
+// served. Each bad sample has its own task name: profiles and requests are
+// keep-last-1 per instance, so two bad samples of one instance could merge.
+TEST(SchedulerProcess, RejectsBadRequestsAndProfilesAndKeepsServing) {
+  Deployment dep("bad");
+  dep.Start(/*frames=*/14);
+  ASSERT_TRUE(WaitUntil([&] { return FramesServingBoth(dep.Frames(), dep.task_a, dep.task_b) >= 1; }, 20.0))
+      << dep.Diagnostics();
+
+  dds::ParticipantOptions po;
+  po.domain_id = dep.domain;
+  po.name = "raw-test";
+  dds::Participant raw(po);
+  dds::Writer<dds::msg::PerformanceProfile> profiles(raw);
+  dds::Writer<dds::msg::CycleRequest> requests(raw);
+  dds::Writer<dds::msg::TaskOutcome> outcomes(raw);
+  ASSERT_TRUE(profiles.WaitForReaders(1, 5.0));
+  ASSERT_TRUE(requests.WaitForReaders(1, 5.0));
+  ASSERT_TRUE(outcomes.WaitForReaders(1, 5.0));
+  const std::string sfx = dep.pid_suffix;
+  using dds::testing::MakeProfile;
+  using dds::testing::MakeRequest;
+
+  // A valid task of the raw participant, for the requests the core judges.
+  const std::string known = "raw-" + sfx;
+  ASSERT_TRUE(profiles.Write(MakeProfile(known, "specialised", "", 3)));
+  // More than K entries: the scheduler's max_k is 16.
+  ASSERT_TRUE(profiles.Write(MakeProfile("toolong-" + sfx, "specialised", "", 20)));
+  // More entries than the type allows at all.
+  ASSERT_TRUE(profiles.Write(MakeProfile("huge-" + sfx, "specialised", "", 65)));
+  auto nan_profile = MakeProfile("nan-" + sfx, "specialised", "", 4);
+  nan_profile.budgets()[2].success_rate(std::nan(""));
+  ASSERT_TRUE(profiles.Write(nan_profile));
+  auto numbering = MakeProfile("badk-" + sfx, "specialised", "", 4);
+  numbering.budgets()[0].k(0);
+  ASSERT_TRUE(profiles.Write(numbering));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the known task's profile first
+
+  auto nan_rate = MakeRequest("nanrate-" + sfx);
+  nan_rate.required_success_rate(std::nan(""));
+  ASSERT_TRUE(requests.Write(nan_rate));
+  auto negative_k = MakeRequest("negk-" + sfx);  // -1 as an unsigned short
+  negative_k.max_cycles(static_cast<uint16_t>(-1));
+  negative_k.wanted_cycles(static_cast<uint16_t>(-1));
+  ASSERT_TRUE(requests.Write(negative_k));
+  auto huge_k = MakeRequest(known);  // passes the field bounds, above the scheduler's max_k
+  huge_k.max_cycles(500);
+  huge_k.wanted_cycles(500);
+  ASSERT_TRUE(requests.Write(huge_k));
+  ASSERT_TRUE(requests.Write(MakeRequest("ghost-" + sfx)));  // no profile ever
+  auto outcome = dds::testing::MakeOutcome(dep.task_a, 999999);  // a grant never issued
+  ASSERT_TRUE(outcomes.Write(outcome));
+
+  const std::vector<std::string> reasons{
+      "budgets: 20 exceeds the maximum 16",
+      "budgets: 65 exceeds the maximum 16",
+      "budgets[2].success_rate: NaN",
+      "budgets[0].k: 0, expected 1",
+      "required_success_rate: NaN",
+      "max_cycles: 65535 exceeds the maximum 1000",
+      "rejected request task=" + known + " reason=\"max_k 500 is not in -1..16\"",
+      "rejected request task=ghost-" + sfx + " reason=\"unknown task",
+      "rejected outcome task=" + dep.task_a + " reason=\"unknown grant",
+  };
+  const bool all = WaitUntil([&] {
+    const std::string log = dep.scheduler->Log();
+    for (const auto& r : reasons)
+      if (log.find(r) == std::string::npos) return false;
+    return true;
+  }, 8.0);
+  const std::string log = dep.scheduler->Log();
+  for (const auto& r : reasons) EXPECT_NE(log.find(r), std::string::npos) << "no rejection logged: " << r;
+  ASSERT_TRUE(all) << dep.Diagnostics();
+
+  // The scheduler keeps serving the real tasks: two more complete frames.
+  uint64_t last = 0;
+  for (const auto& f : dep.Frames()) last = std::max(last, f.frame);
+  EXPECT_TRUE(WaitUntil([&] { return FramesServingBoth(dep.Frames(), dep.task_a, dep.task_b, last + 1) >= 2; }, 10.0))
+      << dep.Diagnostics();
+  EXPECT_TRUE(dep.scheduler->running());
 }
 
 }  // namespace
