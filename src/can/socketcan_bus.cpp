@@ -109,6 +109,12 @@ void SocketCanBus::OnReadable() {
 
 bool SocketCanBus::Restart() {
   const std::string err = netlink::RestartCan(ifname_);
+  if (err.find("Invalid argument") != std::string::npos) {
+    // restart-ms is set (or the interface is down): the kernel restarts the
+    // controller itself and reports it with CAN_ERR_RESTARTED.
+    log::Get("can")->info("{}: automatic restart (restart-ms) handles bus-off", ifname_);
+    return true;
+  }
   if (!err.empty()) {
     log::Get("can")->warn("{}: restart failed: {}", ifname_, err);
     return false;

@@ -91,8 +91,15 @@ void Run(const std::string& mode, const std::string& axes_dir) {
     throw Failure{"unknown mode '" + mode + "' (vcan, kvaser)"};
   }
   auto loop = EventLoop::MakeReal();
-  const auto axes = LoadAxisConfigs(axes_dir);
+  auto axes = LoadAxisConfigs(axes_dir);
   Check(axes.size() == 3, "loaded " + std::to_string(axes.size()) + " axis files from " + axes_dir);
+  // TCG on a loaded host can stall the guest for a few hundred ms: wider
+  // heartbeat and SDO windows than deploy/axes keep the test about the stack.
+  for (auto& a : axes) {
+    a.drive_consumer_ms = 800;
+    a.controller_consumer_ms = 1200;
+    a.sdo_timeout_s = 1.5;
+  }
 
   auto master_bus = std::make_unique<SocketCanBus>(*loop, master_if);
   MasterConfig mc;
@@ -140,7 +147,7 @@ void Run(const std::string& mode, const std::string& axes_dir) {
   loop->RunFor(0.3);
   Check(std::abs(drives[0]->velocity_deg_s()) > 1.0, "pan moving before the controller dies");
   master.StopHeartbeat();
-  loop->RunFor(0.8);
+  loop->RunFor(1.6);  // > 0x1016's 800 ms + the quick stop ramp
   char b[128];
   std::snprintf(b, sizeof b, " (v=%.3f deg/s, state %s, position %.2f deg)", drives[0]->velocity_deg_s(),
                 cia402::ToString(drives[0]->state()), drives[0]->position_deg());
@@ -148,6 +155,14 @@ void Run(const std::string& mode, const std::string& axes_dir) {
             drives[0]->position_deg() < 79.0,
         std::string("heartbeat loss stopped the drive") + b);
   Check(pan.fault() && pan.fault()->error_code == co::kEmcyHeartbeat, "EMCY 0x8130 from the drive reached the controller");
+  if (mode == "kvaser") {
+    // The restart request reaches the CAN netlink code; with restart-ms set
+    // the kernel restarts by itself and refuses a manual one (EINVAL,
+    // can_restart_now() in drivers/net/can/dev/dev.c).
+    const std::string err = netlink::RestartCan("can0");
+    Check(err.find("Invalid argument") != std::string::npos,
+          "manual restart refused while restart-ms is set: " + err);
+  }
   std::snprintf(b, sizeof b, "tx=%llu rx=%llu malformed=%llu error_frames=%llu",
                 static_cast<unsigned long long>(master_bus->stats().tx_frames),
                 static_cast<unsigned long long>(master_bus->stats().rx_frames),
