@@ -37,8 +37,8 @@ skip() {
   exit 77
 }
 
-QEMU=$(command -v qemu-system-x86_64 || true)
-[ -n "$QEMU" ] || skip "qemu-system-x86_64 is not installed (tools/setup.sh installs qemu-system-x86)"
+QEMU=${VERGE_QEMU:-$(command -v qemu-system-x86_64 || true)}  # VERGE_QEMU: another qemu binary
+[ -n "$QEMU" ] && [ -x "$QEMU" ] || skip "qemu-system-x86_64 is not installed (tools/setup.sh installs qemu-system-x86)"
 BUSYBOX=""
 for b in /bin/busybox /usr/bin/busybox; do
   if [ -x "$b" ] && ! ldd "$b" >/dev/null 2>&1; then BUSYBOX=$b; break; fi  # static: ldd fails
