@@ -1,7 +1,7 @@
 # The CAN stack on a real Linux kernel under qemu (this machine's kernel has
 # no CAN). verge_kernel_test is statically linked from the same sources as
 # verge_can, verge_drive and the parts of verge_common it needs: Debian ships
-# no libspdlog.a or libfmt.a, so spdlog and fmt are used header-only here;
+# no libspdlog.a or libfmt.a, so their compiled parts come from log_impl.cpp;
 # yaml-cpp links from libyaml-cpp.a. tools/kernel/run_qemu.sh builds the
 # initramfs, boots Debian's stock kernel and maps the result back.
 find_library(VERGE_YAML_CPP_STATIC NAMES libyaml-cpp.a)
@@ -14,12 +14,13 @@ endif()
 set(_common ${PROJECT_SOURCE_DIR}/src/common)
 add_executable(verge_kernel_test
   kernel_test_main.cpp
+  log_impl.cpp
   ${VERGE_CAN_SOURCES}
   ${PROJECT_SOURCE_DIR}/src/sim/drive_model.cpp
   ${_common}/error.cpp ${_common}/log.cpp ${_common}/clock.cpp ${_common}/event_loop.cpp
   ${_common}/yaml_util.cpp ${_common}/atomic_file.cpp)
 target_include_directories(verge_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(verge_kernel_test PRIVATE SPDLOG_FMT_EXTERNAL FMT_HEADER_ONLY)
+target_compile_definitions(verge_kernel_test PRIVATE SPDLOG_COMPILED_LIB SPDLOG_FMT_EXTERNAL)
 target_link_libraries(verge_kernel_test PRIVATE ${VERGE_YAML_CPP_STATIC} Threads::Threads)
 target_link_options(verge_kernel_test PRIVATE -static)
 
