@@ -31,3 +31,14 @@ if(VERGE_WITH_DDS)
   add_dependencies(test_deploy_multihost deploy_peer verge_launch)
   target_compile_definitions(test_deploy_multihost PRIVATE VERGE_LAUNCH_BIN="$<TARGET_FILE:verge_launch>")
 endif()
+
+if(VERGE_WITH_DDS)
+  # `verge top` against the stand-ins.
+  verge_add_test(test_deploy_top
+    SOURCES test_top.cpp
+    LABELS deploy dds
+    TIMEOUT 60)
+  add_dependencies(test_deploy_top deploy_peer verge)
+  target_compile_definitions(test_deploy_top PRIVATE DEPLOY_PEER="$<TARGET_FILE:deploy_peer>"
+                                                     VERGE_BIN="$<TARGET_FILE:verge>")
+endif()

@@ -94,7 +94,12 @@ inline RunResult RunProcess(const std::vector<std::string>& argv, const std::str
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   std::vector<std::string> env_strings;
-  for (char** e = environ; e && *e; ++e) env_strings.emplace_back(*e);
+  for (char** e = environ; e && *e; ++e) {
+    const std::string entry(*e);
+    bool overridden = false;
+    for (const auto& x : extra_env) overridden |= x.substr(0, x.find('=') + 1) == entry.substr(0, entry.find('=') + 1);
+    if (!overridden) env_strings.push_back(entry);
+  }
   for (const auto& e : extra_env) env_strings.push_back(e);
   std::vector<char*> envp;
   for (auto& e : env_strings) envp.push_back(e.data());
