@@ -267,12 +267,10 @@ AxisResult Cia402Axis::Command(uint16_t cw, State want, double timeout_s) {
 
 AxisResult Cia402Axis::FaultReset(double timeout_s) {
   if (const AxisResult r = CheckUsable(); r != AxisResult::kOk) return r;
-  const double end = master_.loop().Now() + timeout_s;
-  controlword_ = 0;
+  controlword_ = 0;  // bit 7 must rise
   SendRpdo();
   const AxisResult r = Command(cia402::kCmdFaultReset, State::kSwitchOnDisabled, timeout_s);
   if (r == AxisResult::kOk) fault_.reset();
-  (void)end;
   return r;
 }
 

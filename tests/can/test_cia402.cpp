@@ -238,6 +238,23 @@ TEST(Cia402, SoftwareLimitsClientAndDrive) {
   EXPECT_TRUE(r.drive.statusword() & cia402::kSwInternalLimit);
 }
 
+TEST(Cia402, DriveHonoursRelativeSetPoints) {
+  Rig r;
+  ASSERT_EQ(r.axis.Enable(3.0), AxisResult::kOk);
+  ASSERT_EQ(r.axis.MoveTo(10.0, false, 0.5), AxisResult::kOk);
+  ASSERT_EQ(r.axis.WaitTargetReached(2.0), AxisResult::kOk);
+  // Controlword bit 6 (relative), straight on RPDO1: +5 deg twice.
+  for (int i = 0; i < 2; ++i) {
+    CanFrame f = CanFrame::Make(0x211, {0x7F, 0x00, 0, 0, 0, 0});
+    co::PutU32(f.data.data() + 2, 5000);
+    r.sniffer->Send(f);
+    r.loop->RunFor(0.01);
+    r.sniffer->Send(CanFrame::Make(0x211, {0x0F, 0x00, 0x88, 0x13, 0, 0}));
+    r.loop->RunFor(1.0);
+  }
+  EXPECT_NEAR(r.drive.position_deg(), 20.0, 0.01);
+}
+
 TEST(Cia402, QuickStopAndHalt) {
   Rig r;
   ASSERT_EQ(r.axis.Enable(3.0), AxisResult::kOk);
