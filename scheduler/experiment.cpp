@@ -196,59 +196,77 @@ void MeanCi(const std::vector<double>& v, double& mean, double& lo, double& hi) 
 }  // namespace
 
 ExperimentResult RunExperiment(const ExperimentSpec& spec) {
-  ExperimentResult result;
   // "default": conditional profiles used when published (the scheduler's
   // default); with compare_conditional, "conditional" against "overall".
   std::vector<std::string> variants{spec.compare_conditional ? "conditional" : "default"};
   if (spec.compare_conditional) variants.push_back("overall");
+  std::vector<FrameSample> frames;
+  std::map<std::string, int64_t> flags;
   for (const auto& policy : spec.policies) {
-    std::map<std::string, std::vector<double>> realised_by_variant;
     for (const auto& variant : variants) {
-      PolicyResult s;
-      s.policy = policy;
-      s.profiles = variant;
-      std::vector<double> realised, decision;
       for (uint64_t seed : spec.seeds) {
         RunOutput run = RunOne(spec, policy, variant != "overall", seed);
-        s.calibration_flags += run.calibration_flags;
-        for (const FrameRecord& f : run.frames) {
-          realised.push_back(f.realised_utility);
-          s.predicted_mean += f.predicted_utility;
-          s.requirements += f.requirements;
-          s.requirements_met += f.requirements_met;
-          s.deadline_misses += f.deadline_misses;
-          s.shortened += f.shortened;
-          s.grants += f.grants;
-          decision.insert(decision.end(), f.decision_us.begin(), f.decision_us.end());
-          result.frames.push_back({policy, variant, seed, f});
-        }
+        flags[policy + "/" + variant] += run.calibration_flags;
+        for (const FrameRecord& f : run.frames) frames.push_back({policy, variant, seed, f});
       }
-      s.frames = static_cast<int64_t>(realised.size());
-      if (s.frames) s.predicted_mean /= double(s.frames);
-      MeanCi(realised, s.realised_mean, s.realised_ci_low, s.realised_ci_high);
-      if (!decision.empty()) {
-        std::sort(decision.begin(), decision.end());
-        for (double d : decision) s.decision_us_mean += d;
-        s.decision_us_mean /= double(decision.size());
-        s.decision_us_p99 = decision[std::min(decision.size() - 1, size_t(0.99 * double(decision.size())))];
-        s.decision_us_max = decision.back();
-      }
-      realised_by_variant[variant] = std::move(realised);
-      result.summaries.push_back(s);
-    }
-    if (spec.compare_conditional) {
-      const auto& c = realised_by_variant["conditional"];
-      const auto& o = realised_by_variant["overall"];
-      std::vector<double> diff;
-      for (size_t i = 0; i < std::min(c.size(), o.size()); ++i) diff.push_back(c[i] - o[i]);
-      double m, lo, hi;
-      MeanCi(diff, m, lo, hi);
-      PolicyResult& cs = result.summaries[result.summaries.size() - 2];
-      cs.gain_mean = m;
-      cs.gain_ci_low = lo;
-      cs.gain_ci_high = hi;
     }
   }
+  return SummariseFrames(std::move(frames), flags);
+}
+
+ExperimentResult SummariseFrames(std::vector<FrameSample> frames, const std::map<std::string, int64_t>& flags) {
+  ExperimentResult result;
+  std::vector<std::pair<std::string, std::string>> keys;  // (policy, profiles), first appearance
+  for (const auto& f : frames) {
+    const std::pair<std::string, std::string> k{f.policy, f.profiles};
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+  }
+  std::map<std::pair<std::string, std::string>, std::map<std::pair<uint64_t, uint64_t>, double>> realised_by_key;
+  for (const auto& [policy, variant] : keys) {
+    PolicyResult s;
+    s.policy = policy;
+    s.profiles = variant;
+    std::vector<double> realised, decision;
+    for (const FrameSample& fs : frames) {
+      if (fs.policy != policy || fs.profiles != variant) continue;
+      const FrameRecord& f = fs.record;
+      realised.push_back(f.realised_utility);
+      realised_by_key[{policy, variant}][{fs.seed, f.frame}] = f.realised_utility;
+      s.predicted_mean += f.predicted_utility;
+      s.requirements += f.requirements;
+      s.requirements_met += f.requirements_met;
+      s.deadline_misses += f.deadline_misses;
+      s.shortened += f.shortened;
+      s.grants += f.grants;
+      decision.insert(decision.end(), f.decision_us.begin(), f.decision_us.end());
+    }
+    if (auto it = flags.find(policy + "/" + variant); it != flags.end()) s.calibration_flags = it->second;
+    s.frames = static_cast<int64_t>(realised.size());
+    if (s.frames) s.predicted_mean /= double(s.frames);
+    MeanCi(realised, s.realised_mean, s.realised_ci_low, s.realised_ci_high);
+    if (!decision.empty()) {
+      std::sort(decision.begin(), decision.end());
+      for (double d : decision) s.decision_us_mean += d;
+      s.decision_us_mean /= double(decision.size());
+      s.decision_us_p99 = decision[std::min(decision.size() - 1, size_t(0.99 * double(decision.size())))];
+      s.decision_us_max = decision.back();
+    }
+    result.summaries.push_back(s);
+  }
+  for (PolicyResult& cs : result.summaries) {
+    if (cs.profiles != "conditional") continue;
+    const auto o = realised_by_key.find({cs.policy, "overall"});
+    if (o == realised_by_key.end()) continue;
+    std::vector<double> diff;
+    for (const auto& [key, c] : realised_by_key[{cs.policy, "conditional"}])
+      if (auto it = o->second.find(key); it != o->second.end()) diff.push_back(c - it->second);
+    double m, lo, hi;
+    MeanCi(diff, m, lo, hi);
+    cs.gain_mean = m;
+    cs.gain_ci_low = lo;
+    cs.gain_ci_high = hi;
+  }
+  result.frames = std::move(frames);
   return result;
 }
 

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -69,6 +70,12 @@ struct ExperimentResult {
 };
 
 ExperimentResult RunExperiment(const ExperimentSpec& spec);
+// The table rows from frames (e.g. read back from the scheduler process's
+// frame logs by `verge experiment --live`): one row per (policy, profiles) in
+// order of first appearance; the conditional-over-overall gain pairs frames
+// by (seed, frame). `calibration_flags` per "policy/profiles", if known.
+ExperimentResult SummariseFrames(std::vector<FrameSample> frames,
+                                 const std::map<std::string, int64_t>& calibration_flags = {});
 std::string FormatExperimentTable(const ExperimentSpec& spec, const ExperimentResult& r);
 // summary.csv and frames.csv in `dir` (created), for tools/plots/experiment_plots.py.
 void WriteExperimentCsv(const ExperimentResult& r, const std::string& dir);
