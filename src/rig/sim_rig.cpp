@@ -36,6 +36,10 @@ can::AxisConfig DefaultRigAxis() {
     axis.min_deg = 0;
     axis.max_deg = 30;
   }
+  return WithSimulatorVergenceDynamics(std::move(axis));
+}
+
+can::AxisConfig WithSimulatorVergenceDynamics(can::AxisConfig axis) {
   const DriveConfig dyn = DefaultVergenceDrive();
   axis.drive_limits = dyn.limits;
   axis.settling = dyn.settling;

@@ -41,6 +41,10 @@ struct RigConfig {
 // (the simulator's Table 1 model). Falls back to built-in values if the file
 // is absent (InputError if it is present but bad).
 can::AxisConfig DefaultRigAxis();
+// `axis` with the drive dynamics of DefaultVergenceDrive() and a motion
+// profile at the drive's limits (what DefaultRigAxis() applies to the file);
+// sim_head and the vergence component use it for the vergence axis.
+can::AxisConfig WithSimulatorVergenceDynamics(can::AxisConfig axis);
 
 struct TrialSetup {
   int class_index = 0;

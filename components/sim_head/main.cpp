@@ -1,0 +1,62 @@
+// sim_head: the simulated stereo head as a process. See sim_head_app.h and
+// docs/COMPONENTS.md.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "common/error.h"
+#include "common/log.h"
+#include "dds/participant.h"
+#include "sim_head/sim_head_app.h"
+
+int main(int argc, char** argv) {
+  using namespace verge;
+  component::BlockProcessSignals();
+  CLI::App app{"sim_head: the simulated stereo head (CiA 402 drives on CAN, StereoFrame over DDS)"};
+  std::string config_path = std::string(VERGE_SOURCE_DIR) + "/deploy/config/sim_head.yaml";
+  std::optional<std::string> bus, scene, scenario, log_level;
+  std::optional<double> time_scale, change_every, frame_rate;
+  std::optional<int> domain;
+  std::optional<uint64_t> seed;
+  app.add_option("--config", config_path, "YAML configuration (deploy/config/sim_head.yaml)")->capture_default_str();
+  app.add_option("--bus", bus, "CAN transport: udp:127.0.0.1:<local>:<remote> or socketcan:<ifname>");
+  app.add_option("--scene", scene, "scene file (deploy/scenes/*.yaml); replaces the configured scene/scenario");
+  app.add_option("--scenario", scenario, "scenario file (deploy/scenarios/*.yaml): scene changes draw a class");
+  app.add_option("--change-scene-every", change_every, "change the scene every S clock seconds (0: on SIGUSR1 only)");
+  app.add_option("--frame-rate", frame_rate, "frames per clock second (default 30)");
+  app.add_option("--time-scale", time_scale, "run this many times faster than real time (default 1)");
+  app.add_option("--domain", domain, "DDS domain id (default: configuration, else $VERGE_DDS_DOMAIN, else 0)");
+  app.add_option("--seed", seed, "seed of the scenes and the sensor noise");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    sim_head::SimHeadConfig c = sim_head::LoadSimHeadConfig(config_path);
+    c.domain_id = verge::dds::DomainIdFromEnvironment(c.domain_id);
+    if (bus) c.bus = *bus;
+    if (scene) c.scene = *scene, c.scenario.clear();
+    if (scenario) c.scenario = *scenario, c.scene.clear();
+    if (change_every) c.change_scene_every_s = *change_every;
+    if (frame_rate) {
+      if (!(*frame_rate >= 1 && *frame_rate <= 240)) throw InputError("--frame-rate", "must be in [1, 240]");
+      c.camera.frame_period_s = 1.0 / *frame_rate;
+    }
+    if (time_scale) c.time_scale = *time_scale;
+    if (domain) c.domain_id = *domain;
+    if (seed) c.seed = *seed;
+    if (log_level) c.log_level = *log_level;
+    log::Init("sim_head", c.log_level);
+    sim_head::ValidateSimHeadConfig(c, config_path + " (with the command line)");
+    sim_head::SimHeadApp head(std::move(c));
+    return head.Run();
+  } catch (const InputError& e) {
+    std::cerr << "sim_head: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "sim_head: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}

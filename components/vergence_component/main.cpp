@@ -1,0 +1,79 @@
+// vergence_component: learned, time-constrained vergence served to the
+// scheduler over DDS. See vergence_app.h and docs/COMPONENTS.md.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "common/error.h"
+#include "common/log.h"
+#include "dds/participant.h"
+#include "vergence_component/vergence_app.h"
+
+int main(int argc, char** argv) {
+  using namespace verge;
+  component::BlockProcessSignals();
+  CLI::App app{"vergence_component: executes granted budgets of vergence cycles and publishes its profiles"};
+  std::string config_path = std::string(VERGE_SOURCE_DIR) + "/deploy/config/vergence_component.yaml";
+  std::optional<std::string> task, bus, qtable, profiles, camera, log_level, train_out, train_scenario;
+  std::vector<std::string> axes;
+  std::optional<double> time_scale;
+  std::optional<int> domain;
+  std::optional<int64_t> train_trials, eval_trials;
+  bool train = false, train_only = false, online = false;
+  app.add_option("--config", config_path, "YAML configuration (deploy/config/vergence_component.yaml)")->capture_default_str();
+  app.add_option("--task", task, "task name in profiles, grants, outcomes and telemetry");
+  app.add_option("--bus", bus, "CAN transport: udp:127.0.0.1:<local>:<remote> or socketcan:<ifname>");
+  app.add_option("--axis", axes, "axis file (repeat; replaces the configured axes)");
+  app.add_option("--qtable", qtable, "Q-table file (verge train)");
+  app.add_option("--profiles", profiles, "profiles file (verge evaluate)");
+  app.add_flag("--train", train, "train on the in-process rig and evaluate first, then serve");
+  app.add_flag("--train-only", train_only, "train and evaluate (as --train), write the files and exit");
+  app.add_option("--train-trials", train_trials, "training trials with --train");
+  app.add_option("--eval-trials", eval_trials, "evaluation trials per policy with --train");
+  app.add_option("--train-out", train_out, "folder for the trained qtable.yaml and profiles.yaml");
+  app.add_option("--train-scenario", train_scenario, "scenario for --train (default: the procedural one)");
+  app.add_flag("--online-learning", online, "keep learning from the executed grants (off by default)");
+  app.add_option("--camera", camera, "dds (StereoFrame topic) or video (camera.video in the configuration)");
+  app.add_option("--time-scale", time_scale, "run this many times faster than real time (default 1)");
+  app.add_option("--domain", domain, "DDS domain id (default: configuration, else $VERGE_DDS_DOMAIN, else 0)");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    component::VergenceConfig c = component::LoadVergenceConfig(config_path);
+    c.domain_id = verge::dds::DomainIdFromEnvironment(c.domain_id);
+    if (task) c.task = *task;
+    if (bus) c.bus = *bus;
+    if (!axes.empty()) c.axes = axes;
+    if (qtable) c.qtable = *qtable;
+    if (profiles) c.profiles = *profiles;
+    if (train) c.train.enabled = true;
+    if (train_trials) c.train.trials = *train_trials;
+    if (eval_trials) c.train.eval_trials = *eval_trials;
+    if (train_out) c.train.out = *train_out;
+    if (train_scenario) c.train.scenario = *train_scenario;
+    if (online) c.online.enabled = true;
+    if (camera) c.camera_source = *camera;
+    if (time_scale) c.time_scale = *time_scale;
+    if (domain) c.domain_id = *domain;
+    if (log_level) c.log_level = *log_level;
+    if (train_only) c.train.enabled = true;
+    log::Init("vergence_component", c.log_level);
+    component::ValidateVergenceConfig(c, config_path + " (with the command line)");
+    if (train_only) {
+      component::TrainAndEvaluate(c.train, c.task);
+      return kExitOk;
+    }
+    component::VergenceApp vergence(std::move(c));
+    return vergence.Run();
+  } catch (const InputError& e) {
+    std::cerr << "vergence_component: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "vergence_component: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}

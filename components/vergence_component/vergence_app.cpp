@@ -1,0 +1,448 @@
+#include "vergence_component/vergence_app.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "can/bus_factory.h"
+#include "common/error.h"
+#include "common/log.h"
+#include "dds/convert.h"
+#include "profiles/profile_file.h"
+#include "rig/evaluator.h"
+#include "rig/scenario.h"
+#include "rig/sim_rig.h"
+#include "rig/trainer.h"
+#include "sim/scene.h"
+
+namespace verge::component {
+namespace {
+
+std::shared_ptr<spdlog::logger> Log() {
+  static auto log = log::Get("vergence");
+  return log;
+}
+
+double Clamp(double v, double lim) { return std::isfinite(v) ? std::clamp(v, -lim, lim) : 0.0; }
+
+dds::msg::DriveState DriveStateOf(const can::Cia402Axis& axis) {
+  switch (axis.drive_state()) {
+    case can::cia402::State::kOperationEnabled:
+      return axis.target_reached() ? dds::msg::DRIVE_IDLE : dds::msg::DRIVE_MOVING;
+    case can::cia402::State::kFault:
+    case can::cia402::State::kFaultReactionActive:
+      return dds::msg::DRIVE_FAULT;
+    default:
+      return dds::msg::DRIVE_DISABLED;
+  }
+}
+
+// The Q-table with `min_alpha` as its fixed minimum step size (online learning).
+QTable WithMinAlpha(const QTable& table, double min_alpha) {
+  LearningConfig cfg = table.config();
+  cfg.min_alpha = min_alpha;
+  QTable out(cfg);
+  out.raw_q() = table.raw_q();
+  out.raw_visits_sa() = table.raw_visits_sa();
+  out.raw_visits_s() = table.raw_visits_s();
+  return out;
+}
+
+}  // namespace
+
+Learned TrainAndEvaluate(const TrainConfig& t, const std::string& task) {
+  Log()->warn("training trials={} then evaluating trials={} out={}", t.trials, t.eval_trials, t.out);
+  const Scenario scenario = t.scenario.empty() ? ProceduralScenario(true) : LoadScenario(t.scenario, DefaultTextureDir());
+  LearningConfig lc;
+  lc.training_trials = static_cast<int>(t.trials);
+  lc.Validate("train");
+  std::filesystem::create_directories(t.out);
+  LearnerState state{QTable(lc)};
+  state.scenario = scenario.name;
+  RigConfig rc;
+  rc.vergence_axis = DefaultRigAxis();
+  rc.seed = t.seed;
+  {
+    SimRig rig(scenario, rc);
+    TrainOptions opt;
+    opt.trials = t.trials;
+    opt.seed = t.seed;
+    opt.checkpoint_path = t.out + "/qtable.yaml";  // atomic checkpoints, resumed if present
+    Trainer(rig, state, opt).Run();
+  }
+  const int K = state.table.config().max_cycles;
+  Evaluator ev(scenario, rc, &state.table, Baselines{}, K);
+  EvalOptions eo;
+  eo.trials = t.eval_trials;
+  eo.threads = 2;
+  eo.policies = {"specialised", "iterated-1", "shortcut-5"};
+  Learned out;
+  out.profiles = ProfilesFromTrials(ev.Run(eo), task, K, UnixTimeNow());
+  SaveProfiles(t.out + "/profiles.yaml", out.profiles);
+  out.learner = std::make_unique<LearnerState>(std::move(state));
+  Log()->warn("trained: {}/qtable.yaml, {}/profiles.yaml", t.out, t.out);
+  return out;
+}
+
+VergenceApp::VergenceApp(VergenceConfig config)
+    : config_(std::move(config)), matcher_(FoveaConfig{}), tracker_(config_.task) {
+  ValidateVergenceConfig(config_, "vergence_component configuration");
+  LoadOrTrain();
+  loop_ = EventLoop::MakeReal(config_.time_scale);
+  clock_.emplace(*loop_);
+  // DDS before the drives: creating a participant takes a while, and once the
+  // axes are up the loop must keep running to keep the heartbeats going.
+  participant_ = std::make_unique<dds::Participant>(
+      dds::ParticipantOptions{.domain_id = config_.domain_id, .name = "vergence-" + config_.task});
+  if (config_.camera_source == "dds") {
+    camera_ = std::make_unique<DdsStereoCamera>(*loop_, *clock_, *participant_, config_.sync_tolerance_s);
+  } else {
+    camera_ = std::make_unique<VideoStereoCamera>(*loop_, config_.video);
+  }
+  profile_writer_ = std::make_unique<dds::Writer<dds::msg::PerformanceProfile>>(*participant_);
+  outcome_writer_ = std::make_unique<dds::Writer<dds::msg::TaskOutcome>>(*participant_);
+  telemetry_writer_ = std::make_unique<dds::Writer<dds::msg::VergenceTelemetry>>(*participant_);
+  BootAxes();
+  // The grant reader last: no grant arrives before everything that serves it exists.
+  grant_reader_ = std::make_unique<dds::Reader<dds::msg::CycleGrant>>(
+      *participant_, dds::Reader<dds::msg::CycleGrant>::Options{
+                         .on_sample = [this](const dds::msg::CycleGrant& g, const dds::SampleMeta&) { OnGrant(g); }});
+  Log()->info("up task={} bus={} domain={} time_scale={} K={} profiles={} camera={}", config_.task, bus_->name(),
+              config_.domain_id, config_.time_scale, max_k_, profiles_.size(), config_.camera_source);
+}
+
+VergenceApp::~VergenceApp() {
+  // Reverse order of creation: the grant reader, the axes, the master and the
+  // bus, then the other DDS entities and the participant.
+  grant_reader_.reset();
+  axes_.clear();
+  master_.reset();
+  bus_.reset();
+  telemetry_writer_.reset();
+  outcome_writer_.reset();
+  profile_writer_.reset();
+  camera_.reset();
+  participant_.reset();
+}
+
+void VergenceApp::LoadOrTrain() {
+  if (config_.train.enabled) {
+    Learned learned = TrainAndEvaluate(config_.train, config_.task);
+    learner_ = std::move(learned.learner);
+    profiles_ = std::move(learned.profiles);
+  } else {
+    learner_ = std::make_unique<LearnerState>(LoadLearnerState(config_.qtable));
+    profiles_ = LoadProfiles(config_.profiles);
+  }
+  max_k_ = learner_->table.config().max_cycles;
+  if (profiles_.empty()) throw InputError(config_.profiles, "holds no profile");
+  for (auto& p : profiles_) {
+    p.task = config_.task;
+    if (p.max_k() != max_k_) {
+      throw InputError(config_.profiles, "profile '" + p.policy + "' has K = " + std::to_string(p.max_k()) +
+                                             " but the Q-table has K = " + std::to_string(max_k_));
+    }
+  }
+  if (config_.online.enabled) {
+    learner_->table = WithMinAlpha(learner_->table, config_.online.min_alpha);
+    explorer_ = std::make_unique<Explorer>(learner_->table, learner_->seed ^ 0x9e3779b97f4a7c15ULL);
+    if (!learner_->explorer_rng.empty()) explorer_->LoadRng(learner_->explorer_rng);
+    if (config_.online.checkpoint.empty()) config_.online.checkpoint = config_.qtable + ".online.yaml";
+  }
+}
+
+void VergenceApp::BootAxes() {
+  bus_ = can::MakeBus(*loop_, config_.bus);
+  can::MasterConfig mc;
+  mc.sync_period_s = config_.sync_period_s;
+  master_ = std::make_unique<can::CanOpenMaster>(*loop_, *bus_, mc);
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                             std::chrono::duration<double>(config_.boot_wait_s));
+  for (const std::string& file : config_.axes) {
+    can::AxisConfig axis = ScaleHeartbeats(can::LoadAxisConfig(file), config_.time_scale);
+    if (axis.name == "vergence" && config_.vergence_simulator_dynamics) axis = WithSimulatorVergenceDynamics(std::move(axis));
+    axes_.push_back(std::make_unique<can::Cia402Axis>(*master_, axis));
+    can::Cia402Axis& a = *axes_.back();
+    AxisResult r = a.Boot();
+    while (r != AxisResult::kOk && std::chrono::steady_clock::now() < give_up && !stop_) r = a.Boot();
+    if (r != AxisResult::kOk) {
+      throw std::runtime_error("axis " + axis.name + " (node 0x" + fmt::format("{:02x}", axis.node_id) +
+                               ") did not boot on " + bus_->name() + " within " + std::to_string(config_.boot_wait_s) +
+                               " s: " + ToString(r) + (a.fault() ? " (" + a.fault()->message + ")" : ""));
+    }
+    if ((r = a.Enable(1.0)) != AxisResult::kOk) {
+      throw std::runtime_error("axis " + axis.name + " did not enable: " + ToString(r));
+    }
+    if (axis.name == "vergence") vergence_ = &a;
+    if (axis.name == "pan") pan_ = &a;
+    if (axis.name == "tilt") tilt_ = &a;
+    Log()->info("axis={} booted and enabled position_deg={:.3f}", axis.name, a.actual_position_deg());
+  }
+  if (!vergence_) throw InputError("axes", "no axis named 'vergence' among the axis files");
+  head_still_since_s_ = loop_->Now();
+}
+
+void VergenceApp::PublishProfiles() {
+  for (const PerformanceProfile& p : profiles_) {
+    if (profile_writer_->Write(dds::ToMsg(p))) ++stats_.profile_publications;
+  }
+  last_republish_unix_s_ = UnixTimeNow();
+  profiles_dirty_ = false;
+}
+
+void VergenceApp::OnGrant(const dds::msg::CycleGrant& grant) {
+  const double received = UnixTimeNow();
+  const auto r = tracker_.Accept(grant, received);
+  if (!r.acts()) {
+    if (r.decision != dds::GrantTracker::Decision::kIgnoreOtherTask) {
+      Log()->info("grant {} rev {} ignored: {} {}", dds::ToString(grant.id()), grant.revision(), ToString(r.decision),
+                  r.reason);
+    }
+    loop_->Post([this] { ++stats_.grants_ignored; });
+    return;
+  }
+  loop_->Post([this, grant, r, received] { ApplyDecision(grant, r, received); });
+}
+
+int VergenceApp::RunBudgetFor(int total) const {
+  return config_.online.enabled ? total : std::min(total, max_k_);
+}
+
+void VergenceApp::ApplyDecision(const dds::msg::CycleGrant& grant, dds::GrantTracker::Result r, double received) {
+  using D = dds::GrantTracker::Decision;
+  const auto key = dds::KeyOf(grant.id());
+  if (r.decision == D::kStart) {
+    ++stats_.grants_started;
+    queue_.push_back(Pending{grant, r.cycles, grant.revision(), received});
+    return;
+  }
+  ++stats_.revisions;
+  if (current_ && dds::KeyOf(current_->grant.id()) == key) {
+    current_->total = r.cycles;
+    current_->revision = grant.revision();
+    if (current_executor_) current_executor_->SetBudget(RunBudgetFor(r.cycles));
+    Log()->info("grant {} revised to {} cycles (rev {})", dds::ToString(grant.id()), r.cycles, grant.revision());
+    return;
+  }
+  for (auto it = queue_.begin(); it != queue_.end(); ++it) {
+    if (dds::KeyOf(it->grant.id()) != key) continue;
+    it->total = r.cycles;
+    it->revision = grant.revision();
+    if (r.cycles == 0) {
+      Pending p = *it;
+      queue_.erase(it);
+      PublishOutcome(p, 0, 0, 0, nullptr, "");
+    }
+    return;
+  }
+}
+
+void VergenceApp::PublishTelemetry(const Pending& p, const CycleRecord& rec) {
+  Log()->debug("grant {} cycle {} dropped={} valid={} reason='{}' p_px={:.2f} action_deg={:.2f} duration_s={:.3f}",
+               dds::ToString(p.grant.id()), rec.tick, rec.dropped, rec.valid, rec.invalid_reason, rec.obs.p_px,
+               rec.adjustment_deg, rec.duration_s);
+  dds::msg::VergenceTelemetry t;
+  t.task(config_.task);
+  t.grant_id(p.grant.id());
+  t.cycle_index(static_cast<uint16_t>(std::clamp(rec.tick, 0, 65535)));
+  t.frame_sequence(rec.frame_exposure_s != 0 ? camera_->SequenceOf(rec.frame_exposure_s) : 0);
+  t.dropped(rec.dropped);
+  t.match_valid(rec.valid);
+  t.p_col(std::clamp(rec.obs.p_col, -dds::kMaxAbsColumn, dds::kMaxAbsColumn));
+  t.p2_col(std::clamp(rec.obs.p2_col, -dds::kMaxAbsColumn, dds::kMaxAbsColumn));
+  t.p_px(Clamp(rec.obs.p_px, dds::kMaxAbsPPx));
+  t.action_deg(Clamp(rec.adjustment_deg, 360.0));
+  t.vergence_deg(Clamp(vergence_->actual_position_deg(), 360.0));
+  t.pan_deg(pan_ ? Clamp(pan_->actual_position_deg(), 360.0) : 0.0);
+  t.tilt_deg(tilt_ ? Clamp(tilt_->actual_position_deg(), 360.0) : 0.0);
+  t.cycle_duration_s(std::isfinite(rec.duration_s) ? std::clamp(rec.duration_s, 0.0, dds::kMaxCycleDurationS) : 0.0);
+  t.drive_state(DriveStateOf(*vergence_));
+  t.t_unix_s(UnixTimeNow());
+  if (telemetry_writer_->Write(t)) ++stats_.telemetry;
+}
+
+void VergenceApp::PublishOutcome(const Pending& p, int executed, int dropped, int returned, const BudgetOutcome* out,
+                                 const std::string& failure) {
+  dds::msg::TaskOutcome o;
+  o.grant_id(p.grant.id());
+  o.revision(p.revision);
+  o.task(config_.task);
+  o.cycles_executed(static_cast<uint16_t>(executed));
+  o.cycles_dropped(static_cast<uint16_t>(dropped));
+  o.cycles_returned(static_cast<uint16_t>(std::max(0, returned)));
+  const bool success = out && out->final_valid && out->final_match.reliable;
+  o.success(success);
+  o.final_p_px(out && out->final_valid ? Clamp(out->final_match.p_px, dds::kMaxAbsPPx) : 0.0);
+  // Utility as the paper scores a trial: 1 for success (p, p' adjacent), else 0.
+  o.utility(success ? 1.0 : 0.0);
+  o.finished_at_unix_s(UnixTimeNow());
+  o.failure(failure.substr(0, dds::msg::kMaxReasonLength));
+  if (outcome_writer_->Write(o)) ++stats_.outcomes;
+  tracker_.Finish(p.grant.id());
+}
+
+void VergenceApp::Execute(Pending pending) {
+  current_ = pending;
+  const dds::msg::CycleGrant& g = current_->grant;
+  const double period = g.period_s() > 0 ? g.period_s() : config_.executor.tick_period_s;
+  const double start_s = clock_->ToLoop(g.start_unix_s());
+  int run = RunBudgetFor(current_->total);
+  std::string failure;
+  if (g.deadline_unix_s() > 0) {
+    // Only ticks whose cycle can end by the deadline are run; the rest are returned.
+    const double fit = std::floor((clock_->ToLoop(g.deadline_unix_s()) - std::max(start_s, loop_->Now())) / period + 1e-9);
+    run = std::clamp(static_cast<int>(fit), 0, run);
+  }
+  ExecutorConfig ec = config_.executor;
+  ec.tick_period_s = period;
+  // Set-point acknowledges and frame deliveries cross processes: their
+  // timeouts are wall-clock tolerances, scaled with a faster clock.
+  const double wall = std::max(1.0, config_.time_scale);
+  ec.setpoint_timeout_s *= wall;
+  ec.frame_timeout_s *= wall;
+  BudgetExecutor executor(*loop_, *camera_, *vergence_,
+                          [this](const cv::Mat& l, const cv::Mat& r) { return matcher_.Match(l, r); }, ec);
+  GreedyQPolicy greedy(learner_->table, GreedyQPolicy::Mode::kSpecialised, max_k_, "specialised");
+  std::unique_ptr<LearningPolicy> learning;
+  if (config_.online.enabled) learning = std::make_unique<LearningPolicy>(learner_->table, *explorer_);
+  VergencePolicy& policy = learning ? static_cast<VergencePolicy&>(*learning) : greedy;
+  if (vergence_->fault()) {
+    Log()->warn("vergence drive in fault before grant {}: resetting", dds::ToString(g.id()));
+    vergence_->FaultReset(0.5);
+    vergence_->Enable(1.0);
+  }
+  current_executor_ = &executor;
+  if (stop_) executor.SetBudget(0);
+  std::vector<bool> reported;  // by tick: telemetry published
+  BudgetOutcome out = executor.Run(run, policy, start_s, head_still_since_s_, [&](const CycleRecord& rec) {
+    if (rec.tick >= static_cast<int>(reported.size())) reported.resize(static_cast<size_t>(rec.tick) + 1, false);
+    if (reported[static_cast<size_t>(rec.tick)]) return;
+    reported[static_cast<size_t>(rec.tick)] = true;
+    PublishTelemetry(*current_, rec);
+  });
+  current_executor_ = nullptr;
+  // The executor does not report a cycle dropped while a move was under way: one telemetry per tick all the same.
+  for (const CycleRecord& c : out.cycles) {
+    if (c.tick < static_cast<int>(reported.size()) && reported[static_cast<size_t>(c.tick)]) continue;
+    PublishTelemetry(*current_, c);
+  }
+  // When the head came to rest: the last finished move (the next grant's
+  // first cycle may use a frame exposed after it).
+  for (const CycleRecord& c : out.cycles) {
+    if (c.valid && c.move_done_s > 0) head_still_since_s_ = std::max(head_still_since_s_, c.move_done_s);
+  }
+  if (!out.failure.empty()) {
+    head_still_since_s_ = loop_->Now();
+    failure = out.failure;
+  }
+  if (stop_ && failure.empty() && out.budget_final < out.budget_initial) failure = "component shutting down";
+  const int used = out.executed + out.dropped + out.invalid;
+  // Invalid cycles (no usable frame, axis refused) issued no motor command: reported as dropped.
+  PublishOutcome(*current_, out.executed, out.dropped + out.invalid, current_->total - used, &out, failure);
+  if (config_.online.enabled && out.executed > 0) LearnOnline(out.budget_final, out);
+  current_.reset();
+}
+
+void VergenceApp::LearnOnline(int budget, const BudgetOutcome& out) {
+  TrialRecord rec;
+  rec.policy = "specialised";
+  rec.budget = std::clamp(budget, 1, max_k_);
+  rec.executed = out.executed;
+  rec.dropped = out.dropped;
+  rec.final_valid = out.final_valid;
+  rec.success = out.final_valid && out.final_match.reliable;
+  rec.final_p_col = out.final_match.p_col;
+  rec.final_p_px = out.final_match.p_px;
+  rec.true_error_deg = rec.true_offset_px = std::nan("");
+  rec.scene_class = "online";
+  for (const auto& c : out.cycles) {
+    if (c.valid) {
+      rec.cycle_durations_s.push_back(c.duration_s);
+      rec.cycle_actions_deg.push_back(std::abs(c.adjustment_deg));
+    }
+  }
+  recent_.push_back(std::move(rec));
+  while (static_cast<int>(recent_.size()) > config_.online.window) recent_.pop_front();
+  ++learner_->trials_done;
+  profiles_dirty_ = true;
+  if (++grants_since_checkpoint_ >= config_.online.checkpoint_every) {
+    grants_since_checkpoint_ = 0;
+    learner_->explorer_rng = explorer_->SaveRng();
+    try {
+      SaveLearnerState(config_.online.checkpoint, *learner_);  // atomic: temporary file, fsync, rename
+      ++stats_.checkpoints;
+    } catch (const std::exception& e) {
+      Log()->error("checkpoint {} failed: {}", config_.online.checkpoint, e.what());
+    }
+  }
+}
+
+void VergenceApp::Stop() {
+  stop_ = true;
+  loop_->Post([this] {
+    if (current_executor_) current_executor_->SetBudget(0);
+  });
+}
+
+int VergenceApp::Run() {
+  SignalWatch signals(*loop_, [this](int signo) {
+    if (signo == SIGUSR1) return;
+    Log()->info("signal={} stopping", signo);
+    stop_ = true;
+    if (current_executor_) current_executor_->SetBudget(0);  // the grant under way ends at its next tick
+  });
+  // Serve only with a camera that delivers: wait (bounded) for the first pair.
+  const double first_frame_deadline = loop_->Now() + config_.boot_wait_s * config_.time_scale;
+  loop_->RunUntil([this] { return stop_.load() || camera_->pushed() > 0; }, first_frame_deadline);
+  if (camera_->pushed() == 0) {
+    Log()->warn("no stereo pair within {} s; serving anyway (cycles will be invalid until frames arrive)",
+                config_.boot_wait_s);
+  }
+  PublishProfiles();
+  while (!stop_) {
+    loop_->RunUntil([this] { return stop_.load() || !queue_.empty(); }, loop_->Now() + 0.25 * config_.time_scale);
+    if (profiles_dirty_ && UnixTimeNow() - last_republish_unix_s_ >= config_.online.republish_min_interval_s) {
+      // Online learning: the serving profile's budgets with enough recent trials are re-evaluated.
+      const std::vector<TrialRecord> window(recent_.begin(), recent_.end());
+      const auto fresh = ProfilesFromTrials(window, config_.task, max_k_, UnixTimeNow());
+      for (auto& p : profiles_) {
+        if (!p.serving) continue;
+        for (const auto& f : fresh) {
+          if (f.policy != p.policy) continue;
+          for (size_t k = 0; k < f.budgets.size() && k < p.budgets.size(); ++k) {
+            if (static_cast<int>(f.budgets[k].trials) >= config_.online.min_trials) p.budgets[k] = f.budgets[k];
+          }
+          p.computed_at_unix_s = f.computed_at_unix_s;
+        }
+        profile_writer_->Write(dds::ToMsg(p));
+        ++stats_.profile_publications;
+      }
+      last_republish_unix_s_ = UnixTimeNow();
+      profiles_dirty_ = false;
+    }
+    if (!stop_ && !queue_.empty()) {
+      Pending p = queue_.front();
+      queue_.pop_front();
+      Execute(std::move(p));
+    }
+  }
+  // Grants that never started still get their one outcome.
+  while (!queue_.empty()) {
+    PublishOutcome(queue_.front(), 0, 0, queue_.front().total, nullptr, "component shutting down");
+    queue_.pop_front();
+  }
+  grant_reader_.reset();
+  outcome_writer_->WaitForAcknowledgments(1.0);
+  if (config_.online.enabled && learner_) {
+    learner_->explorer_rng = explorer_->SaveRng();
+    SaveLearnerState(config_.online.checkpoint, *learner_);
+  }
+  // Drives stopped: disable every axis (the drive decelerates to standstill).
+  for (auto it = axes_.rbegin(); it != axes_.rend(); ++it) (*it)->Disable(0.5);
+  Log()->info("stopped grants={} ignored={} revisions={} outcomes={} telemetry={}", stats_.grants_started,
+              stats_.grants_ignored, stats_.revisions, stats_.outcomes, stats_.telemetry);
+  return kExitOk;
+}
+
+}  // namespace verge::component

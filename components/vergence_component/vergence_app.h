@@ -1,0 +1,168 @@
+// vergence_component: the learned, time-constrained vergence task as a
+// process (issue 6).
+//
+//  - Loads the Q-table and the performance profiles (or trains first on the
+//    in-process rig and evaluates, when asked), publishes every profile
+//    (reliable, transient-local, keep-last 1 per key) and republishes the
+//    serving one when online learning changes it (at a bounded rate).
+//  - Reads the grants on verge/cycle_grant; GrantTracker keeps delivery
+//    idempotent (a repeated or older revision is ignored, another task's
+//    grants too). Grants are executed one after the other on the loop thread
+//    with BudgetExecutor: the length-k policy for a grant of k <= K cycles;
+//    for k > K the length-K policy and the rest returned in the outcome (or,
+//    with online learning, spent exploring). A later revision shortens the
+//    grant under way (SetBudget: the short-cut behaviour); 0 revokes it.
+//  - Publishes exactly one TaskOutcome per grant and one VergenceTelemetry per
+//    cycle (executed, dropped or invalid).
+//  - The hardware: CiA 402 axis clients (pan, tilt, vergence) on the
+//    configured CAN transport and a StereoCamera: the StereoFrame topic or
+//    real cameras (cv::VideoCapture).
+#pragma once
+
+#include <atomic>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "can/axis_config.h"
+#include "can/canopen_master.h"
+#include "can/cia402_axis.h"
+#include "common/event_loop.h"
+#include "dds/endpoint.h"
+#include "dds/grant_tracker.h"
+#include "learning/learned_policy.h"
+#include "learning/qtable_file.h"
+#include "profiles/performance_profile.h"
+#include "profiles/trial_record.h"
+#include "vergence/executor.h"
+#include "vergence/video_camera.h"
+#include "vergence_component/dds_camera.h"
+#include "vergence_component/process_util.h"
+#include "vision/stereo_match.h"
+
+namespace verge::component {
+
+struct TrainConfig {
+  bool enabled = false;
+  std::string scenario;  // "" = the procedural scenario (no files)
+  int64_t trials = 9667;
+  int64_t eval_trials = 2000;
+  uint64_t seed = 1;
+  std::string out;       // qtable.yaml and profiles.yaml go here
+};
+
+struct OnlineLearningConfig {
+  bool enabled = false;
+  double min_alpha = 0.05;
+  std::string checkpoint;  // Q-table checkpoints (atomic); "" = <qtable>.online.yaml
+  int checkpoint_every = 50;
+  int window = 2000;
+  int min_trials = 30;
+  double republish_min_interval_s = 10.0;  // wall seconds
+};
+
+struct VergenceConfig {
+  std::string task = "vergence";
+  std::string bus = "udp:127.0.0.1:29001:29000";
+  double time_scale = 1.0;
+  int domain_id = 0;
+  std::vector<std::string> axes;
+  bool vergence_simulator_dynamics = true;
+  double boot_wait_s = 15.0;  // wall seconds to wait for the drives to appear on the bus
+  double sync_period_s = 0.05;
+  std::string qtable, profiles;
+  TrainConfig train;
+  std::string camera_source = "dds";  // dds | video
+  double sync_tolerance_s = 0.005;
+  VideoCameraConfig video;
+  ExecutorConfig executor;
+  OnlineLearningConfig online;
+  std::string log_level;
+};
+
+VergenceConfig LoadVergenceConfig(const std::string& path);
+void ValidateVergenceConfig(const VergenceConfig& c, const std::string& where);
+
+// Trains on the in-process rig (virtual clock), evaluates the Q-table
+// policies (specialised, iterated-1, shortcut-5) and writes
+// <out>/qtable.yaml and <out>/profiles.yaml (atomically).
+struct Learned {
+  std::unique_ptr<LearnerState> learner;
+  std::vector<PerformanceProfile> profiles;
+};
+Learned TrainAndEvaluate(const TrainConfig& train, const std::string& task);
+
+// Counters, for logs and tests.
+struct VergenceStats {
+  uint64_t grants_started = 0, grants_ignored = 0, revisions = 0, outcomes = 0, telemetry = 0;
+  uint64_t profile_publications = 0, checkpoints = 0;
+};
+
+class VergenceApp {
+ public:
+  explicit VergenceApp(VergenceConfig config);
+  ~VergenceApp();
+  // Serves grants until SIGINT/SIGTERM (or Stop()); returns the exit status.
+  int Run();
+  void Stop();
+  const VergenceStats& stats() const { return stats_; }
+
+ private:
+  struct Pending {
+    dds::msg::CycleGrant grant;
+    int total = 0;          // the latest total of cycles (revisions change it)
+    uint32_t revision = 0;  // the latest applied revision
+    double received_unix_s = 0;
+  };
+  void LoadOrTrain();
+  void BootAxes();
+  void PublishProfiles();
+  void OnGrant(const dds::msg::CycleGrant& grant);                 // DDS thread
+  void ApplyDecision(const dds::msg::CycleGrant& grant, dds::GrantTracker::Result r, double received);  // loop
+  void Execute(Pending pending);
+  void PublishOutcome(const Pending& p, int executed, int dropped, int returned, const BudgetOutcome* out,
+                      const std::string& failure);
+  void PublishTelemetry(const Pending& p, const CycleRecord& rec);
+  void LearnOnline(int budget, const BudgetOutcome& out);
+  int RunBudgetFor(int total) const;  // cycles the executor runs for a grant of `total`
+
+  VergenceConfig config_;
+  std::unique_ptr<EventLoop> loop_;
+  std::optional<ClockMap> clock_;
+  std::atomic<bool> stop_{false};
+  // Learned state.
+  std::unique_ptr<LearnerState> learner_;
+  std::vector<PerformanceProfile> profiles_;
+  int max_k_ = 5;
+  std::unique_ptr<Explorer> explorer_;
+  std::deque<TrialRecord> recent_;
+  int grants_since_checkpoint_ = 0;
+  double last_republish_unix_s_ = 0;
+  bool profiles_dirty_ = false;
+  FovealMatcher matcher_;
+  // Hardware.
+  std::unique_ptr<can::CanBus> bus_;
+  std::unique_ptr<can::CanOpenMaster> master_;
+  std::vector<std::unique_ptr<can::Cia402Axis>> axes_;
+  can::Cia402Axis* vergence_ = nullptr;
+  can::Cia402Axis* pan_ = nullptr;
+  can::Cia402Axis* tilt_ = nullptr;
+  double head_still_since_s_ = 0;
+  // DDS (created after the hardware, deleted before it).
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<PushedStereoCamera> camera_;
+  std::unique_ptr<dds::Writer<dds::msg::PerformanceProfile>> profile_writer_;
+  std::unique_ptr<dds::Writer<dds::msg::TaskOutcome>> outcome_writer_;
+  std::unique_ptr<dds::Writer<dds::msg::VergenceTelemetry>> telemetry_writer_;
+  dds::GrantTracker tracker_;
+  std::unique_ptr<dds::Reader<dds::msg::CycleGrant>> grant_reader_;
+  // Loop-thread state of the grants.
+  std::deque<Pending> queue_;
+  std::optional<Pending> current_;
+  BudgetExecutor* current_executor_ = nullptr;
+  VergenceStats stats_;
+};
+
+}  // namespace verge::component

@@ -1,0 +1,24 @@
+# Multi-process tests of sim_head and vergence_component (issue 6). Each test
+# case is its own process (gtest_discover_tests): its own DDS domain and UDP
+# ports, children always killed. The Q-table and profiles they serve are
+# trained once by the fixture test components_learn (vergence_component
+# --train-only); a test run outside ctest trains them itself when missing.
+if(NOT VERGE_WITH_DDS)
+  return()
+endif()
+set(_learned ${PROJECT_BINARY_DIR}/components_learned)
+add_executable(test_components test_components.cpp)
+target_link_libraries(test_components PRIVATE verge_dds verge_profiles verge_common GTest::gtest_main Threads::Threads)
+target_include_directories(test_components PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_components PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                                                   COMPONENTS_LEARNED_DIR="${_learned}")
+add_dependencies(test_components sim_head vergence_component)
+add_test(NAME components_learn
+         COMMAND vergence_component --train-only --train-trials 400 --eval-trials 40 --train-out ${_learned}
+                 --task vergence)
+set_tests_properties(components_learn PROPERTIES FIXTURES_SETUP components_learned TIMEOUT 600
+                     ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 LABELS components)
+gtest_discover_tests(test_components DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 LABELS components
+                                FIXTURES_REQUIRED components_learned)

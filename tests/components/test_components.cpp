@@ -1,0 +1,284 @@
+// Multi-process tests of issue 6: sim_head and vergence_component as child
+// processes, each test with its own DDS domain and UDP ports for CAN, and a
+// test participant in the scheduler's role.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <set>
+
+#include "component_test_util.h"
+#include "profiles/profile_file.h"
+
+namespace verge::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Components : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    domain_ = TestDomain();
+    const int port = TestCanPort();
+    dir_ = fs::temp_directory_path() / ("verge_components_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    task_ = "vergence_" + std::to_string(::getpid());
+    sim_bus_ = "udp:127.0.0.1:" + std::to_string(port) + ":" + std::to_string(port + 1);
+    comp_bus_ = "udp:127.0.0.1:" + std::to_string(port + 1) + ":" + std::to_string(port);
+    ::setenv("VERGE_DDS_DOMAIN", std::to_string(domain_).c_str(), 1);
+    learned_ = COMPONENTS_LEARNED_DIR;
+    if (!fs::exists(learned_ / "profiles.yaml")) {
+      // Outside ctest (no fixture): train here, bounded.
+      Child train({Bin("vergence_component"), "--train-only", "--train-trials", "400", "--eval-trials", "40",
+                   "--train-out", learned_.string()},
+                  (dir_ / "train.log").string());
+      ASSERT_TRUE(WaitUntil([&] { return !train.Running(); }, 600.0)) << "training did not finish";
+      ASSERT_TRUE(fs::exists(learned_ / "profiles.yaml"));
+    }
+  }
+  void TearDown() override {
+    component_.reset();
+    head_.reset();
+    if (HasFailure()) {
+      for (const char* log : {"sim_head.log", "vergence.log"}) {
+        std::ifstream in(dir_ / log);
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (text.size() > 6000) text = text.substr(text.size() - 6000);
+        std::cerr << "---- " << log << " ----\n" << text << "\n";
+      }
+    }
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  // Starts both processes at `time_scale` and waits for the component's profiles.
+  void Start(double time_scale, std::vector<std::string> head_args = {}, std::vector<std::string> comp_args = {}) {
+    const std::string scale = std::to_string(time_scale);
+    std::vector<std::string> h = {Bin("sim_head"), "--bus", sim_bus_, "--domain", std::to_string(domain_),
+                                  "--time-scale", scale, "--log-level", "info"};
+    h.insert(h.end(), head_args.begin(), head_args.end());
+    head_ = std::make_unique<Child>(h, (dir_ / "sim_head.log").string());
+    std::vector<std::string> c = {Bin("vergence_component"), "--bus", comp_bus_, "--domain", std::to_string(domain_),
+                                  "--task", task_, "--time-scale", scale, "--qtable",
+                                  (learned_ / "qtable.yaml").string(), "--profiles",
+                                  (learned_ / "profiles.yaml").string(), "--log-level", "debug"};
+    c.insert(c.end(), comp_args.begin(), comp_args.end());
+    component_ = std::make_unique<Child>(c, (dir_ / "vergence.log").string());
+  }
+
+  std::unique_ptr<dds::Reader<dds::msg::PerformanceProfile>> ProfileReader(
+      dds::Participant& p, std::map<std::string, dds::msg::PerformanceProfile>* seen, std::mutex* mutex) {
+    return std::make_unique<dds::Reader<dds::msg::PerformanceProfile>>(
+        p, dds::Reader<dds::msg::PerformanceProfile>::Options{
+               .on_sample = [=, this](const dds::msg::PerformanceProfile& prof, const dds::SampleMeta&) {
+                 if (prof.task().to_string() != task_) return;
+                 std::lock_guard lock(*mutex);
+                 (*seen)[prof.policy().to_string() + "|" + prof.condition().to_string()] = prof;
+               }});
+  }
+
+  // Waits until the component serves (its profiles arrived at `peer`).
+  void WaitForService(SchedulerPeer& peer) {
+    std::mutex mutex;
+    std::map<std::string, dds::msg::PerformanceProfile> seen;
+    auto reader = ProfileReader(peer.participant(), &seen, &mutex);
+    const bool up = WaitUntil([&] {
+      std::lock_guard lock(mutex);
+      return !seen.empty() && peer.grants().matched_readers() >= 1;
+    }, 150.0);
+    ASSERT_TRUE(up) << "the component never published its profiles / matched the grant writer";
+    ASSERT_TRUE(head_->Running()) << "sim_head exited";
+    ASSERT_TRUE(component_->Running()) << "vergence_component exited";
+  }
+
+  std::vector<dds::msg::TaskOutcome> AwaitOutcome(SchedulerPeer& peer, uint64_t seq, double timeout_s = 60.0) {
+    WaitUntil([&] { return !peer.OutcomesOf(seq).empty(); }, timeout_s);
+    return peer.OutcomesOf(seq);
+  }
+
+  int domain_ = 0;
+  fs::path dir_, learned_;
+  std::string task_, sim_bus_, comp_bus_;
+  std::unique_ptr<Child> head_, component_;
+};
+
+TEST_F(Components, LateJoiningReaderReceivesEveryProfile) {
+  Start(4.0);
+  SchedulerPeer peer(domain_);
+  WaitForService(peer);
+  const auto expected = LoadProfiles((learned_ / "profiles.yaml").string());
+  ASSERT_EQ(expected.size(), 3u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // A participant that joins after the publication.
+  dds::Participant late(dds::ParticipantOptions{.domain_id = domain_, .name = "late-joiner"});
+  std::mutex mutex;
+  std::map<std::string, dds::msg::PerformanceProfile> seen;
+  auto reader = ProfileReader(late, &seen, &mutex);
+  EXPECT_TRUE(WaitUntil([&] {
+    std::lock_guard lock(mutex);
+    return seen.size() >= expected.size();
+  }, 10.0));
+  std::lock_guard lock(mutex);
+  ASSERT_EQ(seen.size(), expected.size());
+  int serving = 0;
+  for (const auto& p : expected) {
+    auto it = seen.find(p.policy + "|" + p.condition);
+    ASSERT_NE(it, seen.end()) << "profile " << p.policy << " missing";
+    ASSERT_EQ(it->second.budgets().size(), p.budgets.size());
+    for (size_t k = 0; k < p.budgets.size(); ++k) {
+      EXPECT_EQ(it->second.budgets()[k].k(), k + 1);
+      EXPECT_DOUBLE_EQ(it->second.budgets()[k].success_rate(), p.budgets[k].success_rate);
+      EXPECT_EQ(it->second.budgets()[k].trials(), p.budgets[k].trials);
+    }
+    serving += it->second.serving() ? 1 : 0;
+  }
+  EXPECT_EQ(serving, 1);
+  EXPECT_TRUE(seen.at("specialised|").serving());
+}
+
+TEST_F(Components, GrantOfKCyclesGivesOneOutcomeAndTelemetryPerCycle) {
+  Start(4.0);
+  SchedulerPeer peer(domain_);
+  WaitForService(peer);
+  for (int k : {1, 3}) {
+    const uint64_t seq = static_cast<uint64_t>(k);
+    ASSERT_TRUE(peer.grants().Write(SchedulerPeer::MakeGrant(task_, seq, k)));
+    const auto outs = AwaitOutcome(peer, seq);
+    ASSERT_EQ(outs.size(), 1u) << "k=" << k;
+    const auto& o = outs.front();
+    EXPECT_EQ(o.cycles_executed() + o.cycles_dropped(), k) << "failure: " << o.failure().to_string();
+    EXPECT_EQ(o.cycles_returned(), 0);
+    EXPECT_GE(o.cycles_executed(), 1);
+    EXPECT_EQ(o.failure().to_string(), "");
+    EXPECT_EQ(o.task().to_string(), task_);
+    ASSERT_TRUE(WaitUntil([&] { return peer.TelemetryOf(seq).size() >= static_cast<size_t>(k); }, 5.0));
+    std::set<int> cycles;
+    for (const auto& t : peer.TelemetryOf(seq)) cycles.insert(t.cycle_index());
+    EXPECT_EQ(cycles.size(), static_cast<size_t>(k));
+    EXPECT_EQ(*cycles.rbegin(), k - 1);
+  }
+  // More than K = 5: the length-K policy, the rest returned.
+  ASSERT_TRUE(peer.grants().Write(SchedulerPeer::MakeGrant(task_, 8, 8)));
+  const auto outs = AwaitOutcome(peer, 8);
+  ASSERT_EQ(outs.size(), 1u);
+  EXPECT_EQ(outs[0].cycles_executed() + outs[0].cycles_dropped(), 5);
+  EXPECT_EQ(outs[0].cycles_returned(), 3);
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  EXPECT_EQ(peer.OutcomesOf(1).size(), 1u);
+  EXPECT_EQ(peer.OutcomesOf(3).size(), 1u);
+  EXPECT_EQ(peer.OutcomesOf(8).size(), 1u);
+  EXPECT_EQ(peer.TelemetryOf(8).size(), 5u);
+}
+
+TEST_F(Components, ShortenedGrantStopsEarly) {
+  Start(4.0);
+  SchedulerPeer peer(domain_);
+  WaitForService(peer);
+  // Ticks every 2 clock seconds (0.5 s at time scale 4): the revision arrives
+  // long before the third tick.
+  auto grant = SchedulerPeer::MakeGrant(task_, 21, 5, 2.0);
+  ASSERT_TRUE(peer.grants().Write(grant));
+  ASSERT_TRUE(WaitUntil([&] { return !peer.TelemetryOf(21).empty(); }, 30.0));
+  grant.revision(1);
+  grant.cycles(2);
+  grant.issued_at_unix_s(UnixTimeNow());
+  ASSERT_TRUE(peer.grants().Write(grant));
+  const auto outs = AwaitOutcome(peer, 21);
+  ASSERT_EQ(outs.size(), 1u);
+  EXPECT_EQ(outs[0].cycles_executed() + outs[0].cycles_dropped(), 2);
+  EXPECT_EQ(outs[0].cycles_returned(), 0);
+  EXPECT_EQ(outs[0].revision(), 1u);
+
+  // A revocation (0 cycles) after the first cycle.
+  auto revoked = SchedulerPeer::MakeGrant(task_, 22, 5, 2.0);
+  ASSERT_TRUE(peer.grants().Write(revoked));
+  ASSERT_TRUE(WaitUntil([&] { return !peer.TelemetryOf(22).empty(); }, 30.0));
+  revoked.revision(1);
+  revoked.cycles(0);
+  ASSERT_TRUE(peer.grants().Write(revoked));
+  const auto r = AwaitOutcome(peer, 22);
+  ASSERT_EQ(r.size(), 1u);
+  // The executor reports a cycle when its move is seen finished at the next
+  // tick, so the revocation lands during tick 1 at the latest: stopped at 2.
+  const int used = r[0].cycles_executed() + r[0].cycles_dropped();
+  EXPECT_GE(used, 1);
+  EXPECT_LE(used, 2);
+  EXPECT_EQ(r[0].revision(), 1u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_EQ(peer.TelemetryOf(22).size(), static_cast<size_t>(used));
+  EXPECT_EQ(peer.OutcomesOf(21).size(), 1u);
+  EXPECT_EQ(peer.OutcomesOf(22).size(), 1u);
+}
+
+TEST_F(Components, GrantsForAnotherTaskAndRepeatsAreIgnored) {
+  Start(4.0);
+  SchedulerPeer peer(domain_);
+  WaitForService(peer);
+  ASSERT_TRUE(peer.grants().Write(SchedulerPeer::MakeGrant("someone_else", 31, 2)));
+  auto mine = SchedulerPeer::MakeGrant(task_, 32, 2);
+  ASSERT_TRUE(peer.grants().Write(mine));
+  ASSERT_TRUE(peer.grants().Write(mine));  // the same revision again: idempotent
+  const auto outs = AwaitOutcome(peer, 32);
+  ASSERT_EQ(outs.size(), 1u);
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  EXPECT_EQ(peer.OutcomesOf(32).size(), 1u);
+  EXPECT_TRUE(peer.OutcomesOf(31).empty());
+  EXPECT_TRUE(peer.TelemetryOf(31).empty());
+  EXPECT_EQ(peer.TelemetryOf(32).size(), 2u);
+}
+
+TEST_F(Components, ThousandGrantsNoneLostOrDuplicated) {
+  // k = 1 grants at time scale 10, at most 4 outstanding.
+  Start(10.0, {"--frame-rate", "15"});
+  SchedulerPeer peer(domain_);
+  WaitForService(peer);
+  constexpr int kGrants = 1000;
+  constexpr int kWindow = 4;
+  int sent = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (sent < kGrants) {
+    const size_t done = peer.outcomes().size();
+    if (sent - static_cast<int>(done) < kWindow) {
+      ASSERT_TRUE(peer.grants().Write(SchedulerPeer::MakeGrant(task_, 1000 + sent, 1, 0.7)));
+      ++sent;
+      continue;
+    }
+    ASSERT_TRUE(WaitUntil([&] { return peer.outcomes().size() > done; }, 30.0))
+        << "no outcome for 30 s after " << done << " outcomes";
+  }
+  ASSERT_TRUE(WaitUntil([&] { return peer.outcomes().size() >= static_cast<size_t>(kGrants); }, 30.0));
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto outs = peer.outcomes();
+  std::map<uint64_t, int> per_grant;
+  int used_one = 0;
+  for (const auto& o : outs) {
+    ++per_grant[o.grant_id().seq()];
+    used_one += (o.cycles_executed() + o.cycles_dropped() == 1) ? 1 : 0;
+  }
+  EXPECT_EQ(outs.size(), static_cast<size_t>(kGrants));
+  EXPECT_EQ(per_grant.size(), static_cast<size_t>(kGrants));
+  for (const auto& [seq, n] : per_grant) {
+    EXPECT_EQ(n, 1) << "grant " << seq;
+    EXPECT_GE(seq, 1000u);
+    EXPECT_LT(seq, 1000u + kGrants);
+  }
+  EXPECT_EQ(used_one, kGrants);
+  std::cerr << "1000 grants in " << wall_s << " s wall, telemetry samples " << peer.telemetry_count() << "\n";
+}
+
+TEST_F(Components, SigtermShutsBothDownCleanly) {
+  Start(4.0);
+  SchedulerPeer peer(domain_);
+  WaitForService(peer);
+  const int comp = component_->Stop(SIGTERM, 10.0);
+  const int head = head_->Stop(SIGTERM, 10.0);
+  EXPECT_FALSE(component_->needed_sigkill());
+  EXPECT_FALSE(head_->needed_sigkill());
+  EXPECT_TRUE(WIFEXITED(comp) && WEXITSTATUS(comp) == 0) << "status " << comp;
+  EXPECT_TRUE(WIFEXITED(head) && WEXITSTATUS(head) == 0) << "status " << head;
+}
+
+}  // namespace
+}  // namespace verge::testing
