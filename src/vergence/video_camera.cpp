@@ -278,6 +278,7 @@ void VideoStereoCamera::CaptureLoop() {
       }
       if (files) {
         finished_ = true;
+        clock_loop_.Post([] {});  // wakes a loop waiting for the end
         log->info("camera source ended left='{}' right='{}' pairs={}", left_->spec, right_->spec, sequence);
         return;
       }

@@ -22,3 +22,10 @@ set_tests_properties(components_learn PROPERTIES FIXTURES_SETUP components_learn
 gtest_discover_tests(test_components DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 LABELS components
                                 FIXTURES_REQUIRED components_learned)
+
+# The real-camera path with files (no DDS, no child processes).
+verge_add_test(test_video_camera
+  SOURCES test_video_camera.cpp
+  LIBS verge_vergence verge_common
+  LABELS components
+  TIMEOUT 120)
