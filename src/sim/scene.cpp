@@ -358,8 +358,8 @@ SceneSpec DefaultSceneSpec(NoiseClass noise_class) {
   switch (noise_class) {
     case NoiseClass::kNatural: break;
     case NoiseClass::kLowContrast:
-      s.target.texture.contrast = 0.03;  // ~1.4 grey levels sd, below the sensor noise (2)
-      bg.texture.contrast = 0.03;
+      s.target.texture.contrast = 0.01;  // ~0.45 grey levels sd, far below the sensor noise (2)
+      bg.texture.contrast = 0.01;
       break;
     case NoiseClass::kPeriodic:
       s.target.texture.kind = TextureSpec::Kind::kPeriodic;

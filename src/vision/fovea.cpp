@@ -170,6 +170,8 @@ void ValidateFoveaConfig(const FoveaConfig& c) {
     bad("sigma_cells must be in 0.1..1.0 cell sides, got " + std::to_string(c.sigma_cells));
   if (c.column_samples < 1 || c.column_samples > c.cell_px)
     bad("column_samples must be 1..cell_px, got " + std::to_string(c.column_samples));
+  if (!(c.level_gain >= 0.25 && c.level_gain <= 4.0))
+    bad("level_gain must be in 0.25..4, got " + std::to_string(c.level_gain));
   if (!(c.min_feature_rms >= 0.0) || !std::isfinite(c.min_feature_rms))
     bad("min_feature_rms must be a finite value >= 0");
 }
@@ -422,6 +424,7 @@ void FovealImage::Column(int offset_px, float* out) const {
     throw std::out_of_range("FovealImage::Column: offset outside the search strip");
   const FoveaLayout::Tap* tap = lay.taps_.data() + size_t(offset_px + lay.max_offset_px_) * lay.taps_per_offset_;
   int k = 0;
+  float gain = 1.0f;
   for (const auto& lv : lay.levels_) {
     const float* base = responses_.data() + lv.response_offset;
     const int n = lv.count;
@@ -431,10 +434,11 @@ void FovealImage::Column(int offset_px, float* out) const {
         const float* r0 = row + tap[j].index * kFeaturesPerCell;
         const float* r1 = r0 + kFeaturesPerCell;
         const float w = tap[j].weight;
-        for (int f = 0; f < kFeaturesPerCell; ++f) out[k++] = r0[f] + w * (r1[f] - r0[f]);
+        for (int f = 0; f < kFeaturesPerCell; ++f) out[k++] = gain * (r0[f] + w * (r1[f] - r0[f]));
       }
     }
     tap += lv.cells_in_column;
+    gain *= static_cast<float>(lay.config_.level_gain);
   }
 }
 

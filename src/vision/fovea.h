@@ -45,6 +45,12 @@ struct FoveaConfig {
   double sigma_cells = 0.5;       // filter sigma as a fraction of a cell side (4 level px here)
   double min_feature_rms = 0.05;  // a column vector whose RMS (mean removed) is below this is flat
   int column_samples = 2;  // grid offsets scored per column (evenly spaced inside it); 1 = its centre only
+  // Weight of level l's features in a column vector: level_gain^l. Above 1
+  // the coarse levels, whose responses vary slowly with the offset, count
+  // more: the score curve becomes smoother around the best column, so p' is
+  // the neighbour when the match is right (the paper's reliability argument,
+  // section 4), while the fine levels still place p.
+  double level_gain = 1.5;
 };
 
 // Throws InputError("fovea configuration", ...) naming the bad field.

@@ -103,7 +103,8 @@ TEST(FoveaLayout, TooSmallImageNamesTheSizeItNeeds) {
 }
 
 // A brightness ramp I = a x + b: G1 at 0 deg is the scale-normalised slope
-// sigma * a * 2^l on level l; every other feature is (nearly) zero.
+// sigma * a * 2^l on level l, times the level's weight level_gain^l; every
+// other feature is (nearly) zero.
 TEST(FovealImage, FeaturesOfARampAreItsScaledSlope) {
   const FoveaConfig cfg;
   const auto lay = FoveaLayout::Create(cfg, {512, 480});
@@ -117,7 +118,7 @@ TEST(FovealImage, FeaturesOfARampAreItsScaledSlope) {
   size_t k = 0;
   for (int l = 0; l < cfg.levels; ++l) {
     for (int cell = 0; cell < cfg.block * 2; ++cell) {
-      const double slope = sigma * a * (1 << l);
+      const double slope = sigma * a * (1 << l) * std::pow(cfg.level_gain, l);
       EXPECT_NEAR(v[k + 0], slope, 0.05 * slope) << "level " << l;
       for (int feat = 1; feat < kFeaturesPerCell; ++feat)
         EXPECT_LT(std::abs(v[k + feat]), 0.05 * slope) << "level " << l << " " << FeatureName(feat);
