@@ -1,6 +1,7 @@
 #include "vergence_component/vergence_app.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <thread>
@@ -301,8 +302,16 @@ void VergenceApp::Execute(Pending pending) {
   const double wall = std::max(1.0, config_.time_scale);
   ec.setpoint_timeout_s *= wall;
   ec.frame_timeout_s *= wall;
+  double last_match_wall_s = 0;
   BudgetExecutor executor(*loop_, *camera_, *vergence_,
-                          [this](const cv::Mat& l, const cv::Mat& r) { return matcher_.Match(l, r); }, ec);
+                          [this, &last_match_wall_s](const cv::Mat& l, const cv::Mat& r) {
+                            const auto t = std::chrono::steady_clock::now();
+                            MatchResult m = matcher_.Match(l, r);
+                            last_match_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+                            return m;
+                          },
+                          ec);
+  double first_setpoint_unix = 0, first_move_done_s = 0, first_setpoint_s = 0;
   GreedyQPolicy greedy(learner_->table, GreedyQPolicy::Mode::kSpecialised, max_k_, "specialised");
   std::unique_ptr<LearningPolicy> learning;
   if (config_.online.enabled) learning = std::make_unique<LearningPolicy>(learner_->table, *explorer_);
@@ -319,6 +328,11 @@ void VergenceApp::Execute(Pending pending) {
     if (rec.tick >= static_cast<int>(reported.size())) reported.resize(static_cast<size_t>(rec.tick) + 1, false);
     if (reported[static_cast<size_t>(rec.tick)]) return;
     reported[static_cast<size_t>(rec.tick)] = true;
+    if (rec.valid && first_setpoint_unix == 0) {  // the first set-point of the grant (benchmarks)
+      first_setpoint_s = vergence_->last_setpoint_sent_s();
+      first_setpoint_unix = clock_->ToUnix(first_setpoint_s);
+      first_move_done_s = rec.move_done_s;
+    }
     PublishTelemetry(*current_, rec);
   });
   current_executor_ = nullptr;
@@ -338,6 +352,21 @@ void VergenceApp::Execute(Pending pending) {
   }
   if (stop_ && failure.empty() && out.budget_final < out.budget_initial) failure = "component shutting down";
   const int used = out.executed + out.dropped + out.invalid;
+  if (first_setpoint_unix > 0) {
+    // Latency figures (docs/BENCHMARKS-components.md), wall microseconds:
+    // grant received -> first set-point sent; the motor (set-point -> target
+    // reached); the wait for a fresh frame after the last move (end of the
+    // final perception minus the last move's end, minus the final match).
+    double last_move_done_s = first_move_done_s;
+    for (const CycleRecord& c : out.cycles) last_move_done_s = std::max(last_move_done_s, c.move_done_s);
+    const double scale = clock_->scale();
+    Log()->info("grant timing id={} k={} recv_to_setpoint_us={:.0f} motor_us={:.0f} fresh_frame_wait_us={:.0f} "
+                "final_match_us={:.0f} executed={} recv_unix={:.6f}",
+                dds::ToString(g.id()), out.budget_initial, (first_setpoint_unix - current_->received_unix_s) * 1e6,
+                (last_move_done_s - first_setpoint_s) / scale * 1e6,
+                ((out.end_s - last_move_done_s) / scale - last_match_wall_s) * 1e6, last_match_wall_s * 1e6,
+                out.executed, current_->received_unix_s);
+  }
   // Invalid cycles (no usable frame, axis refused) issued no motor command: reported as dropped.
   PublishOutcome(*current_, out.executed, out.dropped + out.invalid, current_->total - used, &out, failure);
   if (config_.online.enabled && out.executed > 0) LearnOnline(out.budget_final, out);
