@@ -282,3 +282,40 @@ TEST_F(Components, SigtermShutsBothDownCleanly) {
 
 }  // namespace
 }  // namespace verge::testing
+
+namespace verge::testing {
+namespace {
+
+// Bad flags and configuration end a process with status 2 and a message naming the input.
+TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
+  const auto dir = std::filesystem::temp_directory_path() / ("verge_badinput_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  struct Case {
+    std::vector<std::string> argv;
+    std::string expect;
+  };
+  std::ofstream(dir / "bad.yaml") << "time_scale: 1\nframe_rate_hz: 30\nbogus_key: 1\n";
+  const std::vector<Case> cases = {
+      {{Bin("sim_head"), "--time-scale", "0"}, "time_scale"},
+      {{Bin("sim_head"), "--config", (dir / "bad.yaml").string()}, "bogus_key"},
+      {{Bin("sim_head"), "--bus", "udp:10.0.0.1:1:2"}, "10.0.0.1"},
+      {{Bin("vergence_component"), "--qtable", (dir / "missing.yaml").string(), "--profiles",
+        (dir / "missing2.yaml").string()},
+       "missing.yaml"},
+      {{Bin("vergence_component"), "--camera", "webcam"}, "camera.source"},
+  };
+  for (const auto& c : cases) {
+    const std::string log = (dir / "out.log").string();
+    Child child(c.argv, log);
+    ASSERT_TRUE(WaitUntil([&] { return !child.Running(); }, 30.0)) << c.argv[1];
+    const int status = child.Stop(SIGTERM, 1.0);
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << c.argv[1] << " " << c.argv.back() << ": " << text;
+    EXPECT_NE(text.find(c.expect), std::string::npos) << text;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace verge::testing
