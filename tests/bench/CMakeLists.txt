@@ -2,6 +2,9 @@
 # Each area adds a bench_<area>.cpp here. Figures go to docs/BENCHMARKS.md.
 find_package(benchmark REQUIRED)
 file(GLOB _bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+if(NOT VERGE_WITH_DDS)
+  list(FILTER _bench_srcs EXCLUDE REGEX "bench_(dds|components)")
+endif()
 if(_bench_srcs)
   add_executable(verge_bench ${_bench_srcs})
   get_property(_libs GLOBAL PROPERTY VERGE_LIBS)
