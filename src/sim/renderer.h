@@ -2,7 +2,7 @@
 // textured plane with bilinear sampling, per-pixel occlusion (the nearest
 // plane wins), then the camera's gain/offset and additive sensor noise.
 //
-// How it meets the 2.5 ms budget for a 512 x 480 pair (docs/BENCHMARKS-sim.md):
+// How it meets the 2.5 ms budget for a 512 x 480 pair (docs/BENCHMARKS.md):
 //  - per plane and camera, texture coordinates times inverse depth are affine
 //    in (u, v) (a homography whose third row is 1/z), so a row costs two
 //    multiply-adds per coordinate and one division per pixel, in a loop the

@@ -1,4 +1,4 @@
-// CAN stack latencies (docs/BENCHMARKS-can.md):
+// CAN stack latencies (docs/BENCHMARKS.md):
 //   SDO round trip (expedited upload of 0x1000, and a segmented one of 0x1008)
 //   set-point to acknowledge (RPDO1 with bit 4 -> TPDO1 with bit 12)
 // on the in-memory bus (virtual clock, 1 Mbit/s frame timing: the wall time

@@ -1,4 +1,4 @@
-// DDS figures (docs/BENCHMARKS-dds.md): round trip of a small reliable
+// DDS figures (docs/BENCHMARKS.md): round trip of a small reliable
 // message between two participants of one process on the loopback profile,
 // and the one-way latency of a 0.5 MB StereoFrame (loaned, data-sharing).
 //   build/bin/verge_bench --benchmark_filter=Dds

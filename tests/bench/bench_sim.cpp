@@ -1,7 +1,7 @@
 // Simulator speed (issue 3): a 512 x 480 stereo pair (target plane, background
 // plane, sensor noise) must render in at most 2.5 ms median on one core.
 // Baseline for comparison: cv::warpPerspective per plane + cv::randn.
-// Figures: docs/BENCHMARKS-sim.md.
+// Figures: docs/BENCHMARKS.md.
 #include <benchmark/benchmark.h>
 #include <opencv2/imgproc.hpp>
 

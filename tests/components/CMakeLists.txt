@@ -30,7 +30,7 @@ verge_add_test(test_video_camera
   LABELS components
   TIMEOUT 120)
 
-# The latency figures of docs/BENCHMARKS-components.md (a command, not a test).
+# The latency figures of docs/BENCHMARKS.md (a command, not a test).
 add_executable(components_latency components_latency.cpp)
 target_link_libraries(components_latency PRIVATE verge_dds verge_common Threads::Threads)
 target_include_directories(components_latency PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)

@@ -1,4 +1,4 @@
-// Latency of the vergence component across processes (docs/BENCHMARKS-components.md):
+// Latency of the vergence component across processes (docs/BENCHMARKS.md):
 // starts sim_head and vergence_component (real time unless --time-scale),
 // sends N grants of k = 1 one after the other from a scheduler-role
 // participant, and prints p50/p99 of
