@@ -353,7 +353,7 @@ void VergenceApp::Execute(Pending pending) {
   if (stop_ && failure.empty() && out.budget_final < out.budget_initial) failure = "component shutting down";
   const int used = out.executed + out.dropped + out.invalid;
   if (first_setpoint_unix > 0) {
-    // Latency figures (docs/BENCHMARKS-components.md), wall microseconds:
+    // Latency figures (docs/BENCHMARKS.md), wall microseconds:
     // grant received -> first set-point sent; the motor (set-point -> target
     // reached); the wait for a fresh frame after the last move (end of the
     // final perception minus the last move's end, minus the final match).
