@@ -29,6 +29,9 @@ std::string DefaultScenarioPath();
 
 namespace {
 
+// Hand calibration is made on a well-textured scene, as on a lab bench.
+std::string CalibrationScenarioPath() { return SourceDir() + "/deploy/scenarios/textured.yaml"; }
+
 RigConfig DefaultRig(uint64_t seed) {
   RigConfig rc;
   rc.vergence_axis = DefaultRigAxis();
@@ -55,13 +58,13 @@ struct CalArgs {
 Registrar reg_cal("calibrate", [](CLI::App& app) {
   auto a = std::make_shared<CalArgs>();
   auto* cmd = app.add_subcommand("calibrate", "Hand-calibrate Theta_m and Theta_s (paper 5.2) and tune the PD baseline");
-  cmd->add_option("--scenario", a->scenario, "scenario YAML (default deploy/scenarios/default.yaml)");
+  cmd->add_option("--scenario", a->scenario, "scenario YAML (default deploy/scenarios/textured.yaml: a calibration is made on a well-textured scene)");
   cmd->add_option("--out", a->out, "output folder: calibration.yaml, calibration.csv")->capture_default_str();
   cmd->add_option("--runs", a->opt.runs, "reference scenes")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_option("--max-delta", a->opt.max_delta_deg, "largest increment (deg of total vergence)")->capture_default_str()->check(CLI::Range(0.5, 25.0));
   cmd->add_option("--seed", a->opt.seed, "seed")->capture_default_str();
   cmd->callback([a] {
-    const Scenario s = LoadScenario(a->scenario.empty() ? DefaultScenarioPath() : a->scenario, DefaultTextureDir());
+    const Scenario s = LoadScenario(a->scenario.empty() ? CalibrationScenarioPath() : a->scenario, DefaultTextureDir());
     const Calibration cal = RunCalibration(s, a->opt, a->out);
     std::cout << "Theta_m: " << cal.baselines.theta_m.size() << " points, Theta_s: " << cal.baselines.theta_s.size()
               << " points, PD kp=" << cal.baselines.pd_kp << " kd=" << cal.baselines.pd_kd << " -> " << a->out
@@ -102,8 +105,10 @@ void RunEvaluate(EvalArgs& a) {
   if (needs_cal) {
     std::string cal_path = a.calibration;
     if (cal_path.empty() && std::filesystem::exists("out/calibrate/calibration.yaml")) cal_path = "out/calibrate/calibration.yaml";
-    baselines = cal_path.empty() ? RunCalibration(scenario, CalibrationOptions{}, a.out).baselines
-                                 : LoadCalibration(cal_path).baselines;
+    baselines = cal_path.empty()
+                    ? RunCalibration(LoadScenario(CalibrationScenarioPath(), DefaultTextureDir()), CalibrationOptions{}, a.out)
+                          .baselines
+                    : LoadCalibration(cal_path).baselines;
   }
   Evaluator ev(scenario, DefaultRig(a.opt.seed), &learner.table, baselines, K);
   Progress progress("evaluate", "trials");
