@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <regex>
 #include <set>
 
@@ -179,10 +180,20 @@ std::string Expand(const std::string& text, const std::map<std::string, std::str
     if (i + 1 < text.size() && text[i + 1] == '{') {
       const size_t close = text.find('}', i + 2);
       if (close == std::string::npos) throw InputError(where, "unterminated '${' in '" + text + "'");
-      const std::string name = text.substr(i + 2, close - i - 2);
+      std::string name = text.substr(i + 2, close - i - 2);
+      // ${NAME:-default}: the default (taken literally) when NAME is unknown or empty.
+      std::optional<std::string> fallback;
+      if (const size_t dash = name.find(":-"); dash != std::string::npos) {
+        fallback = name.substr(dash + 2);
+        name = name.substr(0, dash);
+      }
       auto it = vars.find(name);
-      if (it == vars.end()) throw InputError(where, "unknown variable ${" + name + "} in '" + text + "'");
-      out += it->second;
+      if (fallback && (it == vars.end() || it->second.empty())) {
+        out += *fallback;
+      } else {
+        if (it == vars.end()) throw InputError(where, "unknown variable ${" + name + "} in '" + text + "'");
+        out += it->second;
+      }
       i = close;
       continue;
     }
