@@ -19,6 +19,7 @@
 # It stops by itself and leaves no process behind. Knobs (environment):
 #   BUILD_DIR=build  DEMO_OUT=out  DEMO_FRAMES=20  DEMO_TIME_SCALE=5
 #   DEMO_TRAIN_TRIALS=9667  DEMO_EVAL_TRIALS=500  DEMO_SKIP_SETUP=1 (no apt, no build)
+#   DEMO_DOMAIN, DEMO_CAN_PORT (and +1): private by default, from the pid
 #   DEMO_LIVE=top|line|none (default: top on a terminal, else line)
 # docs/DEMO.md has the details.
 set -euo pipefail
@@ -56,7 +57,7 @@ export SKIP_DEFAULT_XML_FILE=1
 export VERGE_DDS_DOMAIN=${DEMO_DOMAIN:-$((1 + $$ % 230))}
 export VERGE_DEMO_OUT=$RUN VERGE_TIME_SCALE=$SCALE VERGE_FRAMES=$FRAMES
 export VERGE_DEMO_QTABLE=$OUT/train/qtable.yaml VERGE_DEMO_PROFILES=$OUT/evaluate/profiles.yaml
-port=$((32000 + 2 * ($$ % 15000)))
+port=${DEMO_CAN_PORT:-$((32000 + 2 * ($$ % 15000)))}
 export VERGE_CAN_PORT_HEAD=$port VERGE_CAN_PORT_COMPONENT=$((port + 1))
 echo "[demo] deployment: domain $VERGE_DDS_DOMAIN, $FRAMES frames at time scale $SCALE, logs in $RUN/launch.log"
 

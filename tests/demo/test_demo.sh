@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# tools/demo.sh in a short form; see CMakeLists.txt. Args: SOURCE_DIR BINARY_DIR.
+set -euo pipefail
+src=$1 bin=$2
+port=$((34000 + 2 * ($$ % 10000)))
+work=$(mktemp -d /tmp/verge_demo_test.XXXXXX)
+fail() { echo "FAIL: $*"; echo "---- launch.log (tail) ----"; tail -40 "$work/out/demo/launch.log" 2>/dev/null || true; exit 1; }
+start=$(date +%s)
+DEMO_SKIP_SETUP=1 BUILD_DIR=$bin DEMO_OUT=$work/out DEMO_FRAMES=6 DEMO_TIME_SCALE=10 \
+  DEMO_TRAIN_TRIALS=200 DEMO_EVAL_TRIALS=60 DEMO_LIVE=line DEMO_DOMAIN=$((1 + $$ % 230)) DEMO_CAN_PORT=$port \
+  timeout 110 "$src/tools/demo.sh" || fail "tools/demo.sh exited with $?"
+run=$work/out/demo
+echo "demo took $(( $(date +%s) - start )) s"
+
+# Every task (vergence, concave, table) had cycles in some frame with its outcome realised.
+for task in vergence concave table; do
+  awk -F, -v t="$task" 'NR > 1 { n = split($14, a, ";"); for (i = 1; i <= n; ++i) { split(a[i], f, ":");
+       if (f[1] == t && f[2] > 0 && f[3] != "-") ok = 1 } } END { exit ok ? 0 : 1 }' "$run/frames.csv" \
+    || fail "task $task was never served with a realised outcome (frames.csv)"
+  grep -q ",$task," "$run/record/grants.csv" || fail "no grant for $task recorded"
+  grep -q ",$task," "$run/record/outcomes.csv" || fail "no outcome of $task recorded"
+done
+[ "$(($(wc -l <"$run/frames.csv") - 1))" -ge 6 ] || fail "fewer than 6 frames logged"
+[ "$(($(wc -l <"$run/record/telemetry.csv") - 1))" -ge 1 ] || fail "no telemetry recorded"
+for png in allocation outcomes vergence; do
+  [ -s "$run/$png.png" ] || fail "$png.png missing"
+done
+grep -q "^vergence " "$run/summary.txt" || fail "summary has no vergence row"
+# No process of this run is left (their command lines name $work).
+sleep 0.5
+for pattern in "$work" "udp:127.0.0.1:$port:" "udp:127.0.0.1:$((port + 1)):"; do
+  if pgrep -f "$pattern" >/dev/null; then pgrep -af "$pattern"; fail "processes left behind ($pattern)"; fi
+done
+rm -rf "$work"
+echo "PASS"
