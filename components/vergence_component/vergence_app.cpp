@@ -286,7 +286,9 @@ void VergenceApp::PublishOutcome(const Pending& p, int executed, int dropped, in
 void VergenceApp::Execute(Pending pending) {
   current_ = pending;
   const dds::msg::CycleGrant& g = current_->grant;
-  const double period = g.period_s() > 0 ? g.period_s() : config_.executor.tick_period_s;
+  // A grant's period is wall-clock seconds (the scheduler divides its clock
+  // period by its time scale); the executor ticks on this process' clock.
+  const double period = g.period_s() > 0 ? g.period_s() * config_.time_scale : config_.executor.tick_period_s;
   const double start_s = clock_->ToLoop(g.start_unix_s());
   int run = RunBudgetFor(current_->total);
   std::string failure;
