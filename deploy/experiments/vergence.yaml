@@ -1,10 +1,9 @@
 # The vergence task (specialised length-k policies, K = 5) among two synthetic
-# anytime tasks. Its profile is a table after the paper's Figure 10 (success
-# rate r rising to about 0.88, sigma_c falling except at k = 5) until the
-# learned profile exists. To use the learned one, written by `verge evaluate`:
-#   profile: {shape: file, file: ../../out/profiles.yaml, task: vergence}
-# (a path relative to this file; the serving policy is taken unless `policy:`
-# names another).
+# anytime tasks, with the REAL learned profile: deploy/profiles/vergence_default.yaml
+# is the profiles file `verge evaluate --trials 2500` wrote for the default
+# Q-table (docs/REPRODUCTION.md). To plan with your own, point `file:` at
+# out/evaluate/profiles.yaml (a path relative to this file; the serving policy
+# is taken unless `policy:` names another).
 # Run: verge experiment deploy/experiments/vergence.yaml
 name: vergence
 frames: 200
@@ -18,11 +17,7 @@ tasks:
   - name: vergence
     weight: 2.0
     required_success: 0.8
-    profile:
-      shape: table
-      policy: specialised
-      success: [0.56, 0.71, 0.81, 0.85, 0.88]
-      sigma_c: [3.0, 2.4, 1.9, 1.6, 1.8]
+    profile: {shape: file, file: ../profiles/vergence_default.yaml, task: vergence, policy: specialised}
   - name: tracker
     weight: 1.0
     deadline_s: 4.5
