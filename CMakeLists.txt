@@ -25,6 +25,13 @@ if(VERGE_SANITIZE)
   add_compile_options(-fsanitize=${VERGE_SANITIZE} -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=${VERGE_SANITIZE})
 endif()
+# libFuzzer targets (tests/fuzz, tools/fuzz.sh): clang only; every library is
+# built with coverage instrumentation, ASan and UBSan.
+option(VERGE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(VERGE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)

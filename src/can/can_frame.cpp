@@ -44,7 +44,9 @@ std::string ToCandumpCompact(const CanFrame& f) {
     return out;
   }
   static const char* kHex = "0123456789ABCDEF";
-  const int len = f.error ? 8 : f.dlc;
+  // Never past the 8 data bytes, even for a frame whose DLC is out of range
+  // (AdmitForSend logs such frames before refusing them).
+  const int len = (f.error || f.dlc > 8) ? 8 : f.dlc;
   for (int i = 0; i < len; ++i) {
     out += kHex[f.data[i] >> 4];
     out += kHex[f.data[i] & 15];

@@ -30,6 +30,10 @@ void RejectUnknownKeys(const YAML::Node& node, const std::vector<std::string>& a
 template <typename T>
 T YamlGet(const YAML::Node& node, const std::string& key, const std::string& where,
           std::optional<T> fallback = std::nullopt) {
+  // operator[] of a scalar or sequence throws YAML::BadSubscript: say which input instead.
+  if (node.IsDefined() && !node.IsMap() && !node.IsNull()) {
+    throw InputError(where, "expected a mapping with key '" + key + "' (line " + std::to_string(node.Mark().line + 1) + ")");
+  }
   const YAML::Node v = node[key];
   if (!v || v.IsNull()) {
     if (fallback) return *fallback;

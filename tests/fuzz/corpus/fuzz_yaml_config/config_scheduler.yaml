@@ -1,0 +1,18 @@
+# The scheduler process (components/scheduler): build/bin/scheduler --config deploy/config/scheduler.yaml
+# Command-line flags (--time-scale, --frames, --policy, --csv, --domain) override these.
+scheduler:                   # SchedulerConfig (docs/SCHEDULER.md)
+  horizon_slots: 20          # H: cycle slots per frame
+  period_s: 0.7              # one slot per perception-action cycle (paper section 3)
+  policy: exact              # exact, greedy, equal_share, requirement_first, deadline
+  utility: success           # success, accuracy, or {kind: expression, expression: "0.8*r + 0.2*acc"}
+  use_conditional_profiles: true
+  max_k: 64                  # largest budget accepted in a profile or request
+  calibration_margin: 0.1
+  calibration_min_outcomes: 30
+time_scale: 1.0              # clock seconds per wall second (10: ten times faster)
+frames: 0                    # 0: serve until SIGINT/SIGTERM
+duration_s: 0                # wall seconds; 0: no limit
+first_frame_s: 1.0           # clock time of frame 0 (discovery)
+request_grace_s: 2.0         # wall seconds a request waits for its task's first profile
+csv: ""                      # frame log, one row per frame ("" none)
+qos_profile: loopback        # deploy/qos/<profile>.xml
