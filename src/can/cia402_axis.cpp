@@ -335,7 +335,7 @@ AxisResult Cia402Axis::MoveTo(double angle_deg, bool relative, double timeout_s)
   const double target = relative ? target_deg() + angle_deg : angle_deg;
   const double eps = 0.5 / config_.counts_per_degree;
   if (target < config_.min_deg - eps || target > config_.max_deg + eps) {
-    log::Get("axis")->warn("{}: target {} deg outside the limits [{}, {}]", NodeName(config_), target, config_.min_deg,
+    log::Get("axis")->info("{}: target {} deg outside the limits [{}, {}]", NodeName(config_), target, config_.min_deg,
                            config_.max_deg);
     return AxisResult::kLimit;
   }

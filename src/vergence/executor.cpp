@@ -134,7 +134,13 @@ BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double sta
     if (rec.axis != AxisResult::kOk) {
       rec.invalid_reason = std::string("axis: ") + ToString(rec.axis);
       ++out.invalid;
-      log->warn("cycle {}: move refused: {}", tick, ToString(rec.axis));
+      // A set-point beyond the software limits is an expected refusal at the
+      // edge of the range (logged at debug); anything else is a fault.
+      if (rec.axis == AxisResult::kLimit) {
+        log->debug("cycle {}: move refused: {}", tick, ToString(rec.axis));
+      } else {
+        log->warn("cycle {}: move refused: {}", tick, ToString(rec.axis));
+      }
       record(rec);
       if (rec.axis == AxisResult::kLimit) continue;  // a limit refuses one move, not the budget
       out.failure = rec.invalid_reason;
