@@ -24,6 +24,10 @@ void RejectUnknownKeys(const YAML::Node& node, const std::vector<std::string>& a
   if (!node) return;
   if (!node.IsMap()) throw InputError(where, "expected a mapping");
   for (const auto& kv : node) {
+    // A sequence or mapping used as a key ("? [a]: 1") has no string form.
+    if (!kv.first.IsScalar()) {
+      throw InputError(where, "a key is not a scalar (line " + std::to_string(kv.first.Mark().line + 1) + ")");
+    }
     const std::string key = kv.first.as<std::string>();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;

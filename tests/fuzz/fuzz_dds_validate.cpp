@@ -27,7 +27,13 @@ void DecodeAndValidate(const uint8_t* data, size_t size, const ValidationContext
   if (size > 0) std::memcpy(payload.data, data, size);
   payload.length = static_cast<uint32_t>(size);
   T sample;
-  if (!type.deserialize(&payload, &sample)) return;
+  // Fast CDR throws on a bad encapsulation or a short buffer; the project's
+  // readers wrap deserialize() the same way (dds/endpoint.h) and drop the sample.
+  try {
+    if (!type.deserialize(&payload, &sample)) return;
+  } catch (...) {
+    return;
+  }
   const std::string why = Validate(sample, context);
   if constexpr (std::is_same_v<T, msg::PerformanceProfile>) {
     if (why.empty()) (void)FromMsg(sample);
