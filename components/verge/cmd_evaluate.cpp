@@ -98,6 +98,9 @@ void RunEvaluate(EvalArgs& a) {
   const Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
   const LearnerState learner = LoadLearnerState(a.qtable);
   const int K = learner.table.config().max_cycles;
+  // Like `train --fresh`: a new profiles file replaces only a valid one, never
+  // an unreadable one (issue 9); LoadProfiles throws InputError naming it.
+  if (std::filesystem::exists(a.out + "/profiles.yaml")) LoadProfiles(a.out + "/profiles.yaml");
   std::filesystem::create_directories(a.out);
   Baselines baselines;
   const bool needs_cal = std::any_of(a.opt.policies.begin(), a.opt.policies.end(),
