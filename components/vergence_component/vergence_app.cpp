@@ -185,11 +185,26 @@ void VergenceApp::BootAxes() {
 }
 
 void VergenceApp::PublishProfiles() {
+  // The overall profiles; a conditional one goes out when the state changes.
   for (const PerformanceProfile& p : profiles_) {
+    if (!p.condition.empty()) continue;
     if (profile_writer_->Write(dds::ToMsg(p))) ++stats_.profile_publications;
   }
   last_republish_unix_s_ = UnixTimeNow();
   profiles_dirty_ = false;
+}
+
+void VergenceApp::PublishConditionalProfile(const MatchResult& latest) {
+  // Issue 7: the profile conditioned on the state of the latest valid frame,
+  // published (freshly timestamped) whenever that state changes.
+  const std::string label = ConditionLabel(PQuantizer::Default().Bin(std::abs(latest.p_px)), latest.reliable);
+  if (label == last_condition_) return;
+  last_condition_ = label;
+  for (PerformanceProfile& p : profiles_) {
+    if (p.condition != label) continue;
+    p.computed_at_unix_s = UnixTimeNow();
+    if (profile_writer_->Write(dds::ToMsg(p))) ++stats_.profile_publications;
+  }
 }
 
 void VergenceApp::OnGrant(const dds::msg::CycleGrant& grant) {
@@ -273,6 +288,7 @@ void VergenceApp::PublishOutcome(const Pending& p, int executed, int dropped, in
   o.cycles_dropped(static_cast<uint16_t>(dropped));
   o.cycles_returned(static_cast<uint16_t>(std::max(0, returned)));
   const bool success = out && out->final_valid && out->final_match.reliable;
+  if (out && out->final_valid) PublishConditionalProfile(out->final_match);
   o.success(success);
   o.final_p_px(out && out->final_valid ? Clamp(out->final_match.p_px, dds::kMaxAbsPPx) : 0.0);
   // Utility as the paper scores a trial: 1 for success (p, p' adjacent), else 0.

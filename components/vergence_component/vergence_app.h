@@ -119,6 +119,7 @@ class VergenceApp {
   void LoadOrTrain();
   void BootAxes();
   void PublishProfiles();
+  void PublishConditionalProfile(const MatchResult& latest);
   void OnGrant(const dds::msg::CycleGrant& grant);                 // DDS thread
   void ApplyDecision(const dds::msg::CycleGrant& grant, dds::GrantTracker::Result r, double received);  // loop
   void Execute(Pending pending);
@@ -135,6 +136,7 @@ class VergenceApp {
   // Learned state.
   std::unique_ptr<LearnerState> learner_;
   std::vector<PerformanceProfile> profiles_;
+  std::string last_condition_;  // state of the latest valid frame ("pbin=..,nb=..")
   int max_k_ = 5;
   std::unique_ptr<Explorer> explorer_;
   std::deque<TrialRecord> recent_;

@@ -20,6 +20,11 @@ struct TrialRecord {
   double true_error_deg = 0.0; // ground truth: total vergence error at the end
   double true_offset_px = 0.0; // ground truth: per-image offset of the target at the end
   std::string scene_class;
+  // The state the trial started in (its first valid observation): the |p|
+  // bin of learning/q_learning.h's default quantiser and the neighbour bit;
+  // -1 when no cycle saw a valid frame. Conditional profiles group by it.
+  int start_p_bin = -1;
+  bool start_neighbours = false;
   std::vector<double> cycle_durations_s;  // executed cycles, acquisition to move completion
   std::vector<double> cycle_actions_deg;  // |adjustment| of each executed cycle
 };

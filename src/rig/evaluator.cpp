@@ -74,6 +74,10 @@ TrialRecord RunTrial(SimRig& rig, VergencePolicy& policy, const std::string& pol
   }
   for (const auto& c : out.cycles) {
     if (!c.valid) continue;
+    if (r.start_p_bin < 0) {
+      r.start_p_bin = PQuantizer::Default().Bin(std::abs(c.obs.p_px));
+      r.start_neighbours = c.obs.reliable;
+    }
     r.cycle_durations_s.push_back(c.duration_s);
     r.cycle_actions_deg.push_back(std::abs(c.adjustment_deg));
   }
@@ -149,7 +153,35 @@ std::vector<PerformanceProfile> ProfilesFromTrials(const std::vector<TrialRecord
     }
     out.push_back(std::move(p));
   }
+  // Conditional profiles (after Zilberstein): the serving policy's profile
+  // given the state a grant starts in, from the same trials. Only states seen
+  // in at least kMinConditionalTrials trials get one.
+  constexpr size_t kMinConditionalTrials = 50;
+  std::map<std::string, std::vector<std::vector<const TrialRecord*>>> cond;
+  for (const auto& t : trials) {
+    if (t.policy != "specialised" || t.start_p_bin < 0 || t.budget < 1 || t.budget > max_cycles) continue;
+    auto [it, inserted] = cond.try_emplace(ConditionLabel(t.start_p_bin, t.start_neighbours),
+                                           std::vector<std::vector<const TrialRecord*>>(max_cycles));
+    it->second[static_cast<size_t>(t.budget - 1)].push_back(&t);
+  }
+  for (const auto& [label, by_k] : cond) {
+    size_t n = 0;
+    for (const auto& v : by_k) n += v.size();
+    if (n < kMinConditionalTrials) continue;
+    PerformanceProfile p;
+    p.task = task;
+    p.policy = "specialised";
+    p.condition = label;
+    p.serving = true;
+    p.computed_at_unix_s = computed_at_unix_s;
+    for (int k = 1; k <= max_cycles; ++k) p.budgets.push_back(ComputeBudgetStats(by_k[static_cast<size_t>(k - 1)], k, 31 + k));
+    out.push_back(std::move(p));
+  }
   return out;
+}
+
+std::string ConditionLabel(int p_bin, bool neighbours) {
+  return "pbin=" + std::to_string(p_bin) + ",nb=" + std::to_string(neighbours ? 1 : 0);
 }
 
 }  // namespace verge

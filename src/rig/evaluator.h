@@ -62,7 +62,11 @@ class Evaluator {
 TrialRecord RunTrial(SimRig& rig, VergencePolicy& policy, const std::string& policy_name, int budget,
                      uint64_t trial_seed);
 
-// Profiles of every policy (serving = the specialised one) from the records.
+// The condition of a conditional profile: "pbin=<|p| bin>,nb=<0|1>".
+std::string ConditionLabel(int p_bin, bool neighbours);
+
+// Profiles of every policy (serving = the specialised one) from the records,
+// and the specialised policy's conditional profiles per starting state.
 std::vector<PerformanceProfile> ProfilesFromTrials(const std::vector<TrialRecord>& trials, const std::string& task,
                                                    int max_cycles, double computed_at_unix_s);
 

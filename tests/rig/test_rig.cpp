@@ -195,3 +195,39 @@ TEST(Calibration, TablesAreMonotoneAndTheFileRoundTrips) {
 
 }  // namespace
 }  // namespace verge
+
+namespace verge {
+namespace {
+
+TEST(Profiles, ConditionalProfilesPerStartingStateFromTheSameTrials) {
+  std::vector<TrialRecord> trials;
+  for (int i = 0; i < 400; ++i) {
+    TrialRecord t;
+    t.policy = "specialised";
+    t.budget = 1 + i % 2;
+    t.final_valid = true;
+    t.start_p_bin = (i % 4 == 0) ? 9 : 1;  // far from the fovea in a quarter of the trials
+    t.start_neighbours = true;
+    t.success = t.start_p_bin == 1 || i % 8 == 0;  // starting far succeeds less often
+    trials.push_back(t);
+  }
+  const auto profiles = ProfilesFromTrials(trials, "vergence", 2, 1.0);
+  const PerformanceProfile* overall = nullptr;
+  const PerformanceProfile* near = nullptr;
+  const PerformanceProfile* far = nullptr;
+  for (const auto& p : profiles) {
+    if (p.condition.empty()) overall = &p;
+    if (p.condition == ConditionLabel(1, true)) near = &p;
+    if (p.condition == ConditionLabel(9, true)) far = &p;
+  }
+  ASSERT_TRUE(overall && near && far);
+  EXPECT_TRUE(near->serving);
+  EXPECT_EQ(near->max_k(), 2);
+  EXPECT_DOUBLE_EQ(near->success_rate(1), 1.0);
+  EXPECT_DOUBLE_EQ(far->success_rate(1), 0.5);
+  EXPECT_GT(overall->success_rate(1), far->success_rate(1));
+  EXPECT_EQ(near->budgets[0].trials + far->budgets[0].trials, overall->budgets[0].trials);
+}
+
+}  // namespace
+}  // namespace verge
