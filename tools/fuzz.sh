@@ -23,6 +23,12 @@ while [ $# -gt 0 ]; do
 done
 [ ${#targets[@]} -gt 0 ] || targets=("${ALL[@]}")
 
+# The fuzzers need clang and its runtime (Debian packages; installed here
+# rather than by tools/setup.sh, which the test command does not need them for).
+if ! command -v clang++-14 >/dev/null 2>&1 && ! command -v clang++ >/dev/null 2>&1; then
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends clang-14 libclang-rt-14-dev >/dev/null
+fi
 CC_=${CC:-$(command -v clang-14 || command -v clang)}
 CXX_=${CXX:-$(command -v clang++-14 || command -v clang++)}
 [ -x "$CXX_" ] || { echo "[fuzz] clang++ not found (Debian: clang-14 libclang-rt-14-dev)" >&2; exit 2; }
