@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;  // --help is 0, a bad flag 2 (README)
   }
   try {
     log::Init("anytime_task", log_level);
