@@ -221,6 +221,13 @@ void Cia402Axis::OnTpdo1(const CanFrame& f) {
     controlword_ &= static_cast<uint16_t>(~cia402::kCwNewSetPoint);
     SendRpdo();
   }
+  // A drive that left OPERATION ENABLED during the move (fault reaction,
+  // quick stop, disabled) reports standstill with bit 10 too: the move ended
+  // without reaching its target, and is not reported as reached.
+  if (move_active_ && drive_state() != State::kOperationEnabled) {
+    move_active_ = false;
+    return;
+  }
   // While halted the drive reports standstill with bit 10; the move is not done.
   if (!awaiting_ack_ && move_active_ && !(controlword_ & cia402::kCwHalt) && (statusword_ & cia402::kSwTargetReached)) {
     move_active_ = false;

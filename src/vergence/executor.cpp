@@ -1,10 +1,20 @@
 #include "vergence/executor.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "common/log.h"
 
 namespace verge {
+namespace {
+
+std::string Seconds(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g s", s);
+  return b;
+}
+
+}  // namespace
 
 BudgetExecutor::BudgetExecutor(EventLoop& loop, StereoCamera& camera, HeadAxis& vergence_axis, MatchFn match,
                                ExecutorConfig config)
@@ -74,18 +84,30 @@ BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double sta
     }
     moving_cycle = -1;
   };
+  // A fault the axis reports while its move is under way (EMCY, bus-off,
+  // heartbeat lost) ends the wait at once: the move will not be reached.
+  auto move_faulted = [&] { return moving && std::isnan(reached_at) && axis_.fault().has_value(); };
   auto wait_for_move = [&](double deadline_s) {
-    loop_.RunUntil([&] { return !std::isnan(reached_at); }, deadline_s);
+    loop_.RunUntil([&] { return !std::isnan(reached_at) || move_faulted(); }, deadline_s);
     if (!std::isnan(reached_at)) {
       finish_move();
       return true;
     }
     return false;
   };
+  // Why the move under way was not reached, naming the axis' fault if any.
+  auto move_failure = [&] {
+    const std::optional<AxisFault> f = axis_.fault();
+    return "move not reached: " + (f ? f->message : "timeout after " + Seconds(config_.move_timeout_s));
+  };
 
   for (int tick = 0; tick < out.budget_final; ++tick) {
     const double tick_s = t0 + tick * config_.tick_period_s;
-    loop_.RunUntil([] { return false; }, tick_s);  // wait for the tick
+    loop_.RunUntil(move_faulted, tick_s);  // wait for the tick (or a fault of the move under way)
+    if (move_faulted()) {
+      out.failure = move_failure();
+      break;
+    }
     if (pending_budget_) {
       out.budget_final = std::max(tick, *pending_budget_);
       pending_budget_.reset();
@@ -103,7 +125,7 @@ BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double sta
         continue;
       }
       if (!wait_for_move(loop_.Now() + config_.move_timeout_s)) {
-        out.failure = "move not reached within " + std::to_string(config_.move_timeout_s) + " s";
+        out.failure = move_failure();
         break;
       }
     }
@@ -132,7 +154,14 @@ BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double sta
     }
     rec.axis = axis_.MoveTo(rec.adjustment_deg, /*relative=*/true, config_.setpoint_timeout_s);
     if (rec.axis != AxisResult::kOk) {
+      // The reason names the cause: the axis' fault (EMCY, bus off, heartbeat
+      // lost) or, for a timeout, the unacknowledged set-point.
       rec.invalid_reason = std::string("axis: ") + ToString(rec.axis);
+      if (rec.axis == AxisResult::kTimeout) {
+        rec.invalid_reason += ": set-point not acknowledged within " + Seconds(config_.setpoint_timeout_s);
+      } else if (rec.axis != AxisResult::kLimit) {
+        if (const std::optional<AxisFault> f = axis_.fault()) rec.invalid_reason += ": " + f->message;
+      }
       ++out.invalid;
       // A set-point beyond the software limits is an expected refusal at the
       // edge of the range (logged at debug); anything else is a fault.
@@ -156,15 +185,15 @@ BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double sta
     const bool last = tick + 1 >= out.budget_final;
     if (last || !config_.simulate_drops) {
       if (!wait_for_move(loop_.Now() + config_.move_timeout_s)) {
-        out.failure = std::string("move not reached: ") + (axis_.fault() ? "drive fault" : "timeout");
+        out.failure = move_failure();
         break;
       }
     }
   }
-  if (moving) wait_for_move(loop_.Now() + config_.move_timeout_s);
+  if (moving && out.failure.empty()) wait_for_move(loop_.Now() + config_.move_timeout_s);
   if (moving) {
     axis_.OnTargetReached(nullptr);
-    if (out.failure.empty()) out.failure = "move not reached: timeout";
+    if (out.failure.empty()) out.failure = move_failure();
   }
 
   // The final stereo match gives the trial's result (and the reward).
