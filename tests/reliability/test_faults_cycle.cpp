@@ -296,6 +296,12 @@ std::string Describe(const BudgetOutcome& out) {
   return d;
 }
 
+// The measured figures (docs/RELIABILITY.md quotes them).
+void Figure(const char* what, double fault_s, double failed_s, const BudgetOutcome& out) {
+  std::printf("[ figure   ] %s: failed %.3f ms after the fault, budget ended %.3f ms after it: '%s'\n", what,
+              (failed_s - fault_s) * 1e3, (out.end_s - fault_s) * 1e3, out.failure.c_str());
+}
+
 bool Printable(const std::string& s) {
   for (char ch : s) {
     if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) > 0x7e) return false;
@@ -336,6 +342,7 @@ TEST(FaultsCycleCan, BusOffDuringAMoveEndsTheBudgetAtOnce) {
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
+  Figure("bus-off mid-move", t_fault, out.end_s, out);
   // Bound: the bus-off is reported synchronously by the transport; the
   // executor stops waiting on the event that set the axis' fault.
   EXPECT_LE(out.end_s - t_fault, kEps) << "ended " << out.end_s - t_fault << " s after the bus-off";
@@ -365,6 +372,7 @@ TEST(FaultsCycleCan, BusOffBeforeTheSetPointRefusesIt) {
   EXPECT_EQ(r.counted.results[1], AxisResult::kBusError);
   EXPECT_EQ(r.setpoints_on_wire.size(), 1u);  // cycle 0's only
   const double t_fail = r.InvalidAt(1);
+  Figure("bus-off before the set-point", t_fault, t_fail, out);
   // Bound: the refusal comes at the set-point, host_compute_s after the frame.
   EXPECT_LE(t_fail - t_fault, r.ec.host_compute_s + kEps);
   EXPECT_LE(out.end_s - t_fail, r.ec.frame_timeout_s + r.ec.host_compute_s + kEps);  // + the final perception
@@ -392,6 +400,7 @@ TEST_P(FaultsCycleEmcy, EmcyDuringAMoveEndsTheBudget) {
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
+  Figure(faulty_move == 0 ? "EMCY mid-move (not awaited)" : "EMCY mid-move (last, awaited)", t_fault, out.end_s, out);
   // Bound: the EMCY is one 8-byte frame on the 1 Mbit/s bus (< 0.2 ms).
   EXPECT_LE(out.end_s - t_fault, 0.001) << "ended " << out.end_s - t_fault << " s after the EMCY";
   EXPECT_GE(out.end_s, t_fault);
@@ -426,6 +435,7 @@ TEST(FaultsCycleCan, SilentDriveDuringAMoveEndsTheBudgetByHeartbeat) {
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
+  Figure("silent drive mid-move", t_fault, out.end_s, out);
   // Bound: the heartbeat consumer fires controller_consumer_ms after the last
   // heartbeat, which came at most drive_producer_ms before the silence.
   const double consumer = r.cfg.controller_consumer_ms / 1000.0, producer = r.cfg.drive_heartbeat_ms / 1000.0;
@@ -459,6 +469,7 @@ TEST(FaultsCycleCan, SilentDriveAtTheSetPointTimesOut) {
   ASSERT_EQ(r.counted.results.size(), 2u);
   EXPECT_EQ(r.counted.results[1], AxisResult::kTimeout);
   const double t_fail = r.InvalidAt(1);
+  Figure("silent drive at the set-point", t_fault, t_fail, out);
   // Bound: host_compute_s, then the set-point acknowledge timeout.
   EXPECT_LE(t_fail - t_fault, r.ec.host_compute_s + r.ec.setpoint_timeout_s + kEps);
   EXPECT_LE(t_fail - r.counted.move_calls[1], r.ec.setpoint_timeout_s + kEps);
@@ -483,6 +494,7 @@ TEST(FaultsCycleCan, SetPointNeverAcknowledgedEndsTheBudget) {
   EXPECT_EQ(r.drive.counters().setpoints, drive_setpoints + 1);  // cycle 0's; the second never arrived
   EXPECT_GE(r.drive_bus.ignored, 1);
   const double t_fail = r.InvalidAt(1);
+  Figure("set-point never acknowledged (from MoveTo)", r.counted.move_calls[1], t_fail, out);
   // Bound: setpoint_timeout_s after the command.
   EXPECT_LE(t_fail - r.counted.move_calls[1], r.ec.setpoint_timeout_s + kEps);
   EXPECT_LE(out.end_s - t_fail, r.ec.frame_timeout_s + r.ec.host_compute_s + kEps);
