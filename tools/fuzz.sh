@@ -23,19 +23,10 @@ while [ $# -gt 0 ]; do
 done
 [ ${#targets[@]} -gt 0 ] || targets=("${ALL[@]}")
 
-# The fuzzers need clang and its runtime (Debian packages; installed here
-# rather than by tools/setup.sh, which the test command does not need them for).
-if ! command -v clang++-14 >/dev/null 2>&1 && ! command -v clang++ >/dev/null 2>&1; then
-  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
-  $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends clang-14 libclang-rt-14-dev >/dev/null
-fi
-CC_=${CC:-$(command -v clang-14 || command -v clang)}
-CXX_=${CXX:-$(command -v clang++-14 || command -v clang++)}
-[ -x "$CXX_" ] || { echo "[fuzz] clang++ not found (Debian: clang-14 libclang-rt-14-dev)" >&2; exit 2; }
 start=$(date +%s)
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER="$CC_" -DCMAKE_CXX_COMPILER="$CXX_" -DVERGE_FUZZ=ON \
-  -DVERGE_BUILD_BENCH=OFF ${VERGE_CMAKE_ARGS:-} >/dev/null
+# clang 14 + runtime (installed when missing) and the configured tree; with
+# tools/sanitize.sh run first the targets are already built.
+source tools/clang_tree.sh
 cmake --build "$BUILD_DIR" -j "$JOBS" --target "${targets[@]}"
 echo "[fuzz] build: $(( $(date +%s) - start )) s"
 

@@ -4,6 +4,12 @@
 # no libspdlog.a or libfmt.a, so their compiled parts come from log_impl.cpp;
 # yaml-cpp links from libyaml-cpp.a. tools/kernel/run_qemu.sh builds the
 # initramfs, boots Debian's stock kernel and maps the result back.
+# Sanitizer trees (VERGE_SANITIZE, VERGE_FUZZ): the sanitizer runtimes cannot be
+# linked into a -static executable, so the qemu tests are not built there.
+if(VERGE_SANITIZE OR VERGE_FUZZ)
+  message(STATUS "verge_kernel_test: not built in a sanitizer tree (static executable)")
+  return()
+endif()
 find_library(VERGE_YAML_CPP_STATIC NAMES libyaml-cpp.a)
 find_file(VERGE_LIBC_STATIC NAMES libc.a PATHS /usr/lib/x86_64-linux-gnu)
 if(NOT VERGE_YAML_CPP_STATIC OR NOT VERGE_LIBC_STATIC OR NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
