@@ -351,6 +351,12 @@ TEST(FaultsCycleCan, BusOffDuringAMoveEndsTheBudgetAtOnce) {
   EXPECT_EQ(r.setpoints_on_wire.size(), 1u);
   ExpectFailureEndsMotorCommands(r, out, "is off", 1);
   EXPECT_EQ(r.master_bus.state(), BusState::kErrorActive);  // restarted meanwhile: still no command
+  // The next budget runs normally on the restarted bus.
+  EXPECT_FALSE(r.axis.fault());
+  const BudgetOutcome next = r.Run(2, pol);
+  EXPECT_EQ(next.failure, "") << Describe(next);
+  EXPECT_EQ(next.executed, 2);
+  EXPECT_TRUE(next.final_valid);
 }
 
 // Bus-off while the cycle perceives: the set-point is refused, nothing
@@ -415,6 +421,13 @@ TEST_P(FaultsCycleEmcy, EmcyDuringAMoveEndsTheBudget) {
   ExpectFailureEndsMotorCommands(r, out, "EMCY 0x2310", static_cast<size_t>(faulty_move) + 1);
   EXPECT_EQ(r.drive.state(), can::cia402::State::kFault);
   EXPECT_EQ(r.drive.velocity_deg_s(), 0.0);
+  // After a fault reset (what the component does before its next grant) the next budget runs.
+  ASSERT_EQ(r.axis.Enable(2.0), AxisResult::kOk);
+  StepPolicy back(-1.0);
+  const BudgetOutcome next = r.Run(2, back);
+  EXPECT_EQ(next.failure, "") << Describe(next);
+  EXPECT_EQ(next.executed, 2);
+  EXPECT_TRUE(next.final_valid);
 }
 INSTANTIATE_TEST_SUITE_P(Moves, FaultsCycleEmcy, ::testing::Values(0, 2));
 
