@@ -363,6 +363,24 @@ TEST(Cia402, EmcyFaultAndRecovery) {
   EXPECT_EQ(r.axis.counters().emcy, 2u);  // the fault and the error reset
 }
 
+// The fault reaction stops the motor and the drive reports FAULT with bit 10
+// (standstill) set: that is not the move's target reached.
+TEST(Cia402, AMoveStoppedByAFaultIsNotReportedReached) {
+  Rig r;
+  ASSERT_EQ(r.axis.Enable(3.0), AxisResult::kOk);
+  int reached = 0;
+  r.axis.OnTargetReached([&] { ++reached; });
+  ASSERT_EQ(r.axis.MoveTo(50.0, false, 0.5), AxisResult::kOk);
+  r.loop->RunFor(0.1);
+  r.drive.InjectFault(co::kEmcyOverCurrent);
+  r.loop->RunFor(1.0);
+  EXPECT_EQ(r.drive.state(), State::kFault);
+  EXPECT_NE(r.axis.statusword() & cia402::kSwTargetReached, 0);
+  EXPECT_EQ(reached, 0);
+  EXPECT_FALSE(r.axis.target_reached());
+  EXPECT_EQ(r.axis.WaitTargetReached(0.1), AxisResult::kFault);
+}
+
 TEST(Cia402, HomeHereStart) {
   AxisConfig c = Pan();
   c.start = "home-here";

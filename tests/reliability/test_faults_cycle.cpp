@@ -431,6 +431,32 @@ TEST_P(FaultsCycleEmcy, EmcyDuringAMoveEndsTheBudget) {
 }
 INSTANTIATE_TEST_SUITE_P(Moves, FaultsCycleEmcy, ::testing::Values(0, 2));
 
+// EMCY while the cycle perceives (the drive idle between moves): the
+// set-point is refused with the EMCY named.
+TEST(FaultsCycleCan, EmcyBeforeTheSetPointRefusesIt) {
+  Rig r;
+  ASSERT_TRUE(r.Up());
+  double t_fault = -1;
+  r.camera.on_delivered = [&](size_t n) {
+    if (n == 1) {
+      t_fault = r.loop->Now();
+      r.drive.InjectFault(can::co::kEmcyOverCurrent);
+    }
+  };
+  StepPolicy pol(3.0);
+  const BudgetOutcome out = r.Run(3, pol);
+  ASSERT_GT(t_fault, 0);
+  ASSERT_EQ(r.counted.results.size(), 2u);
+  EXPECT_EQ(r.counted.results[1], AxisResult::kFault);
+  const double t_fail = r.InvalidAt(1);
+  Figure("EMCY before the set-point", t_fault, t_fail, out);
+  // Bound: the refusal comes at the set-point, host_compute_s after the frame.
+  EXPECT_LE(t_fail - t_fault, r.ec.host_compute_s + kEps);
+  EXPECT_LE(out.end_s - t_fail, r.ec.frame_timeout_s + r.ec.host_compute_s + kEps);
+  EXPECT_EQ(r.setpoints_on_wire.size(), 1u);  // cycle 0's only
+  ExpectFailureEndsMotorCommands(r, out, "axis: fault: node 19 (0x13, vergence): EMCY 0x2310", 2);
+}
+
 // The drive goes silent 50 ms into the first move: no TPDO, no heartbeat, no
 // SDO answer.
 TEST(FaultsCycleCan, SilentDriveDuringAMoveEndsTheBudgetByHeartbeat) {

@@ -75,9 +75,10 @@ class FakeWorld : public StereoCamera, public HeadAxis {
   }
   bool target_reached() const override { return loop_.Now() >= move_end_; }
   double actual_position_deg() const override { return PositionAt(loop_.Now()); }
-  std::optional<AxisFault> fault() const override { return std::nullopt; }
+  std::optional<AxisFault> fault() const override { return injected_fault; }
 
   std::deque<double> move_durations;
+  std::optional<AxisFault> injected_fault;  // what fault() reports (EMCY, bus-off, heartbeat lost)
   bool frames_missing = false;
   bool black = false;
   int moves = 0;
@@ -187,6 +188,25 @@ TEST(Executor, MissingOrBlackFramesIssueNoMotorCommand) {
   EXPECT_EQ(out.invalid, 2);
   EXPECT_EQ(w.moves, 0);
   EXPECT_EQ(out.cycles[0].invalid_reason, "black frame");
+}
+
+// A fault the axis reports during a move (the executor is waiting for the
+// next tick: drops mode) ends the budget at once, naming it; no further move.
+TEST(Executor, AFaultDuringAMoveEndsTheBudgetAtOnce) {
+  auto loop = EventLoop::MakeVirtual();
+  FakeWorld w(*loop);
+  w.move_durations = {2.0};
+  BudgetExecutor ex(*loop, w, w, MatchFrom(w));
+  Recorder pol;
+  loop->CallAt(0.4, [&] { w.injected_fault = AxisFault{0x2310, "vergence: EMCY 0x2310"}; });
+  const BudgetOutcome out = ex.Run(3, pol, 0.0, 0.0);
+  EXPECT_EQ(out.failure, "move not reached: vergence: EMCY 0x2310");
+  EXPECT_DOUBLE_EQ(out.end_s, 0.4);
+  EXPECT_EQ(w.moves, 1);
+  EXPECT_EQ(out.executed, 1);
+  EXPECT_FALSE(out.final_valid);
+  loop->RunFor(3.0);  // the move's end comes later: nobody is called back
+  EXPECT_EQ(w.moves, 1);
 }
 
 TEST(Executor, LearningPolicyUpdatesAlongTheTrial) {
