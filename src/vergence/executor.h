@@ -9,6 +9,12 @@
 // shrinks by one: s_r counts ticks left, so a dropped cycle uses one up. After
 // the last tick one more stereo match gives the result (the reward).
 //
+// Faults: a fault the axis reports while its move is under way (EMCY, bus
+// off, drive heartbeat lost) ends the budget at once; a refused set-point
+// (other than a software limit) ends it too. BudgetOutcome::failure names the
+// cause, and no motor command follows. Frame faults (timeout, black,
+// saturated, blank) only invalidate their cycle: no command is issued from it.
+//
 // The budget can be shortened (or lengthened) while the executor runs with
 // SetBudget(): the short-cut behaviour of section 5.2.
 //
