@@ -106,6 +106,7 @@ BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double sta
     loop_.RunUntil(move_faulted, tick_s);  // wait for the tick (or a fault of the move under way)
     if (move_faulted()) {
       out.failure = move_failure();
+      log->warn("budget ended before tick {}: {}", tick, out.failure);
       break;
     }
     if (pending_budget_) {
@@ -168,7 +169,7 @@ BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double sta
       if (rec.axis == AxisResult::kLimit) {
         log->debug("cycle {}: move refused: {}", tick, ToString(rec.axis));
       } else {
-        log->warn("cycle {}: move refused: {}", tick, ToString(rec.axis));
+        log->warn("cycle {}: move refused: {}", tick, rec.invalid_reason);
       }
       record(rec);
       if (rec.axis == AxisResult::kLimit) continue;  // a limit refuses one move, not the budget
