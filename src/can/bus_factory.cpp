@@ -27,7 +27,25 @@ std::unique_ptr<CanBus> MakeBus(EventLoop& loop, const std::string& spec) {
     if (rest.empty()) throw InputError(spec, "expected socketcan:<interface>, e.g. socketcan:vcan0");
     return std::make_unique<SocketCanBus>(loop, rest);
   }
+  if (kind == "udp-monitor") {
+    const size_t c = rest.rfind(':');
+    if (c == std::string::npos || c == 0) {
+      throw InputError(spec, "expected udp-monitor:<host>:<port>, e.g. udp-monitor:127.0.0.1:29002");
+    }
+    return UdpCanBus::ListenOnly(loop, rest.substr(0, c), Port(rest.substr(c + 1), spec));
+  }
   if (kind == "udp") {
+    uint16_t monitor = 0;
+    std::string link = rest;
+    if (const size_t comma = rest.find(','); comma != std::string::npos) {
+      const std::string option = rest.substr(comma + 1);
+      if (option.rfind("monitor=", 0) != 0) {
+        throw InputError(spec, "unknown option '" + option + "' (udp:<host>:<local>:<remote>,monitor=<port>)");
+      }
+      monitor = Port(option.substr(8), spec);
+      link = rest.substr(0, comma);
+    }
+    const std::string& rest = link;
     std::vector<std::string> parts;
     size_t start = 0;
     for (;;) {
@@ -41,9 +59,10 @@ std::unique_ptr<CanBus> MakeBus(EventLoop& loop, const std::string& spec) {
     }
     const uint16_t local = Port(parts[1], spec);
     const uint16_t remote = parts.size() == 3 ? Port(parts[2], spec) : static_cast<uint16_t>(local + 1);
-    return std::make_unique<UdpCanBus>(loop, parts[0], local, remote);
+    return std::make_unique<UdpCanBus>(loop, parts[0], local, remote, monitor);
   }
-  throw InputError(spec, "unknown CAN transport '" + kind + "' (socketcan:<if>, udp:<host>:<local>[:<remote>])");
+  throw InputError(spec, "unknown CAN transport '" + kind +
+                             "' (socketcan:<if>, udp:<host>:<local>[:<remote>][,monitor=<port>], udp-monitor:<host>:<port>)");
 }
 
 BusBridge::BusBridge(CanBus& a, CanBus& b) : a_(a), b_(b) {

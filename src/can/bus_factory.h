@@ -2,6 +2,8 @@
 //   socketcan:<ifname>                 e.g. socketcan:vcan0, socketcan:can0
 //   udp:<host>:<local>:<remote>        e.g. udp:127.0.0.1:20000:20001
 //   udp:<host>:<port>                  = udp:<host>:<port>:<port+1>
+//   udp:<host>:<local>:<remote>,monitor=<port>   and a copy of every frame sent to <port>
+//   udp-monitor:<host>:<port>          listen-only on a monitor port (udp_bus.h)
 // (the in-memory bus has no spec: it lives in one process, see memory_bus.h).
 // Throws InputError naming the spec when it is malformed.
 #pragma once

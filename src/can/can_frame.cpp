@@ -142,4 +142,58 @@ std::optional<CanFrame> ParseCandumpCompact(const std::string& text, std::string
   return f;
 }
 
+std::optional<CandumpLogLine> ParseCandumpLog(const std::string& line, std::string* problem) {
+  auto fail = [&](const std::string& why) -> std::optional<CandumpLogLine> {
+    if (problem) *problem = why;
+    return std::nullopt;
+  };
+  std::string text = line;
+  while (!text.empty() && (text.back() == '\r' || text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  if (text.size() < 2 || text[0] != '(') return fail("expected '(<seconds>.<micro>) <interface> <id>#<data>'");
+  const size_t close = text.find(')');
+  if (close == std::string::npos) return fail("no ')' after the timestamp");
+  const std::string ts = text.substr(1, close - 1);
+  const size_t dot = ts.find('.');
+  if (ts.empty() || dot == std::string::npos || dot == 0 || dot + 1 == ts.size()) {
+    return fail("timestamp '" + ts + "' is not <seconds>.<fraction>");
+  }
+  for (size_t i = 0; i < ts.size(); ++i) {
+    if (i != dot && (ts[i] < '0' || ts[i] > '9')) return fail("timestamp '" + ts + "' is not <seconds>.<fraction>");
+  }
+  CandumpLogLine out;
+  out.unix_time_s = std::stod(ts);
+  if (close + 1 >= text.size() || text[close + 1] != ' ') return fail("expected a space after the timestamp");
+  const size_t if_start = close + 2;
+  const size_t if_end = text.find(' ', if_start);
+  if (if_end == std::string::npos || if_end == if_start) return fail("expected '<interface> <id>#<data>' after the timestamp");
+  out.interface = text.substr(if_start, if_end - if_start);
+  std::string frame = text.substr(if_end + 1);
+  // can-utils >= 2023 may append a direction flag (" T" / " R").
+  if (frame.size() > 2 && frame[frame.size() - 2] == ' ' && (frame.back() == 'T' || frame.back() == 'R')) {
+    frame.resize(frame.size() - 2);
+  }
+  std::string why;
+  auto f = ParseCandumpCompact(frame, &why);
+  if (!f) return fail(why);
+  out.frame = *f;
+  out.frame.timestamp_s = out.unix_time_s;
+  return out;
+}
+
+std::string CanOpenFunction(const CanFrame& f) {
+  if (f.error) return "error";
+  if (f.extended) return "other";
+  const uint32_t fn = f.id >> 7, node = f.id & 0x7F;
+  switch (fn) {
+    case 0x0: return f.id == 0 ? "nmt" : "other";
+    case 0x1: return node == 0 ? "sync" : "emcy";
+    case 0x2: return node == 0 ? "time" : "other";
+    case 0x3: case 0x5: case 0x7: case 0x9: return "tpdo";
+    case 0x4: case 0x6: case 0x8: case 0xA: return "rpdo";
+    case 0xB: case 0xC: return "sdo";
+    case 0xE: return "heartbeat";
+    default: return "other";
+  }
+}
+
 }  // namespace verge::can

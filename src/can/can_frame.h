@@ -40,6 +40,22 @@ std::string ToCandumpLog(const CanFrame& f, const std::string& interface, double
 // Parses the compact form; std::nullopt and `*problem` set when malformed.
 std::optional<CanFrame> ParseCandumpCompact(const std::string& text, std::string* problem);
 
+// One parsed line of a `candump -l` log.
+struct CandumpLogLine {
+  double unix_time_s = 0;
+  std::string interface;
+  CanFrame frame;
+};
+// Parses "(1700000000.123456) can0 123#DEADBEEF" (what ToCandumpLog writes
+// and `candump -l` logs; a trailing " T"/" R" direction flag of newer
+// can-utils is accepted); std::nullopt and `*problem` when malformed.
+std::optional<CandumpLogLine> ParseCandumpLog(const std::string& line, std::string* problem);
+
+// The CANopen function of a standard frame's COB-ID, for summaries:
+// "nmt", "sync", "emcy", "time", "tpdo", "rpdo", "sdo", "heartbeat",
+// "error" (error frames), "other" (extended or unassigned identifiers).
+std::string CanOpenFunction(const CanFrame& f);
+
 // Readable one-line rendering for the live dump: "  vcan0  581   [8]  43 00 10 00 92 01 02 00".
 std::string ToCandumpHuman(const CanFrame& f, const std::string& interface);
 

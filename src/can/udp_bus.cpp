@@ -75,16 +75,45 @@ std::optional<std::vector<CanFrame>> UdpCanBus::Decode(const uint8_t* d, size_t 
   return frames;
 }
 
-UdpCanBus::UdpCanBus(EventLoop& loop, const std::string& host, uint16_t local_port, uint16_t remote_port)
-    : loop_(loop), remote_port_(remote_port) {
-  const std::string spec = "udp:" + host + ":" + std::to_string(local_port) + ":" + std::to_string(remote_port);
+UdpCanBus::UdpCanBus(EventLoop& loop, const std::string& host, uint16_t local_port, uint16_t remote_port,
+                     uint16_t monitor_port)
+    : loop_(loop), remote_port_(remote_port), monitor_port_(monitor_port) {
+  std::string spec = "udp:" + host + ":" + std::to_string(local_port) + ":" + std::to_string(remote_port);
+  if (monitor_port) spec += ",monitor=" + std::to_string(monitor_port);
   name_ = "udp:" + std::to_string(local_port);
+  if (local_port == 0 || remote_port == 0) throw InputError(spec, "ports must be in 1..65535");
+  if (monitor_port == local_port || (monitor_port && monitor_port == remote_port)) {
+    throw InputError(spec, "the monitor port must differ from the two ends' ports");
+  }
+  Bind(host, local_port, spec);
+  if (monitor_port) {
+    monitor_fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    if (monitor_fd_ < 0) {
+      const int e = errno;
+      loop_.UnwatchFd(fd_);
+      ::close(fd_);
+      throw std::runtime_error(spec + ": monitor socket: " + std::strerror(e));
+    }
+  }
+}
+
+UdpCanBus::UdpCanBus(EventLoop& loop, const std::string& host, uint16_t local_port) : loop_(loop), listen_only_(true) {
+  const std::string spec = "udp-monitor:" + host + ":" + std::to_string(local_port);
+  name_ = "udp-monitor:" + std::to_string(local_port);
+  if (local_port == 0) throw InputError(spec, "the port must be in 1..65535");
+  Bind(host, local_port, spec);
+}
+
+std::unique_ptr<UdpCanBus> UdpCanBus::ListenOnly(EventLoop& loop, const std::string& host, uint16_t port) {
+  return std::unique_ptr<UdpCanBus>(new UdpCanBus(loop, host, port));
+}
+
+void UdpCanBus::Bind(const std::string& host, uint16_t local_port, const std::string& spec) {
   in_addr a{};
   if (::inet_pton(AF_INET, host.c_str(), &a) != 1) throw InputError(spec, "'" + host + "' is not an IPv4 address");
   if ((ntohl(a.s_addr) >> 24) != 127) {
     throw InputError(spec, "CAN over UDP stays on this host: use a 127.x.x.x address");
   }
-  if (local_port == 0 || remote_port == 0) throw InputError(spec, "ports must be in 1..65535");
   remote_addr_ = a.s_addr;
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw std::runtime_error(spec + ": socket: " + std::strerror(errno));
@@ -95,6 +124,7 @@ UdpCanBus::UdpCanBus(EventLoop& loop, const std::string& host, uint16_t local_po
   if (::bind(fd_, reinterpret_cast<sockaddr*>(&sa), sizeof sa) < 0) {
     const int e = errno;
     ::close(fd_);
+    fd_ = -1;
     throw InputError(spec, std::string("cannot bind the local port: ") + std::strerror(e));
   }
   loop_.WatchFd(fd_, [this] { OnReadable(); });
@@ -105,9 +135,15 @@ UdpCanBus::~UdpCanBus() {
     loop_.UnwatchFd(fd_);
     ::close(fd_);
   }
+  if (monitor_fd_ >= 0) ::close(monitor_fd_);
 }
 
 bool UdpCanBus::Send(const CanFrame& frame) {
+  if (listen_only_) {
+    ++stats_.tx_refused;
+    log::Get("can")->debug("{}: listen-only, frame {} not sent", name_, ToCandumpCompact(frame));
+    return false;
+  }
   if (!AdmitForSend(frame)) return false;
   const auto pkt = Encode({frame}, seq_++);
   sockaddr_in sa{};
@@ -121,6 +157,16 @@ bool UdpCanBus::Send(const CanFrame& frame) {
     return errno == ECONNREFUSED;
   }
   ++stats_.tx_frames;
+  if (monitor_fd_ >= 0) {
+    // The copy for listeners. Its own socket: an ICMP "port unreachable"
+    // (nobody listening) is reported on this socket, never on the link's.
+    const auto copy = Encode({frame}, monitor_seq_++);
+    sa.sin_port = htons(monitor_port_);
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      if (::sendto(monitor_fd_, copy.data(), copy.size(), 0, reinterpret_cast<sockaddr*>(&sa), sizeof sa) >= 0) break;
+      if (errno != ECONNREFUSED) break;  // a pending error of an earlier copy: reported once, then cleared
+    }
+  }
   return true;
 }
 
@@ -131,7 +177,8 @@ void UdpCanBus::OnReadable() {
     socklen_t fl = sizeof from;
     const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &fl);
     if (n < 0) return;  // EAGAIN, or ECONNREFUSED from an earlier send
-    if (from.sin_addr.s_addr != remote_addr_ || ntohs(from.sin_port) != remote_port_) {
+    const bool from_loopback = (ntohl(from.sin_addr.s_addr) >> 24) == 127;
+    if (listen_only_ ? !from_loopback : (from.sin_addr.s_addr != remote_addr_ || ntohs(from.sin_port) != remote_port_)) {
       ++stats_.rx_malformed;
       continue;
     }

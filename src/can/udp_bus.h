@@ -8,9 +8,18 @@
 // Point to point like cannelloni: bind 127.0.0.1:<local>, send to
 // 127.0.0.1:<remote>. The peer uses the two ports the other way round.
 // Packets from any other source, or malformed ones, are counted and dropped.
+//
+// Monitor port (what a SocketCAN bus gives every listener for free): with
+// `monitor_port`, every frame this end sends also goes, as a copy in its own
+// packet from a separate socket, to 127.0.0.1:<monitor_port>. When both ends
+// name the same monitor port, a listen-only bus bound there (ListenOnly:
+// `udp-monitor:127.0.0.1:<port>`, e.g. `verge can dump`) sees the whole
+// traffic once, in both directions. Nobody listening costs one lost datagram;
+// the link between the two ends is never affected.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,7 +33,11 @@ class UdpCanBus final : public CanBus {
  public:
   // Throws InputError when the address is not a loopback address or the
   // local port cannot be bound.
-  UdpCanBus(EventLoop& loop, const std::string& host, uint16_t local_port, uint16_t remote_port);
+  UdpCanBus(EventLoop& loop, const std::string& host, uint16_t local_port, uint16_t remote_port,
+            uint16_t monitor_port = 0);
+  // A listen-only bus on a monitor port: receives the copies of every end
+  // that mirrors to it (any 127.x source); Send() refuses frames.
+  static std::unique_ptr<UdpCanBus> ListenOnly(EventLoop& loop, const std::string& host, uint16_t port);
   ~UdpCanBus() override;
 
   const std::string& name() const override { return name_; }
@@ -37,6 +50,8 @@ class UdpCanBus final : public CanBus {
   static std::optional<std::vector<CanFrame>> Decode(const uint8_t* data, size_t len, std::string* problem);
 
  private:
+  UdpCanBus(EventLoop& loop, const std::string& host, uint16_t local_port);  // listen-only
+  void Bind(const std::string& host, uint16_t local_port, const std::string& spec);
   void OnReadable();
 
   EventLoop& loop_;
@@ -45,6 +60,10 @@ class UdpCanBus final : public CanBus {
   uint32_t remote_addr_ = 0;
   uint16_t remote_port_ = 0;
   uint8_t seq_ = 0;
+  bool listen_only_ = false;
+  int monitor_fd_ = -1;
+  uint16_t monitor_port_ = 0;
+  uint8_t monitor_seq_ = 0;
 };
 
 }  // namespace verge::can

@@ -30,6 +30,42 @@ TEST(CanFrame, CandumpRejectsGarbage) {
   }
 }
 
+TEST(CanFrame, CandumpLogLines) {
+  auto f = ParseCandumpCompact("581#4341100092010200", nullptr);
+  ASSERT_TRUE(f);
+  const std::string line = ToCandumpLog(*f, "can0", 1699999999.123456);
+  std::string problem;
+  auto l = ParseCandumpLog(line, &problem);
+  ASSERT_TRUE(l) << problem;
+  EXPECT_NEAR(l->unix_time_s, 1699999999.123456, 1e-6);
+  EXPECT_EQ(l->interface, "can0");
+  EXPECT_EQ(ToCandumpCompact(l->frame), "581#4341100092010200");
+  // Newer can-utils append a direction flag; a CR LF ending is tolerated.
+  l = ParseCandumpLog("(1700000000.000001) vcan0 080# T\r\n", &problem);
+  ASSERT_TRUE(l) << problem;
+  EXPECT_EQ(l->frame.id, 0x80u);
+  EXPECT_EQ(l->frame.dlc, 0);
+  for (const char* bad : {"", "1700000000.0 can0 123#00", "(1700000000) can0 123#00", "(17x.5) can0 123#00",
+                          "(1.5)can0 123#00", "(1.5) can0", "(1.5) can0 123#0", "(1.5)  123#00"}) {
+    EXPECT_FALSE(ParseCandumpLog(bad, &problem)) << bad;
+    EXPECT_FALSE(problem.empty());
+  }
+}
+
+TEST(CanFrame, CanOpenFunctions) {
+  auto fn = [](const char* t) { return CanOpenFunction(*ParseCandumpCompact(t, nullptr)); };
+  EXPECT_EQ(fn("000#0100"), "nmt");
+  EXPECT_EQ(fn("080#"), "sync");
+  EXPECT_EQ(fn("091#0000000000000000"), "emcy");
+  EXPECT_EQ(fn("191#00"), "tpdo");
+  EXPECT_EQ(fn("211#00"), "rpdo");
+  EXPECT_EQ(fn("491#00"), "tpdo");
+  EXPECT_EQ(fn("591#00"), "sdo");
+  EXPECT_EQ(fn("611#00"), "sdo");
+  EXPECT_EQ(fn("711#05"), "heartbeat");
+  EXPECT_EQ(fn("12345678#00"), "other");
+}
+
 TEST(CanError, DecodesRealFormatFrames) {
   // As the sja1000 driver sends them (drivers/net/can/sja1000/sja1000.c).
   CanFrame passive;

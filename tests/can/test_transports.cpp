@@ -149,6 +149,57 @@ TEST(Udp, TwoProcessesWorthOfSocketsRunTheAxis) {
   EXPECT_EQ(client_side->stats().rx_malformed, 0u);
 }
 
+// Both ends mirror what they send to a monitor port; a listen-only bus there
+// sees the whole conversation once (what candump sees on SocketCAN).
+TEST(Udp, MonitorPortSeesBothDirectionsOnce) {
+  auto loop = EventLoop::MakeReal();
+  auto monitor = MakeBus(*loop, "udp-monitor:127.0.0.1:29412");
+  auto client_side = MakeBus(*loop, "udp:127.0.0.1:29410:29411,monitor=29412");
+  auto drive_side = MakeBus(*loop, "udp:127.0.0.1:29411:29410,monitor=29412");
+  std::vector<CanFrame> seen;
+  monitor->OnFrame([&](const CanFrame& f) { seen.push_back(f); });
+  AxisConfig cfg = LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml");
+  CanOpenMaster master(*loop, *client_side);
+  DriveEmulator drive(*loop, *drive_side, cfg);
+  Cia402Axis axis(master, cfg);
+  ASSERT_EQ(axis.Enable(3.0), AxisResult::kOk) << (axis.fault() ? axis.fault()->message : "");
+  ASSERT_EQ(axis.MoveTo(5.0, false, 0.5), AxisResult::kOk);
+  ASSERT_EQ(axis.WaitTargetReached(3.0), AxisResult::kOk);
+  // Heartbeats and SYNC keep going: bound the copies from both sides.
+  auto sent = [&] { return client_side->stats().tx_frames + drive_side->stats().tx_frames; };
+  loop->RunFor(0.05);
+  const uint64_t sent_then = sent();
+  EXPECT_LE(seen.size(), sent_then);  // never more copies than frames (no duplicates)
+  loop->RunFor(0.1);
+  EXPECT_GE(seen.size(), sent_then);  // and none lost
+  EXPECT_LE(seen.size(), sent());
+  std::map<std::string, int> kinds;
+  for (const auto& f : seen) ++kinds[CanOpenFunction(f)];
+  EXPECT_GT(kinds["sdo"], 0);
+  EXPECT_GT(kinds["rpdo"], 0);
+  EXPECT_GT(kinds["tpdo"], 0);
+  EXPECT_GT(kinds["heartbeat"], 0);
+  EXPECT_GT(kinds["nmt"], 0);
+  // Listen-only: it sends nothing.
+  EXPECT_FALSE(monitor->Send(CanFrame::Make(0x123, {1})));
+  EXPECT_EQ(monitor->stats().rx_malformed, 0u);
+}
+
+TEST(Udp, MirroringWithoutAListenerLeavesTheLinkAlone) {
+  auto loop = EventLoop::MakeReal();
+  auto a = MakeBus(*loop, "udp:127.0.0.1:29420:29421,monitor=29422");  // nobody on 29422
+  auto b = MakeBus(*loop, "udp:127.0.0.1:29421:29420");
+  int got = 0;
+  b->OnFrame([&](const CanFrame&) { ++got; });
+  for (int i = 0; i < 50; ++i) {
+    ASSERT_TRUE(a->Send(CanFrame::Make(0x181, {static_cast<uint8_t>(i)})));
+    loop->RunFor(0.002);
+  }
+  loop->RunFor(0.05);
+  EXPECT_EQ(got, 50);
+  EXPECT_EQ(a->stats().tx_frames, 50u);
+}
+
 TEST(BusFactory, SpecsAreCheckedWithClearErrors) {
   auto loop = EventLoop::MakeVirtual();
   auto expect_error = [&](const std::string& spec, const std::string& fragment) {
@@ -165,6 +216,11 @@ TEST(BusFactory, SpecsAreCheckedWithClearErrors) {
   expect_error("udp:127.0.0.1:70000", "port");
   expect_error("udp:10.0.0.1:20000", "stays on this host");
   expect_error("socketcan:", "expected socketcan:");
+  expect_error("udp:127.0.0.1:20000:20001,mirror=3", "unknown option");
+  expect_error("udp:127.0.0.1:20000:20001,monitor=x", "port");
+  expect_error("udp:127.0.0.1:20000:20001,monitor=20001", "monitor port must differ");
+  expect_error("udp-monitor:127.0.0.1", "expected udp-monitor:");
+  expect_error("udp-monitor:10.0.0.1:20000", "stays on this host");
 }
 
 TEST(FaultBus, ErrorPassiveBusOffAndRestartEndToEnd) {

@@ -10,3 +10,9 @@ verge_add_test(test_dds
   TIMEOUT 120)
 add_dependencies(test_dds dds_test_peer)
 target_compile_definitions(test_dds PRIVATE DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>")
+# ClockSkewMonitor on synthetic timestamps (no DDS traffic).
+verge_add_test(test_clock_skew
+  SOURCES test_clock_skew.cpp
+  LIBS verge_dds
+  LABELS dds
+  TIMEOUT 60)
