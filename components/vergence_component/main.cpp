@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   std::optional<std::string> task, bus, qtable, profiles, camera, log_level, train_out, train_scenario;
   std::vector<std::string> axes;
   std::optional<double> time_scale;
-  std::optional<int> domain;
+  std::optional<int> domain, realtime_priority;
   std::optional<int64_t> train_trials, eval_trials;
   bool train = false, train_only = false, online = false;
   app.add_option("--config", config_path, "YAML configuration (deploy/config/vergence_component.yaml)")->capture_default_str();
@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("--camera", camera, "dds (StereoFrame topic) or video (camera.video in the configuration)");
   app.add_option("--time-scale", time_scale, "run this many times faster than real time (default 1)");
   app.add_option("--domain", domain, "DDS domain id (default: configuration, else $VERGE_DDS_DOMAIN, else 0)");
+  app.add_option("--realtime-priority", realtime_priority,
+                 "SCHED_FIFO priority 1..99 for every thread (0: default scheduler; field runs)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
   try {
     app.parse(argc, argv);
@@ -60,6 +62,7 @@ int main(int argc, char** argv) {
     if (time_scale) c.time_scale = *time_scale;
     if (domain) c.domain_id = *domain;
     if (log_level) c.log_level = *log_level;
+    if (realtime_priority) c.realtime.priority = *realtime_priority;
     if (train_only) c.train.enabled = true;
     log::Init("vergence_component", c.log_level);
     component::ValidateVergenceConfig(c, config_path + " (with the command line)");

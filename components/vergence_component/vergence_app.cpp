@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <thread>
 
+#include <opencv2/core.hpp>
+
 #include "can/bus_factory.h"
 #include "common/error.h"
 #include "common/log.h"
@@ -90,6 +92,10 @@ VergenceApp::VergenceApp(VergenceConfig config)
     : config_(std::move(config)), matcher_(FoveaConfig{}), tracker_(config_.task) {
   ValidateVergenceConfig(config_, "vergence_component configuration");
   LoadOrTrain();
+  // After training (its evaluator threads must not run SCHED_FIFO), before
+  // the loop, DDS and CAN threads exist: they inherit the policy.
+  cv::setNumThreads(config_.opencv_threads);
+  const std::string sched = ApplyRealtime(config_.realtime);
   loop_ = EventLoop::MakeReal(config_.time_scale);
   clock_.emplace(*loop_);
   // DDS before the drives: creating a participant takes a while, and once the
@@ -109,8 +115,9 @@ VergenceApp::VergenceApp(VergenceConfig config)
   grant_reader_ = std::make_unique<dds::Reader<dds::msg::CycleGrant>>(
       *participant_, dds::Reader<dds::msg::CycleGrant>::Options{
                          .on_sample = [this](const dds::msg::CycleGrant& g, const dds::SampleMeta&) { OnGrant(g); }});
-  Log()->info("up task={} bus={} domain={} time_scale={} K={} profiles={} camera={}", config_.task, bus_->name(),
-              config_.domain_id, config_.time_scale, max_k_, profiles_.size(), config_.camera_source);
+  Log()->info("up task={} bus={} domain={} time_scale={} K={} profiles={} camera={} scheduling='{}'", config_.task,
+              bus_->name(), config_.domain_id, config_.time_scale, max_k_, profiles_.size(), config_.camera_source,
+              sched);
 }
 
 VergenceApp::~VergenceApp() {
@@ -329,7 +336,7 @@ void VergenceApp::Execute(Pending pending) {
                             return m;
                           },
                           ec);
-  double first_setpoint_unix = 0, first_move_done_s = 0, first_setpoint_s = 0;
+  double first_setpoint_unix = 0, first_move_done_s = 0, first_setpoint_s = 0, first_frame_ready_s = 0;
   GreedyQPolicy greedy(learner_->table, GreedyQPolicy::Mode::kSpecialised, max_k_, "specialised");
   std::unique_ptr<LearningPolicy> learning;
   if (config_.online.enabled) learning = std::make_unique<LearningPolicy>(learner_->table, *explorer_);
@@ -350,6 +357,7 @@ void VergenceApp::Execute(Pending pending) {
       first_setpoint_s = vergence_->last_setpoint_sent_s();
       first_setpoint_unix = clock_->ToUnix(first_setpoint_s);
       first_move_done_s = rec.move_done_s;
+      first_frame_ready_s = rec.frame_ready_s;
     }
     PublishTelemetry(*current_, rec);
   });
@@ -378,12 +386,16 @@ void VergenceApp::Execute(Pending pending) {
     double last_move_done_s = first_move_done_s;
     for (const CycleRecord& c : out.cycles) last_move_done_s = std::max(last_move_done_s, c.move_done_s);
     const double scale = clock_->scale();
+    // The first cycle's frame was at hand when it had arrived before the
+    // grant; otherwise the set-point waited for it (first_frame_wait_us).
+    const double first_frame_wait_us =
+        std::max(0.0, (first_frame_ready_s - clock_->ToLoop(current_->received_unix_s)) / scale * 1e6);
     Log()->info("grant timing id={} k={} recv_to_setpoint_us={:.0f} motor_us={:.0f} fresh_frame_wait_us={:.0f} "
-                "final_match_us={:.0f} executed={} recv_unix={:.6f}",
+                "final_match_us={:.0f} executed={} recv_unix={:.6f} first_frame_wait_us={:.0f}",
                 dds::ToString(g.id()), out.budget_initial, (first_setpoint_unix - current_->received_unix_s) * 1e6,
                 (last_move_done_s - first_setpoint_s) / scale * 1e6,
                 ((out.end_s - last_move_done_s) / scale - last_match_wall_s) * 1e6, last_match_wall_s * 1e6,
-                out.executed, current_->received_unix_s);
+                out.executed, current_->received_unix_s, first_frame_wait_us);
   }
   // Invalid cycles (no usable frame, axis refused) issued no motor command: reported as dropped.
   PublishOutcome(*current_, out.executed, out.dropped + out.invalid, current_->total - used, &out, failure);

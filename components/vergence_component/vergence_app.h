@@ -30,6 +30,7 @@
 #include "can/canopen_master.h"
 #include "can/cia402_axis.h"
 #include "common/event_loop.h"
+#include "common/realtime.h"
 #include "dds/endpoint.h"
 #include "dds/grant_tracker.h"
 #include "learning/learned_policy.h"
@@ -79,6 +80,9 @@ struct VergenceConfig {
   VideoCameraConfig video;
   ExecutorConfig executor;
   OnlineLearningConfig online;
+  // Field runs: SCHED_FIFO for every thread and locked memory (docs/COMPONENTS.md).
+  RealtimeConfig realtime;
+  int opencv_threads = 1;  // cv::setNumThreads: the match works on small strips, one thread is fastest
   std::string log_level;
 };
 

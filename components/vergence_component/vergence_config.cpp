@@ -52,6 +52,8 @@ void ValidateVergenceConfig(const VergenceConfig& c, const std::string& where) {
   RequireInRange(c.online.window, 1, 1e6, where + ": online_learning.window");
   RequireInRange(c.online.min_trials, 1, 1e6, where + ": online_learning.min_trials");
   RequireInRange(c.online.republish_min_interval_s, 0.0, 86400.0, where + ": online_learning.republish_min_interval_s");
+  ValidateRealtimeConfig(c.realtime, where);
+  RequireInRange(c.opencv_threads, 0, 64, where + ": opencv_threads");
 }
 
 VergenceConfig LoadVergenceConfig(const std::string& path) {
@@ -59,7 +61,7 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
   const std::string dir = fs::path(path).parent_path().string();
   RejectUnknownKeys(root, {"task", "bus", "time_scale", "domain", "axes", "vergence_dynamics", "boot_wait_s",
                            "sync_period_s", "qtable", "profiles", "train", "camera", "executor", "online_learning",
-                           "log_level"},
+                           "realtime", "opencv_threads", "log_level"},
                     path);
   VergenceConfig c;
   c.task = YamlGet<std::string>(root, "task", path, c.task);
@@ -128,6 +130,13 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
     c.online.republish_min_interval_s =
         YamlGet<double>(o, "republish_min_interval_s", w, c.online.republish_min_interval_s);
   }
+  if (const auto r = root["realtime"]) {
+    const std::string w = path + ": realtime";
+    RejectUnknownKeys(r, {"priority", "lock_memory"}, w);
+    c.realtime.priority = YamlGet<int>(r, "priority", w, c.realtime.priority);
+    c.realtime.lock_memory = YamlGet<bool>(r, "lock_memory", w, c.realtime.lock_memory);
+  }
+  c.opencv_threads = YamlGet<int>(root, "opencv_threads", path, c.opencv_threads);
   c.log_level = YamlGet<std::string>(root, "log_level", path, std::string());
   return c;
 }

@@ -8,7 +8,7 @@ if(NOT VERGE_WITH_DDS)
 endif()
 set(_learned ${PROJECT_BINARY_DIR}/components_learned)
 add_executable(test_components test_components.cpp)
-target_link_libraries(test_components PRIVATE verge_dds verge_profiles verge_common GTest::gtest_main Threads::Threads)
+target_link_libraries(test_components PRIVATE verge_dds verge_learning verge_profiles verge_common GTest::gtest_main Threads::Threads)
 target_include_directories(test_components PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_components PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"

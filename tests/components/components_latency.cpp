@@ -7,7 +7,12 @@
 //   grant written -> outcome received, and the same with the motor time excluded,
 //   the wait for a fresh frame after the move (and the final match time).
 //
-//   build/bin/components_latency [--grants N] [--time-scale S] [--learned DIR]
+//   build/bin/components_latency [--grants N] [--time-scale S] [--learned DIR] [--realtime-priority P]
+//
+// --realtime-priority runs the component with SCHED_FIFO priority P (its
+// `realtime.priority`), as on a field head; sim_head and this driver stay on
+// the default scheduler. Grants whose first cycle had to wait for a frame
+// (the head had moved, or the frame had not arrived) are counted apart.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -40,13 +45,15 @@ int main(int argc, char** argv) {
   int grants = 200;
   double scale = 1.0;
   std::string learned = COMPONENTS_LEARNED_DIR;
+  std::string rt_priority = "0";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--grants") grants = std::atoi(argv[i + 1]);
     else if (a == "--time-scale") scale = std::atof(argv[i + 1]);
     else if (a == "--learned") learned = argv[i + 1];
+    else if (a == "--realtime-priority") rt_priority = argv[i + 1];
     else {
-      std::cerr << "unknown option " << a << " (--grants N, --time-scale S, --learned DIR)\n";
+      std::cerr << "unknown option " << a << " (--grants N, --time-scale S, --learned DIR, --realtime-priority P)\n";
       return 2;
     }
   }
@@ -67,6 +74,7 @@ int main(int argc, char** argv) {
   const std::string s = std::to_string(scale);
   const std::string task = "bench_" + std::to_string(::getpid());
   std::vector<double> dds_us, setpoint_us, outcome_us, outcome_nomotor_us, fresh_us, match_us;
+  std::vector<double> setpoint_waited_us, first_frame_wait_us;
   {
     Child head({Bin("sim_head"), "--bus", "udp:127.0.0.1:" + std::to_string(port) + ":" + std::to_string(port + 1),
                 "--domain", std::to_string(domain), "--time-scale", s},
@@ -74,7 +82,7 @@ int main(int argc, char** argv) {
     Child comp({Bin("vergence_component"), "--bus",
                 "udp:127.0.0.1:" + std::to_string(port + 1) + ":" + std::to_string(port), "--domain",
                 std::to_string(domain), "--time-scale", s, "--task", task, "--qtable", learned + "/qtable.yaml",
-                "--profiles", learned + "/profiles.yaml", "--log-level", "info"},
+                "--profiles", learned + "/profiles.yaml", "--log-level", "info", "--realtime-priority", rt_priority},
                dir + "/vergence.log");
     SchedulerPeer peer(domain);
     std::atomic<bool> up{false};
@@ -106,7 +114,8 @@ int main(int argc, char** argv) {
     head.Stop(SIGTERM, 10.0);
     std::ifstream log(dir + "/vergence.log");
     const std::regex re(R"(grant timing id=7:(\d+) k=1 recv_to_setpoint_us=(-?\d+) motor_us=(-?\d+) )"
-                        R"(fresh_frame_wait_us=(-?\d+) final_match_us=(\d+) executed=(\d+) recv_unix=([0-9.]+))");
+                        R"(fresh_frame_wait_us=(-?\d+) final_match_us=(\d+) executed=(\d+) recv_unix=([0-9.]+) )"
+                        R"(first_frame_wait_us=(\d+))");
     std::string line;
     while (std::getline(log, line)) {
       std::smatch m;
@@ -116,16 +125,25 @@ int main(int argc, char** argv) {
       const double recv = std::stod(m[7]);
       const double motor = std::stod(m[3]);
       dds_us.push_back((recv - written[seq]) * 1e6);
-      setpoint_us.push_back(std::stod(m[2]));
+      if (std::stod(m[8]) > 0) {  // the first cycle waited for a frame: not "at hand"
+        setpoint_waited_us.push_back(std::stod(m[2]));
+        first_frame_wait_us.push_back(std::stod(m[8]));
+      } else {
+        setpoint_us.push_back(std::stod(m[2]));
+      }
       outcome_us.push_back((finished[seq] - written[seq]) * 1e6);
       outcome_nomotor_us.push_back((finished[seq] - written[seq]) * 1e6 - motor);
       fresh_us.push_back(std::stod(m[4]));
       match_us.push_back(std::stod(m[5]));
     }
   }
-  std::printf("k = 1 grants: %d, time scale %g, %zu with an executed cycle\n", grants, scale, setpoint_us.size());
+  std::printf("k = 1 grants: %d, time scale %g, component realtime priority %s, %zu with an executed cycle "
+              "(%zu with the frame at hand)\n",
+              grants, scale, rt_priority.c_str(), setpoint_us.size() + setpoint_waited_us.size(), setpoint_us.size());
   Print("grant written -> received by the component (DDS)", dds_us);
   Print("grant received -> first set-point on the bus (frame at hand)", setpoint_us);
+  Print("grant received -> first set-point, first frame awaited", setpoint_waited_us);
+  Print("  of which: wait for that frame", first_frame_wait_us);
   Print("grant written -> outcome written", outcome_us);
   Print("grant written -> outcome written, motor time excluded", outcome_nomotor_us);
   Print("  of which: wait for a fresh frame after the move", fresh_us);

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "component_test_util.h"
+#include "learning/qtable_file.h"
 #include "profiles/profile_file.h"
 
 namespace verge::testing {
@@ -268,6 +269,106 @@ TEST_F(Components, ThousandGrantsNoneLostOrDuplicated) {
   std::cerr << "1000 grants in " << wall_s << " s wall, telemetry samples " << peer.telemetry_count() << "\n";
 }
 
+// Online learning (issue 6): the component keeps learning from the grants it
+// executes (fixed minimum alpha), checkpoints the Q-table atomically,
+// re-evaluates the serving profile from the recent outcomes and republishes
+// it at a bounded rate; a grant of more than K cycles is spent, not returned.
+TEST_F(Components, OnlineLearningLearnsCheckpointsAndRepublishes) {
+  const LearnerState before = LoadLearnerState((learned_ / "qtable.yaml").string());
+  const int K = before.table.config().max_cycles;
+  const fs::path checkpoint = dir_ / "online.yaml";
+  constexpr double kRepublishMin = 2.0;  // wall seconds
+  {
+    const std::string axes = std::string(VERGE_SOURCE_DIR) + "/deploy/axes/";
+    std::ofstream cfg(dir_ / "online_config.yaml");
+    cfg << "axes: [" << axes << "pan.yaml, " << axes << "tilt.yaml, " << axes << "vergence.yaml]\n"
+        << "online_learning:\n  enabled: true\n  min_alpha: 0.05\n  checkpoint: " << checkpoint.string()
+        << "\n  checkpoint_every: 5\n  window: 200\n  min_trials: 3\n  republish_min_interval_s: " << kRepublishMin
+        << "\n";
+  }
+  Start(10.0, {}, {"--config", (dir_ / "online_config.yaml").string()});
+  SchedulerPeer peer(domain_);
+  // Every publication of the serving overall profile, with its arrival time.
+  struct Publication {
+    double arrived_unix_s;
+    dds::msg::PerformanceProfile profile;
+  };
+  std::mutex mutex;
+  std::vector<Publication> serving;
+  dds::Reader<dds::msg::PerformanceProfile> reader(
+      peer.participant(), {.on_sample = [&](const dds::msg::PerformanceProfile& p, const dds::SampleMeta&) {
+        if (p.task().to_string() != task_ || !p.serving() || !p.condition().to_string().empty()) return;
+        std::lock_guard lock(mutex);
+        serving.push_back({UnixTimeNow(), p});
+      }});
+  WaitForService(peer);
+  ASSERT_TRUE(WaitUntil([&] { std::lock_guard l(mutex); return !serving.empty(); }, 10.0));
+  const uint32_t k2_trials_loaded = [&] {
+    std::lock_guard l(mutex);
+    return serving.front().profile.budgets()[1].trials();
+  }();
+
+  constexpr int kGrants = 12;  // of 2 cycles
+  int executed_grants = 0, executed_cycles = 0;
+  for (int i = 0; i < kGrants; ++i) {
+    const uint64_t seq = 500 + i;
+    ASSERT_TRUE(peer.grants().Write(SchedulerPeer::MakeGrant(task_, seq, 2)));
+    const auto outs = AwaitOutcome(peer, seq);
+    ASSERT_EQ(outs.size(), 1u) << "grant " << seq;
+    EXPECT_EQ(outs[0].cycles_executed() + outs[0].cycles_dropped(), 2) << outs[0].failure().to_string();
+    executed_grants += outs[0].cycles_executed() > 0 ? 1 : 0;
+    executed_cycles += outs[0].cycles_executed();
+  }
+  // More than K with online learning on: the extra cycles are spent exploring, none returned.
+  const uint64_t big = 600;
+  ASSERT_TRUE(peer.grants().Write(SchedulerPeer::MakeGrant(task_, big, K + 3)));
+  const auto big_out = AwaitOutcome(peer, big, 90.0);
+  ASSERT_EQ(big_out.size(), 1u);
+  EXPECT_EQ(big_out[0].cycles_executed() + big_out[0].cycles_dropped(), K + 3) << big_out[0].failure().to_string();
+  EXPECT_EQ(big_out[0].cycles_returned(), 0);
+  executed_grants += big_out[0].cycles_executed() > 0 ? 1 : 0;
+  ASSERT_GE(executed_grants, kGrants - 1) << "most grants must execute a cycle";
+
+  // A checkpoint during the run (every 5 learned grants), loadable.
+  ASSERT_TRUE(WaitUntil([&] { return fs::exists(checkpoint); }, 10.0)) << "no online checkpoint written";
+  // The re-evaluated serving profile: the 2-cycle budget now rests on the
+  // online trials (kGrants of them in the window), published at a bounded rate.
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        std::lock_guard l(mutex);
+        return serving.back().profile.budgets()[1].trials() == static_cast<uint32_t>(kGrants);
+      },
+      3 * kRepublishMin + 5))
+      << "the serving profile was not republished from the online outcomes (k=2 trials loaded: " << k2_trials_loaded
+      << ")";
+  {
+    std::lock_guard l(mutex);
+    ASSERT_GE(serving.size(), 2u);
+    for (size_t i = 2; i < serving.size(); ++i) {  // [0] is the start-up publication, [1] may follow at once
+      EXPECT_GE(serving[i].arrived_unix_s - serving[i - 1].arrived_unix_s, kRepublishMin - 0.3)
+          << "republications " << i - 1 << " and " << i << " closer than republish_min_interval_s";
+    }
+    EXPECT_GT(serving.back().profile.computed_at_unix_s(), serving.front().profile.computed_at_unix_s());
+    // Budgets without enough online trials keep their evaluated figures.
+    EXPECT_EQ(serving.back().profile.budgets()[K - 1].trials(), serving.front().profile.budgets()[K - 1].trials());
+  }
+
+  // SIGTERM: the final state is saved; it holds every learned grant.
+  const int status = component_->Stop(SIGTERM, 10.0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+  const LearnerState after = LoadLearnerState(checkpoint.string());
+  EXPECT_EQ(after.trials_done, before.trials_done + executed_grants);
+  uint64_t visits_before = 0, visits_after = 0;
+  for (uint32_t v : before.table.raw_visits_sa()) visits_before += v;
+  for (uint32_t v : after.table.raw_visits_sa()) visits_after += v;
+  EXPECT_GE(visits_after, visits_before + static_cast<uint64_t>(executed_cycles));
+  EXPECT_NE(after.table.raw_q(), before.table.raw_q()) << "the Q values did not change";
+  EXPECT_DOUBLE_EQ(after.table.config().min_alpha, 0.05);
+  // The file the component was started with is untouched.
+  const LearnerState original = LoadLearnerState((learned_ / "qtable.yaml").string());
+  EXPECT_EQ(original.trials_done, before.trials_done);
+}
+
 TEST_F(Components, SigtermShutsBothDownCleanly) {
   Start(4.0);
   SchedulerPeer peer(domain_);
@@ -295,6 +396,7 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
     std::string expect;
   };
   std::ofstream(dir / "bad.yaml") << "time_scale: 1\nframe_rate_hz: 30\nbogus_key: 1\n";
+  std::ofstream(dir / "bad_rt.yaml") << "realtime: {priority: 10, lock_memroy: true}\n";
   const std::vector<Case> cases = {
       {{Bin("sim_head"), "--time-scale", "0"}, "time_scale"},
       {{Bin("sim_head"), "--config", (dir / "bad.yaml").string()}, "bogus_key"},
@@ -303,6 +405,8 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
         (dir / "missing2.yaml").string()},
        "missing.yaml"},
       {{Bin("vergence_component"), "--camera", "webcam"}, "camera.source"},
+      {{Bin("vergence_component"), "--realtime-priority", "120"}, "realtime.priority"},
+      {{Bin("vergence_component"), "--config", (dir / "bad_rt.yaml").string()}, "realtime"},
   };
   for (const auto& c : cases) {
     const std::string log = (dir / "out.log").string();
