@@ -1,0 +1,1034 @@
+// Faults across processes (issue 9, "Faults"): the real sim_head,
+// vergence_component, scheduler and one anytime_task as child processes on a
+// private DDS domain (1 + pid % 230), every process at time scale 5 (a frame
+// of 10 slots x 0.7 s lasts 1.4 s wall). The test sits on the CAN link as a
+// tap (CanTap): sim_head and the component send their CAN-over-UDP packets to
+// the tap, which records and forwards them, so the test sees every set-point
+// the component sends and every position, statusword, EMCY and heartbeat the
+// drives send, and can read a drive's objects by SDO itself. A DDS observer
+// (Observer) records every grant, outcome, telemetry sample and profile.
+//
+//  1. ComponentKilledMidGrant: SIGKILL the vergence component while a move of
+//     one of its grants is under way. The scheduler notices within the lease,
+//     re-plans (no new grant for the dead task, the anytime task keeps being
+//     served), the drives see the controller's heartbeat stop and quick-stop
+//     (EMCY 0x8130, not operation enabled, position still); a restarted
+//     component republishes its profiles and is served again.
+//  2. SchedulerKilled: SIGKILL the scheduler. Once the grants already issued
+//     are done no axis moves (no set-point on the bus, positions still) for
+//     3 s, the component and the anytime task stay up with their drives
+//     enabled, and a new scheduler serves both again.
+//  3. GarbageOnTheTopics: raw Fast DDS participants write other types under
+//     the project's topic names (never matched), random payloads under the
+//     right type names (undecodable), out-of-range samples (NaN, inf, names
+//     at the 64-character bound with bad characters, unknown tasks, grants an
+//     hour in the past, repeated and older revisions). Nothing crashes, the
+//     rejections are in the logs and counters, real grants keep being served.
+//
+// Children get PR_SET_PDEATHSIG and are SIGKILLed at the end whatever happens
+// (ChildProcess); each also has a --duration limit where it takes one.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include "can/axis_config.h"
+#include "can/cia402.h"
+#include "can/udp_bus.h"
+#include "common/clock.h"
+#include "components/component_test_util.h"
+#include "dds/endpoint.h"
+#include "dds/grant_tracker.h"
+#include "scheduler/frame_log.h"
+#include "scheduler_process/child_process.h"
+
+namespace verge::faults {
+namespace {
+
+namespace fs = std::filesystem;
+namespace fdds = eprosima::fastdds::dds;
+using testing::ChildProcess;
+using testing::WaitUntil;
+
+constexpr double kTimeScale = 5.0;
+constexpr int kHorizon = 10;
+constexpr int kDurationS = 100;  // every child's own limit (wall seconds)
+// The loopback QoS: participant lease 1.5 s, announced every 0.25 s, "a killed
+// peer is noticed within 2 s" (deploy/qos/loopback.xml). The bound asserted
+// adds 0.5 s for a loaded 2-core host and this test's 5 ms log polling.
+constexpr double kNoticeBoundS = 2.5;
+
+std::string Bin(const std::string& name) { return std::string(VERGE_BINARY_DIR) + "/bin/" + name; }
+std::string Deploy(const std::string& rel) { return std::string(VERGE_SOURCE_DIR) + "/deploy/" + rel; }
+
+// Seconds since the first call (the test's own clock for every observation).
+double Now() {
+  static const auto t0 = std::chrono::steady_clock::now();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+uint16_t U16(const can::CanFrame& f, int at) {
+  return static_cast<uint16_t>(f.data[static_cast<size_t>(at)] | (f.data[static_cast<size_t>(at) + 1] << 8));
+}
+int32_t I32(const can::CanFrame& f, int at) {
+  uint32_t v = 0;
+  for (int i = 3; i >= 0; --i) v = (v << 8) | f.data[static_cast<size_t>(at + i)];
+  return static_cast<int32_t>(v);
+}
+
+// ---------------------------------------------------------------- CAN tap
+
+// A man in the middle of the CAN-over-UDP link. sim_head sends to
+// head_side(), the component to component_side(); each packet is recorded
+// (decoded with the project's cannelloni decoder) and forwarded unchanged
+// from the other socket, so each end sees its packets come from the port it
+// expects.
+class CanTap {
+ public:
+  struct Event {
+    double t;
+    bool from_head;  // sent by sim_head (the drives), else by the component
+    can::CanFrame frame;
+  };
+
+  CanTap(uint16_t head_port, uint16_t component_port) : head_port_(head_port), component_port_(component_port) {
+    head_fd_ = Bind(&head_side_);
+    component_fd_ = Bind(&component_side_);
+    thread_ = std::thread([this] { Run(); });
+  }
+  ~CanTap() {
+    stop_ = true;
+    thread_.join();
+    ::close(head_fd_);
+    ::close(component_fd_);
+  }
+  CanTap(const CanTap&) = delete;
+  CanTap& operator=(const CanTap&) = delete;
+
+  uint16_t head_side() const { return head_side_; }
+  uint16_t component_side() const { return component_side_; }
+
+  std::vector<Event> Events(const std::function<bool(const Event&)>& keep) const {
+    std::lock_guard lock(mutex_);
+    std::vector<Event> out;
+    for (const auto& e : events_)
+      if (keep(e)) out.push_back(e);
+    return out;
+  }
+
+  // Expedited SDO upload from the drive `node` (the tap acts as an SDO
+  // client; the drives answer in any NMT state but stopped).
+  std::optional<uint32_t> SdoRead(uint8_t node, uint16_t index, uint8_t sub, double timeout_s = 0.5) {
+    can::CanFrame f;
+    f.id = 0x600u + node;
+    f.dlc = 8;
+    f.data = {0x40, static_cast<uint8_t>(index & 0xff), static_cast<uint8_t>(index >> 8), sub, 0, 0, 0, 0};
+    const double t0 = Now();
+    const auto packet = can::UdpCanBus::Encode({f}, seq_++);
+    if (!SendTo(head_fd_, head_port_, packet.data(), packet.size())) return std::nullopt;
+    std::optional<uint32_t> value;
+    WaitUntil([&] {
+      for (const auto& e : Events([&](const Event& e) {
+             return e.t >= t0 && e.from_head && e.frame.id == 0x580u + node && e.frame.dlc == 8 &&
+                    U16(e.frame, 1) == index && e.frame.data[3] == sub;
+           })) {
+        if ((e.frame.data[0] & 0xE0) != 0x40) return true;  // an abort
+        value = static_cast<uint32_t>(I32(e.frame, 4));
+        return true;
+      }
+      return false;
+    }, timeout_s);
+    return value;
+  }
+
+ private:
+  static int Bind(uint16_t* port) {
+    const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    if (fd < 0) throw std::runtime_error("socket failed");
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = 0;  // the kernel picks a free port
+    if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) throw std::runtime_error("bind failed");
+    socklen_t len = sizeof a;
+    ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+    *port = ntohs(a.sin_port);
+    return fd;
+  }
+  static bool SendTo(int fd, uint16_t port, const uint8_t* data, size_t n) {
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    to.sin_port = htons(port);
+    return ::sendto(fd, data, n, 0, reinterpret_cast<sockaddr*>(&to), sizeof to) == static_cast<ssize_t>(n);
+  }
+  void Drain(int from_fd, uint16_t expected_port, bool from_head, int to_fd, uint16_t to_port) {
+    for (int i = 0; i < 256; ++i) {
+      uint8_t buf[2048];
+      sockaddr_in from{};
+      socklen_t fl = sizeof from;
+      const ssize_t n = ::recvfrom(from_fd, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &fl);
+      if (n < 0) return;
+      if (ntohs(from.sin_port) != expected_port) continue;
+      std::string problem;
+      if (auto frames = can::UdpCanBus::Decode(buf, static_cast<size_t>(n), &problem)) {
+        const double t = Now();
+        std::lock_guard lock(mutex_);
+        for (const auto& f : *frames) events_.push_back({t, from_head, f});
+      }
+      SendTo(to_fd, to_port, buf, static_cast<size_t>(n));  // ECONNREFUSED while the peer is down: dropped
+    }
+  }
+  void Run() {
+    while (!stop_) {
+      pollfd fds[2] = {{head_fd_, POLLIN, 0}, {component_fd_, POLLIN, 0}};
+      if (::poll(fds, 2, 20) <= 0) continue;
+      if (fds[0].revents) Drain(head_fd_, head_port_, true, component_fd_, component_port_);
+      if (fds[1].revents) Drain(component_fd_, component_port_, false, head_fd_, head_port_);
+    }
+  }
+
+  uint16_t head_port_, component_port_;
+  uint16_t head_side_ = 0, component_side_ = 0;
+  int head_fd_ = -1, component_fd_ = -1;
+  std::atomic<bool> stop_{false};
+  std::atomic<uint8_t> seq_{0};
+  mutable std::mutex mutex_;
+  std::vector<Event> events_;
+  std::thread thread_;
+};
+
+// ---------------------------------------------------------------- DDS observer
+
+template <class T>
+struct Seen {
+  double t;
+  T sample;
+  std::string writer;
+};
+
+class Observer {
+ public:
+  explicit Observer(int domain)
+      : participant_(dds::ParticipantOptions{.domain_id = domain, .name = "faults-observer"}),
+        grants_(participant_, {.on_sample = Keep(grants_seen_)}),
+        outcomes_(participant_, {.on_sample = Keep(outcomes_seen_)}),
+        telemetry_(participant_, {.on_sample = Keep(telemetry_seen_)}),
+        profiles_(participant_, {.on_sample = Keep(profiles_seen_)}) {}
+
+  dds::Participant& participant() { return participant_; }
+  std::vector<Seen<dds::msg::CycleGrant>> Grants(const std::string& task, double after = -1) {
+    return Filter(grants_seen_, task, after);
+  }
+  std::vector<Seen<dds::msg::TaskOutcome>> Outcomes(const std::string& task, double after = -1) {
+    return Filter(outcomes_seen_, task, after);
+  }
+  std::vector<Seen<dds::msg::VergenceTelemetry>> Telemetry(const std::string& task, double after = -1) {
+    return Filter(telemetry_seen_, task, after);
+  }
+  std::vector<Seen<dds::msg::PerformanceProfile>> Profiles(const std::string& task, double after = -1) {
+    return Filter(profiles_seen_, task, after);
+  }
+  std::optional<Seen<dds::msg::TaskOutcome>> OutcomeOf(const dds::msg::GrantId& id) {
+    std::lock_guard lock(mutex_);
+    for (const auto& o : outcomes_seen_)
+      if (dds::KeyOf(o.sample.grant_id()) == dds::KeyOf(id)) return o;
+    return std::nullopt;
+  }
+
+ private:
+  template <class T>
+  std::function<void(const T&, const dds::SampleMeta&)> Keep(std::vector<Seen<T>>& into) {
+    return [this, &into](const T& s, const dds::SampleMeta& meta) {
+      std::lock_guard lock(mutex_);
+      into.push_back({Now(), s, meta.writer});
+    };
+  }
+  template <class T>
+  std::vector<Seen<T>> Filter(const std::vector<Seen<T>>& from, const std::string& task, double after) {
+    std::lock_guard lock(mutex_);
+    std::vector<Seen<T>> out;
+    for (const auto& s : from)
+      if (s.t > after && s.sample.task().to_string() == task) out.push_back(s);
+    return out;
+  }
+
+  std::mutex mutex_;
+  std::vector<Seen<dds::msg::CycleGrant>> grants_seen_;
+  std::vector<Seen<dds::msg::TaskOutcome>> outcomes_seen_;
+  std::vector<Seen<dds::msg::VergenceTelemetry>> telemetry_seen_;
+  std::vector<Seen<dds::msg::PerformanceProfile>> profiles_seen_;
+  dds::Participant participant_;
+  dds::Reader<dds::msg::CycleGrant> grants_;
+  dds::Reader<dds::msg::TaskOutcome> outcomes_;
+  dds::Reader<dds::msg::VergenceTelemetry> telemetry_;
+  dds::Reader<dds::msg::PerformanceProfile> profiles_;
+};
+
+// ---------------------------------------------------------------- the rig
+
+struct Axis {
+  std::string name;
+  uint8_t node = 0;
+  double counts_per_deg = 1;
+};
+
+struct Rig {
+  fs::path dir, learned = COMPONENTS_LEARNED_DIR;
+  int domain = 0;
+  uint16_t head_port = 0, component_port = 0;
+  std::string sfx, vergence, anytime;
+  std::vector<Axis> axes;
+  std::unique_ptr<Observer> obs;
+  std::unique_ptr<CanTap> tap;
+  std::unique_ptr<ChildProcess> head, component, scheduler, task;
+  int component_runs = 0, scheduler_runs = 0;
+
+  explicit Rig(const std::string& test) {
+    domain = testing::TestDomain();
+    head_port = static_cast<uint16_t>(testing::TestCanPort());
+    component_port = static_cast<uint16_t>(head_port + 1);
+    sfx = std::to_string(::getpid());
+    dir = fs::temp_directory_path() / ("verge_faults_" + test + "_" + sfx);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    vergence = "vergence-" + sfx;
+    anytime = "concave-" + sfx;
+    std::ofstream(dir / "scheduler.yaml") << "scheduler: {horizon_slots: " << kHorizon
+                                          << ", period_s: 0.7, policy: exact, max_k: 16}\n"
+                                             "first_frame_s: 1.0\nrequest_grace_s: 1.0\n";
+    for (const char* name : {"pan", "tilt", "vergence"}) {
+      const can::AxisConfig a = can::LoadAxisConfig(Deploy(std::string("axes/") + name + ".yaml"));
+      axes.push_back({a.name, a.node_id, a.counts_per_degree});
+    }
+    obs = std::make_unique<Observer>(domain);
+    tap = std::make_unique<CanTap>(head_port, component_port);
+  }
+  ~Rig() {
+    for (auto* c : {scheduler.get(), task.get(), component.get(), head.get()})
+      if (c) c->Kill();
+    if (!::testing::Test::HasFailure()) {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    } else {
+      std::cout << "logs kept in " << dir << "\n";
+    }
+  }
+  const Axis& vergence_axis() const { return axes.back(); }
+  std::string Csv(int run) const { return (dir / ("frames" + std::to_string(run) + ".csv")).string(); }
+
+  // Outside ctest (no fixture) the learned files are trained here, bounded.
+  void EnsureLearned() {
+    if (fs::exists(learned / "profiles.yaml") && fs::exists(learned / "qtable.yaml")) return;
+    ChildProcess train({Bin("vergence_component"), "--train-only", "--train-trials", "400", "--eval-trials", "40",
+                        "--train-out", learned.string(), "--task", "vergence"},
+                       (dir / "train.log").string(), {"SKIP_DEFAULT_XML_FILE=1"});
+    ASSERT_TRUE(train.Wait(600.0).has_value()) << "training did not finish";
+    ASSERT_TRUE(fs::exists(learned / "profiles.yaml"));
+  }
+
+  std::vector<std::string> Env() const { return {"SKIP_DEFAULT_XML_FILE=1", "VERGE_LOG=info"}; }
+  std::string D() const { return std::to_string(domain); }
+  std::string S() const { return std::to_string(kTimeScale); }
+
+  void StartHead() {
+    head = std::make_unique<ChildProcess>(
+        std::vector<std::string>{Bin("sim_head"), "--bus",
+                                 "udp:127.0.0.1:" + std::to_string(head_port) + ":" + std::to_string(tap->head_side()),
+                                 "--domain", D(), "--time-scale", S()},
+        (dir / "sim_head.log").string(), Env());
+  }
+  void StartComponent() {
+    ++component_runs;
+    component = std::make_unique<ChildProcess>(
+        std::vector<std::string>{Bin("vergence_component"), "--bus",
+                                 "udp:127.0.0.1:" + std::to_string(component_port) + ":" +
+                                     std::to_string(tap->component_side()),
+                                 "--domain", D(), "--task", vergence, "--time-scale", S(), "--qtable",
+                                 (learned / "qtable.yaml").string(), "--profiles",
+                                 (learned / "profiles.yaml").string()},
+        (dir / ("vergence" + std::to_string(component_runs) + ".log")).string(), Env());
+  }
+  void StartScheduler() {
+    ++scheduler_runs;
+    scheduler = std::make_unique<ChildProcess>(
+        std::vector<std::string>{Bin("scheduler"), "--config", (dir / "scheduler.yaml").string(), "--domain", D(),
+                                 "--time-scale", S(), "--frames", "1000", "--csv", Csv(scheduler_runs), "--duration",
+                                 std::to_string(kDurationS)},
+        (dir / ("scheduler" + std::to_string(scheduler_runs) + ".log")).string(), Env());
+  }
+  void StartTask() {
+    task = std::make_unique<ChildProcess>(
+        std::vector<std::string>{Bin("anytime_task"), "--config", Deploy("config/anytime_concave.yaml"), "--task",
+                                 anytime, "--domain", D(), "--time-scale", S(), "--duration",
+                                 std::to_string(kDurationS)},
+        (dir / "anytime.log").string(), Env());
+  }
+  void StartAll() {
+    StartHead();
+    StartComponent();
+    StartScheduler();
+    StartTask();
+  }
+
+  // `task` received a first revision after `after` and its outcome came back.
+  bool Served(const std::string& t, double after, uint64_t epoch = 0) {
+    for (const auto& g : obs->Grants(t, after)) {
+      if (g.sample.revision() != 0 || g.sample.cycles() == 0) continue;
+      if (epoch != 0 && g.sample.id().epoch() != epoch) continue;
+      if (obs->OutcomeOf(g.sample.id())) return true;
+    }
+    return false;
+  }
+  bool BothServed(double after, uint64_t epoch = 0) { return Served(vergence, after, epoch) && Served(anytime, after, epoch); }
+
+  // Positions of `axis` reported by the drive (TPDO1 and TPDO2) in [t0, t1].
+  std::vector<std::pair<double, double>> Positions(const Axis& axis, double t0, double t1) const {
+    std::vector<std::pair<double, double>> out;
+    for (const auto& e : tap->Events([&](const CanTap::Event& e) {
+           return e.from_head && e.t >= t0 && e.t <= t1 &&
+                  ((e.frame.id == 0x180u + axis.node && e.frame.dlc >= 6) ||
+                   (e.frame.id == 0x280u + axis.node && e.frame.dlc >= 4));
+         })) {
+      const int at = e.frame.id == 0x180u + axis.node ? 2 : 0;
+      out.emplace_back(e.t, I32(e.frame, at) / axis.counts_per_deg);
+    }
+    return out;
+  }
+  // RPDO1 frames of the component to `axis` with the new-set-point bit in [t0, t1].
+  std::vector<CanTap::Event> SetPoints(const Axis& axis, double t0, double t1) const {
+    return tap->Events([&](const CanTap::Event& e) {
+      return !e.from_head && e.t >= t0 && e.t <= t1 && e.frame.id == 0x200u + axis.node && e.frame.dlc >= 6 &&
+             (U16(e.frame, 0) & can::cia402::kCwNewSetPoint);
+    });
+  }
+
+  std::string Diagnostics() const {
+    std::string s;
+    for (const auto* c : {scheduler.get(), component.get(), task.get(), head.get()}) {
+      if (!c) continue;
+      std::string log = c->Log();
+      if (log.size() > 3000) log = "..." + log.substr(log.size() - 3000);
+      s += "---- " + c->log_path() + " ----\n" + log + "\n";
+    }
+    return s;
+  }
+};
+
+double Span(const std::vector<std::pair<double, double>>& v) {
+  if (v.empty()) return 0;
+  double lo = v.front().second, hi = lo;
+  for (const auto& [t, x] : v) lo = std::min(lo, x), hi = std::max(hi, x);
+  return hi - lo;
+}
+
+// The time (Now()) at which `needle` first appears in `child`'s log, polled.
+std::optional<double> WaitForLog(ChildProcess& child, const std::string& needle, double timeout_s) {
+  std::optional<double> at;
+  WaitUntil([&] {
+    if (child.Log().find(needle) == std::string::npos) return false;
+    at = Now();
+    return true;
+  }, timeout_s);
+  return at;
+}
+
+uint64_t EpochOf(const std::vector<Seen<dds::msg::CycleGrant>>& grants) {
+  return grants.empty() ? 0 : grants.back().sample.id().epoch();
+}
+
+// ---------------------------------------------------------------- 1
+
+TEST(FaultsProcesses, ComponentKilledMidGrantIsNoticedDrivesStopAndARestartIsServed) {
+  Rig rig("component");
+  ASSERT_NO_FATAL_FAILURE(rig.EnsureLearned());
+  const double t_start = Now();
+  rig.StartAll();
+  ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_start); }, 40.0)) << rig.Diagnostics();
+  std::cout << "both tasks served after " << Now() - t_start << " s\n";
+  const Axis& va = rig.vergence_axis();
+
+  // Kill in the middle of a grant: a vergence grant without its outcome yet,
+  // for which the component has just sent a new set-point to the drive.
+  std::optional<dds::msg::CycleGrant> victim;
+  double t_kill = 0;
+  ASSERT_TRUE(WaitUntil([&] {
+    const double now = Now();
+    for (const auto& g : rig.obs->Grants(rig.vergence, now - 3.0)) {
+      if (g.sample.revision() != 0 || rig.obs->OutcomeOf(g.sample.id())) continue;
+      if (g.sample.start_unix_s() > UnixTimeNow()) continue;  // not started yet
+      if (rig.SetPoints(va, std::max(g.t, now - 0.05), now).empty()) continue;
+      rig.component->Signal(SIGKILL);
+      t_kill = Now();
+      victim = g.sample;
+      return true;
+    }
+    return false;
+  }, 20.0)) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
+  rig.component->Kill();  // reap
+  std::cout << "component killed during grant " << dds::ToString(victim->id()) << " (" << victim->cycles()
+            << " cycles)\n";
+
+  // The scheduler notices within the lease.
+  const std::string lost = "liveliness lost task=" + rig.vergence;
+  const auto t_notice = WaitForLog(*rig.scheduler, lost, 5.0);
+  ASSERT_TRUE(t_notice.has_value()) << rig.Diagnostics();
+  const double notice_s = *t_notice - t_kill;
+  EXPECT_LT(notice_s, kNoticeBoundS);
+  std::cout << "scheduler noticed the dead component after " << notice_s << " s\n";
+
+  // The drives: the controller's heartbeat stops; the vergence drive sends
+  // EMCY 0x8130 (heartbeat error) and quick-stops.
+  std::vector<CanTap::Event> emcy;
+  ASSERT_TRUE(WaitUntil([&] {
+    emcy = rig.tap->Events([&](const CanTap::Event& e) {
+      return e.from_head && e.t >= t_kill && e.frame.id == 0x80u + va.node && e.frame.dlc >= 2 &&
+             U16(e.frame, 0) == 0x8130;
+    });
+    return !emcy.empty();
+  }, 5.0)) << rig.Diagnostics();
+  const double emcy_s = emcy.front().t - t_kill;
+  std::cout << "vergence drive EMCY heartbeat error " << emcy_s << " s after the kill\n";
+  EXPECT_LT(emcy_s, 1.5);  // drive consumer time 300 ms x time scale 5 = 0.3 s wall, + one heartbeat period
+  EXPECT_TRUE(WaitForLog(*rig.head, "controller heartbeat lost", 2.0).has_value()) << rig.head->Log();
+  // After the quick stop: not operation enabled, and still. Read by SDO.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::vector<std::pair<double, double>> still;
+  for (int i = 0; i < 15; ++i) {
+    const auto sw = rig.tap->SdoRead(va.node, can::cia402::kStatusword, 0);
+    const auto pos = rig.tap->SdoRead(va.node, 0x6064, 0);
+    ASSERT_TRUE(sw && pos) << "the drive did not answer an SDO read\n" << rig.Diagnostics();
+    const auto state = can::cia402::DecodeState(static_cast<uint16_t>(*sw));
+    EXPECT_NE(state, can::cia402::State::kOperationEnabled) << "statusword 0x" << std::hex << *sw;
+    still.emplace_back(Now(), static_cast<int32_t>(*pos) / va.counts_per_deg);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_LT(Span(still), 0.005) << "the vergence axis moved after the quick stop";
+  std::cout << "vergence axis after the quick stop: " << still.size() << " SDO reads over "
+            << still.back().first - still.front().first << " s, span " << Span(still) << " deg, state "
+            << can::cia402::ToString(can::cia402::DecodeState(
+                   static_cast<uint16_t>(*rig.tap->SdoRead(va.node, can::cia402::kStatusword, 0))))
+            << "\n";
+  EXPECT_FALSE(rig.obs->OutcomeOf(victim->id()).has_value()) << "the victim grant was finished before the kill";
+
+  // Re-planned: the anytime task is served in grants issued after the notice;
+  // no new grant for the dead task.
+  ASSERT_TRUE(WaitUntil([&] { return rig.Served(rig.anytime, *t_notice + 1.5); }, 10.0)) << rig.Diagnostics();
+  const double t_restart = Now();
+  for (const auto& g : rig.obs->Grants(rig.vergence, *t_notice + 0.1)) {
+    EXPECT_FALSE(g.sample.revision() == 0 && g.sample.cycles() > 0)
+        << "a new grant " << dds::ToString(g.sample.id()) << " for the dead task " << g.t - *t_notice
+        << " s after the notice";
+  }
+  std::cout << "anytime task served after the notice; dead task: no new grant in " << t_restart - *t_notice
+            << " s\n";
+
+  // Restart: the component republishes its profiles and is served again.
+  std::set<std::string> old_writers;
+  for (const auto& p : rig.obs->Profiles(rig.vergence)) old_writers.insert(p.writer);
+  rig.StartComponent();
+  double t_profiles = 0;
+  ASSERT_TRUE(WaitUntil([&] {
+    for (const auto& p : rig.obs->Profiles(rig.vergence, t_restart))
+      if (!old_writers.count(p.writer)) {
+        t_profiles = p.t;
+        return true;
+      }
+    return false;
+  }, 30.0)) << "no profile from the restarted component\n" << rig.Diagnostics();
+  ASSERT_TRUE(WaitUntil([&] { return rig.Served(rig.vergence, t_restart); }, 20.0)) << rig.Diagnostics();
+  double t_served = Now();
+  for (const auto& g : rig.obs->Grants(rig.vergence, t_restart))
+    if (auto o = rig.obs->OutcomeOf(g.sample.id())) t_served = std::min(t_served, o->t);
+  EXPECT_FALSE(rig.SetPoints(va, t_restart, Now()).empty()) << "no set-point from the restarted component";
+  std::cout << "restarted component: profiles after " << t_profiles - t_restart << " s, first outcome of a new grant "
+            << t_served - t_restart << " s after the restart\n";
+  EXPECT_TRUE(rig.scheduler->running());
+  EXPECT_TRUE(rig.task->running());
+  EXPECT_TRUE(rig.head->running());
+  std::cout << "wall time " << Now() - t_start << " s\n";
+}
+
+// ---------------------------------------------------------------- 2
+
+TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewScheduler) {
+  Rig rig("scheduler");
+  ASSERT_NO_FATAL_FAILURE(rig.EnsureLearned());
+  const double t_start = Now();
+  rig.StartAll();
+  ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_start); }, 40.0)) << rig.Diagnostics();
+  const uint64_t epoch1 = EpochOf(rig.obs->Grants(rig.vergence));
+
+  rig.scheduler->Signal(SIGKILL);
+  const double t_kill = Now();
+  rig.scheduler->Kill();
+  // Grants issued before the kill still run (the component needs no
+  // scheduler for them); wait for their outcomes.
+  const auto issued = rig.obs->Grants(rig.vergence);
+  double t_last = t_kill;
+  ASSERT_TRUE(WaitUntil([&] {
+    t_last = t_kill;
+    for (const auto& g : issued) {
+      if (g.sample.cycles() == 0) continue;
+      const auto o = rig.obs->OutcomeOf(g.sample.id());
+      // A grant revoked before it started has an outcome too; one whose start
+      // lies after its revocation... every issued grant gets exactly one.
+      if (!o) return false;
+      t_last = std::max(t_last, o->t);
+    }
+    return true;
+  }, 15.0)) << rig.Diagnostics();
+  std::cout << "last outcome of the old scheduler's grants " << t_last - t_kill << " s after the kill\n";
+
+  // Nothing moves without a grant: 3 s with no set-point, axes still.
+  const double w0 = std::max(Now(), t_last + 0.2), w1 = w0 + 3.0;
+  std::this_thread::sleep_for(std::chrono::duration<double>(w1 - Now() + 0.05));
+  for (const Axis& a : rig.axes) {
+    const auto pos = rig.Positions(a, w0, w1);
+    EXPECT_GE(pos.size(), 20u) << a.name << ": too few position reports to tell";
+    EXPECT_LT(Span(pos), 0.005) << a.name << " moved without a grant";
+    EXPECT_TRUE(rig.SetPoints(a, w0, w1).empty()) << a.name << ": set-point sent without a grant";
+    std::cout << a.name << ": " << pos.size() << " position reports in " << w1 - w0 << " s without a scheduler, span "
+              << Span(pos) << " deg, set-points " << rig.SetPoints(a, w0, w1).size() << "\n";
+  }
+  EXPECT_TRUE(rig.obs->Telemetry(rig.vergence, w0).empty());
+  EXPECT_TRUE(rig.obs->Outcomes(rig.vergence, w0).empty());
+  // The tasks keep their state: processes up, drives still enabled.
+  EXPECT_TRUE(rig.component->running()) << rig.Diagnostics();
+  EXPECT_TRUE(rig.task->running()) << rig.Diagnostics();
+  EXPECT_TRUE(rig.head->running()) << rig.Diagnostics();
+  const auto sw = rig.tap->Events([&](const CanTap::Event& e) {
+    return e.from_head && e.t >= w0 && e.frame.id == 0x180u + rig.vergence_axis().node && e.frame.dlc >= 2;
+  });
+  ASSERT_FALSE(sw.empty());
+  EXPECT_EQ(can::cia402::DecodeState(U16(sw.back().frame, 0)), can::cia402::State::kOperationEnabled);
+  EXPECT_EQ(rig.head->Log().find("controller heartbeat lost"), std::string::npos) << rig.head->Log();
+
+  // A new scheduler: grants flow again (a new epoch) and outcomes arrive.
+  const double t_new = Now();
+  rig.StartScheduler();
+  ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_new); }, 30.0)) << rig.Diagnostics();
+  const uint64_t epoch2 = EpochOf(rig.obs->Grants(rig.vergence, t_new));
+  EXPECT_NE(epoch2, epoch1);
+  double first = 1e9;
+  for (const auto& t : {rig.vergence, rig.anytime})
+    for (const auto& g : rig.obs->Grants(t, t_new))
+      if (auto o = rig.obs->OutcomeOf(g.sample.id())) first = std::min(first, o->t);
+  std::cout << "new scheduler (epoch " << epoch2 << ", old " << epoch1 << "): first outcome " << first - t_new
+            << " s after its start, both tasks served " << Now() - t_new << " s after\n";
+  EXPECT_FALSE(rig.SetPoints(rig.vergence_axis(), t_new, Now()).empty());
+  std::cout << "wall time " << Now() - t_start << " s\n";
+}
+
+// ---------------------------------------------------------------- 3
+
+// A participant with raw Fast DDS writers (none of verge_dds's), from the
+// same loopback profile (loaded by the Observer's participant).
+class RawParticipant {
+ public:
+  explicit RawParticipant(int domain) {
+    participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant_with_profile(domain, "loopback");
+    if (!participant_) throw std::runtime_error("raw participant");
+    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  }
+  ~RawParticipant() {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+  fdds::DataWriter* Writer(fdds::TypeSupport type, const std::string& topic, const std::string& profile) {
+    type.register_type(participant_);
+    auto* t = participant_->create_topic(topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    if (!t) return nullptr;
+    return publisher_->create_datawriter_with_profile(t, profile);
+  }
+  static int Matched(fdds::DataWriter* w) {
+    fdds::PublicationMatchedStatus status;
+    w->get_publication_matched_status(status);
+    return status.current_count;
+  }
+
+ private:
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+};
+
+// Random bytes under another type's name (and key kind), for the decoders.
+class RandomBytesType : public fdds::TopicDataType {
+ public:
+  struct Sample {
+    std::vector<uint8_t> bytes;
+  };
+  RandomBytesType(const std::string& name, uint32_t size, bool keyed) {
+    setName(name.c_str());
+    m_typeSize = size;
+    m_isGetKeyDefined = keyed;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    auto* sample = static_cast<Sample*>(data);
+    if (sample->bytes.size() > payload->max_size) return false;
+    std::memcpy(payload->data, sample->bytes.data(), sample->bytes.size());
+    payload->length = static_cast<uint32_t>(sample->bytes.size());
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
+  std::function<uint32_t()> getSerializedSizeProvider(void*) override {
+    return [this] { return m_typeSize; };
+  }
+  void* createData() override { return new Sample(); }
+  void deleteData(void* data) override { delete static_cast<Sample*>(data); }
+  bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool) override {
+    if (!m_isGetKeyDefined) return false;
+    const auto& b = static_cast<Sample*>(data)->bytes;
+    for (size_t i = 0; i < 16; ++i) handle->value[i] = i < b.size() ? b[i] : 0;
+    handle->value[15] ^= static_cast<uint8_t>(b.size());
+    return true;
+  }
+};
+
+template <class T>
+int WriteRandomPayloads(fdds::DataWriter* w, std::mt19937& rng, int n) {
+  const uint32_t size = typename dds::TopicTraits<T>::PubSubType().m_typeSize;
+  RandomBytesType::Sample s;
+  int written = 0;
+  for (int i = 0; i < n; ++i) {
+    s.bytes.resize(4 + rng() % std::min<uint32_t>(size, 2048));
+    for (auto& b : s.bytes) b = static_cast<uint8_t>(rng());
+    if (i % 2 == 0) s.bytes[0] = 0, s.bytes[1] = 1, s.bytes[2] = 0, s.bytes[3] = 0;  // CDR little endian header
+    written += w->write(&s) ? 1 : 0;
+  }
+  return written;
+}
+
+dds::msg::CycleGrant Grant(const std::string& task, uint64_t epoch, uint64_t seq, uint32_t revision, int cycles) {
+  dds::msg::CycleGrant g;
+  g.id(dds::MakeGrantId(epoch, seq));
+  g.revision(revision);
+  g.task(task);
+  g.cycles(static_cast<uint16_t>(cycles));
+  const double now = UnixTimeNow();
+  g.start_unix_s(now + 0.05);
+  g.period_s(0.7 / kTimeScale);
+  g.deadline_unix_s(0.0);
+  g.issued_at_unix_s(now);
+  return g;
+}
+
+dds::msg::PerformanceProfile Profile(const std::string& task, int k_max) {
+  dds::msg::PerformanceProfile p;
+  p.task(task);
+  p.policy("specialised");
+  p.condition("");
+  p.serving(true);
+  p.computed_at_unix_s(UnixTimeNow());
+  for (int k = 1; k <= k_max; ++k) {
+    dds::msg::BudgetStats b;
+    b.k(static_cast<uint16_t>(k));
+    b.success_rate(0.5);
+    b.success_ci_low(0.4);
+    b.success_ci_high(0.6);
+    b.sigma_c(1.0);
+    b.sigma_c_ci_low(0.5);
+    b.sigma_c_ci_high(1.5);
+    b.cycle_mean_s(0.5);
+    b.cycle_p50_s(0.5);
+    b.cycle_p90_s(0.6);
+    b.cycle_max_s(0.7);
+    b.trials(10);
+    p.budgets().push_back(b);
+  }
+  return p;
+}
+
+dds::msg::CycleRequest Request(const std::string& task) {
+  dds::msg::CycleRequest r;
+  r.task(task);
+  r.max_cycles(5);
+  r.wanted_cycles(3);
+  r.min_cycles(1);
+  r.weight(1.0);
+  r.sent_at_unix_s(UnixTimeNow());
+  return r;
+}
+
+dds::msg::TaskOutcome Outcome(const std::string& task, uint64_t epoch, uint64_t seq) {
+  dds::msg::TaskOutcome o;
+  o.grant_id(dds::MakeGrantId(epoch, seq));
+  o.task(task);
+  o.cycles_executed(1);
+  o.finished_at_unix_s(UnixTimeNow());
+  return o;
+}
+
+template <class T>
+void WriteOrFail(fdds::DataWriter* w, T sample) {
+  ASSERT_TRUE(w->write(&sample));
+}
+
+TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAreServed) {
+  Rig rig("garbage");
+  ASSERT_NO_FATAL_FAILURE(rig.EnsureLearned());
+  const double t_start = Now();
+  rig.StartAll();
+  ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_start); }, 40.0)) << rig.Diagnostics();
+  const uint64_t epoch = EpochOf(rig.obs->Grants(rig.vergence));
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  using namespace dds::msg;
+
+  // (a) Other types under the project's topic names: never matched.
+  RawParticipant wrong(rig.domain);
+  std::vector<fdds::DataWriter*> wrong_writers{
+      wrong.Writer(fdds::TypeSupport(new CycleRequestPubSubType()), "verge/cycle_grant", "cycle_request.writer"),
+      wrong.Writer(fdds::TypeSupport(new TaskOutcomePubSubType()), "verge/performance_profile", "task_outcome.writer"),
+      wrong.Writer(fdds::TypeSupport(new CycleGrantPubSubType()), "verge/task_outcome", "cycle_grant.writer"),
+      wrong.Writer(fdds::TypeSupport(new CycleGrantPubSubType()), "verge/stereo_frame", "cycle_grant.writer"),
+      wrong.Writer(fdds::TypeSupport(new PerformanceProfilePubSubType()), "verge/cycle_request",
+                   "performance_profile.writer")};
+  for (auto* w : wrong_writers) ASSERT_NE(w, nullptr);
+  const double t_garbage = Now();
+  for (int i = 0; i < 20; ++i) {
+    auto r = Request(rig.vergence);
+    wrong_writers[0]->write(&r);
+    auto o = Outcome(rig.vergence, epoch, 1);
+    wrong_writers[1]->write(&o);
+    auto g = Grant(rig.vergence, epoch, 1, 0, 3);
+    wrong_writers[2]->write(&g);
+    wrong_writers[3]->write(&g);
+    auto p = Profile(rig.vergence, 5);
+    wrong_writers[4]->write(&p);
+  }
+
+  // (b), (c): the right type names.
+  RawParticipant raw(rig.domain);
+  auto* grants = raw.Writer(fdds::TypeSupport(new CycleGrantPubSubType()), "verge/cycle_grant", "cycle_grant.writer");
+  auto* profiles = raw.Writer(fdds::TypeSupport(new PerformanceProfilePubSubType()), "verge/performance_profile",
+                              "performance_profile.writer");
+  auto* requests =
+      raw.Writer(fdds::TypeSupport(new CycleRequestPubSubType()), "verge/cycle_request", "cycle_request.writer");
+  auto* outcomes =
+      raw.Writer(fdds::TypeSupport(new TaskOutcomePubSubType()), "verge/task_outcome", "task_outcome.writer");
+  auto* frames = raw.Writer(fdds::TypeSupport(new StereoFramePubSubType()), "verge/stereo_frame", "stereo_frame.writer");
+  ASSERT_TRUE(grants && profiles && requests && outcomes && frames);
+  // Volatile topics: wait until the component / the scheduler matched (and the observer).
+  ASSERT_TRUE(WaitUntil([&] {
+    return RawParticipant::Matched(grants) >= 2 && RawParticipant::Matched(outcomes) >= 2 &&
+           RawParticipant::Matched(profiles) >= 2 && RawParticipant::Matched(requests) >= 1 &&
+           RawParticipant::Matched(frames) >= 1;
+  }, 10.0));
+
+  const std::string v = rig.vergence;
+  const std::string bad_name(64, '\x01'), long_name(64, 'z');
+  // Grants to the component, each with its own defect.
+  struct BadGrant {
+    CycleGrant g;
+    std::string reason;  // what the component's log must say
+  };
+  std::vector<BadGrant> bad_grants;
+  auto add = [&](std::function<void(CycleGrant&)> f, std::string reason) {
+    CycleGrant g = Grant(v, epoch, 900000 + bad_grants.size(), 0, 2);
+    f(g);
+    bad_grants.push_back({g, std::move(reason)});
+  };
+  add([&](CycleGrant& g) { g.period_s(nan); }, "period_s: NaN");
+  add([&](CycleGrant& g) { g.period_s(-1); }, "period_s: -1 outside");
+  add([&](CycleGrant& g) { g.start_unix_s(inf); }, "start_unix_s: +inf");
+  add([&](CycleGrant& g) { g.start_unix_s(UnixTimeNow() - 3600); }, "s in the past, more than one period");
+  add([&](CycleGrant& g) { g.start_unix_s(1e300); }, "start_unix_s: more than a day ahead");
+  add([&](CycleGrant& g) { g.cycles(65535); }, "cycles: 65535 exceeds the maximum 1000");
+  add([&](CycleGrant& g) { g.cycles(0); }, "cycles: 0 in the first revision");
+  add([&](CycleGrant& g) { g.task(bad_name); }, "task: character 0 (byte 0x01)");
+  add([&](CycleGrant& g) { g.issued_at_unix_s(nan); }, "issued_at_unix_s: NaN");
+  add([&](CycleGrant& g) { g.deadline_unix_s(g.start_unix_s() - 1); }, "deadline_unix_s: before start_unix_s");
+  for (const auto& b : bad_grants) ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, b.g));
+  // Valid grants the component must ignore or tolerate: an unknown task (at the
+  // 64-character bound), and one grant of a foreign epoch (not the
+  // scheduler's: its outcome is refused there) repeated and revised out of order.
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, Grant(long_name, epoch, 1, 0, 3)));
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, Grant("ghost-" + rig.sfx, epoch, 2, 0, 3)));
+  const uint64_t foreign = (1ull << 40) + static_cast<uint64_t>(::getpid());
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, Grant(v, foreign, 1, 0, 2)));
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, Grant(v, foreign, 1, 0, 2)));  // repeated
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, Grant(v, foreign, 1, 3, 1)));  // shortened to 1
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, Grant(v, foreign, 1, 2, 2)));  // older than 3
+
+  // Profiles, requests and outcomes to the scheduler.
+  auto nan_profile = Profile("nanp-" + rig.sfx, 4);
+  nan_profile.budgets()[1].success_rate(nan);
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(profiles, nan_profile));
+  auto inf_profile = Profile("infp-" + rig.sfx, 4);
+  inf_profile.computed_at_unix_s(inf);
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(profiles, inf_profile));
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(profiles, Profile("hugep-" + rig.sfx, 64)));  // K = 64 > the scheduler's 16
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(profiles, Profile(bad_name, 4)));
+  auto nan_weight = Request("nanw-" + rig.sfx);
+  nan_weight.weight(nan);
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(requests, nan_weight));
+  auto inf_deadline = Request("infd-" + rig.sfx);
+  inf_deadline.deadline_unix_s(inf);
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(requests, inf_deadline));
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(requests, Request("ghost-" + rig.sfx)));  // no profile, ever
+  auto nan_utility = Outcome(v, epoch, 1);
+  nan_utility.utility(nan);
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(outcomes, nan_utility));
+  auto bad_failure = Outcome(v, epoch, 1);
+  bad_failure.failure(std::string(128, '\x07'));
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(outcomes, bad_failure));
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(outcomes, Outcome(v, epoch, 987654321)));  // a grant never issued
+  // Stereo frames to the component: a wrong size, a NaN exposure.
+  {
+    auto frame = std::make_unique<StereoFrame>();
+    frame->width(640);
+    frame->height(480);
+    frame->left_exposure_unix_s(UnixTimeNow());
+    frame->right_exposure_unix_s(UnixTimeNow());
+    ASSERT_TRUE(frames->write(frame.get()));
+    frame->width(kFrameWidth);
+    frame->left_exposure_unix_s(nan);
+    ASSERT_TRUE(frames->write(frame.get()));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the specific ones first (logged: the first 20)
+
+  // A flood: random payloads under the right type names, and random values.
+  std::mt19937 rng(9);
+  {
+    RawParticipant bytes(rig.domain);
+    auto* rg = bytes.Writer(fdds::TypeSupport(new RandomBytesType(CycleGrantPubSubType().getName(), 4096, false)),
+                            "verge/cycle_grant", "cycle_grant.writer");
+    auto* ro = bytes.Writer(fdds::TypeSupport(new RandomBytesType(TaskOutcomePubSubType().getName(), 4096, false)),
+                            "verge/task_outcome", "task_outcome.writer");
+    auto* rp = bytes.Writer(
+        fdds::TypeSupport(new RandomBytesType(PerformanceProfilePubSubType().getName(), 65536, true)),
+        "verge/performance_profile", "performance_profile.writer");
+    auto* rr = bytes.Writer(fdds::TypeSupport(new RandomBytesType(CycleRequestPubSubType().getName(), 4096, true)),
+                            "verge/cycle_request", "cycle_request.writer");
+    ASSERT_TRUE(rg && ro && rp && rr);
+    ASSERT_TRUE(WaitUntil([&] {
+      return RawParticipant::Matched(rg) >= 1 && RawParticipant::Matched(ro) >= 1 && RawParticipant::Matched(rp) >= 1 &&
+             RawParticipant::Matched(rr) >= 1;
+    }, 10.0));
+    int n = 0;
+    n += WriteRandomPayloads<CycleGrant>(rg, rng, 200);
+    n += WriteRandomPayloads<TaskOutcome>(ro, rng, 200);
+    n += WriteRandomPayloads<dds::msg::PerformanceProfile>(rp, rng, 100);
+    n += WriteRandomPayloads<CycleRequest>(rr, rng, 100);
+    EXPECT_GT(n, 500);
+    std::uniform_real_distribution<double> any(-1e6, 1e6);
+    for (int i = 0; i < 200; ++i) {
+      CycleGrant g = Grant(i % 2 ? v : "x" + std::to_string(i), rng(), rng(), static_cast<uint32_t>(rng()),
+                           static_cast<int>(rng() % 2000));
+      g.period_s(i % 3 == 0 ? nan : any(rng));
+      g.start_unix_s(i % 5 == 0 ? -inf : UnixTimeNow() + any(rng));
+      grants->write(&g);
+      TaskOutcome o = Outcome(i % 2 ? v : rig.anytime, rng(), rng());
+      o.final_p_px(any(rng) * 10);
+      o.utility(i % 4 == 0 ? inf : any(rng));
+      outcomes->write(&o);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  const double t_after = Now();
+  std::cout << "garbage written in " << t_after - t_garbage << " s\n";
+
+  // Wrong types were never matched.
+  for (auto* w : wrong_writers) EXPECT_EQ(RawParticipant::Matched(w), 0) << w->get_topic()->get_name();
+
+  // Nothing crashed.
+  ASSERT_TRUE(rig.component->running()) << rig.Diagnostics();
+  ASSERT_TRUE(rig.scheduler->running()) << rig.Diagnostics();
+  ASSERT_TRUE(rig.head->running()) << rig.Diagnostics();
+  ASSERT_TRUE(rig.task->running()) << rig.Diagnostics();
+
+  // The rejections are logged with their reasons.
+  std::vector<std::string> component_says, scheduler_says;
+  for (const auto& b : bad_grants) component_says.push_back(b.reason);
+  component_says.insert(component_says.end(),
+                        {"rejected sample topic=verge/cycle_grant",
+                         "grant " + std::to_string(foreign) + ":1 rev 0 ignored: ignore-repeated",
+                         "rev 2 ignored: ignore-",  // older, or finished if it already ran
+                         "rejected sample topic=verge/stereo_frame", "width x height: 640 x 480",
+                         "left_exposure_unix_s: NaN", "undecodable sample type=" + std::string(CycleGrantPubSubType().getName())});
+  scheduler_says = {"budgets[1].success_rate: NaN",
+                    "computed_at_unix_s: +inf",
+                    "budgets: 64 exceeds the maximum 16",
+                    "task: character 0 (byte 0x01)",
+                    "weight: NaN",
+                    "deadline_unix_s: +inf",
+                    "rejected request task=ghost-" + rig.sfx + " reason=\"unknown task",
+                    "utility: NaN",
+                    "failure: byte 0 (0x07) is not printable ASCII",
+                    "rejected outcome task=" + v + " reason=\"unknown grant",
+                    "rejected outcome task=" + v + " reason=\"grant epoch " + std::to_string(foreign),
+                    "undecodable sample type=" + std::string(TaskOutcomePubSubType().getName())};
+  auto all_in = [](ChildProcess& c, const std::vector<std::string>& needles) {
+    const std::string log = c.Log();
+    for (const auto& n : needles)
+      if (log.find(n) == std::string::npos) return false;
+    return true;
+  };
+  WaitUntil([&] { return all_in(*rig.component, component_says) && all_in(*rig.scheduler, scheduler_says); }, 10.0);
+  {
+    const std::string cl = rig.component->Log(), sl = rig.scheduler->Log();
+    for (const auto& n : component_says) EXPECT_NE(cl.find(n), std::string::npos) << "component log lacks: " << n;
+    for (const auto& n : scheduler_says) EXPECT_NE(sl.find(n), std::string::npos) << "scheduler log lacks: " << n;
+    if (::testing::Test::HasFailure()) std::cout << rig.Diagnostics();
+  }
+
+  // Real grants keep being served: both tasks, the same scheduler epoch.
+  ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_after, epoch); }, 20.0)) << rig.Diagnostics();
+  std::cout << "both tasks served again " << Now() - t_after << " s after the garbage\n";
+  // The foreign-epoch grant was executed (valid) with exactly one outcome.
+  int foreign_outcomes = 0;
+  for (const auto& o : rig.obs->Outcomes(v))
+    if (o.sample.grant_id().epoch() == foreign) ++foreign_outcomes;
+  EXPECT_EQ(foreign_outcomes, 1);
+
+  // Counters at a clean stop.
+  rig.scheduler->Signal(SIGTERM);
+  rig.component->Signal(SIGTERM);
+  const auto s = rig.scheduler->Wait(10.0), c = rig.component->Wait(10.0);
+  ASSERT_TRUE(s && c) << rig.Diagnostics();
+  EXPECT_TRUE(WIFEXITED(*s) && WEXITSTATUS(*s) == 0) << rig.Diagnostics();
+  EXPECT_TRUE(WIFEXITED(*c) && WEXITSTATUS(*c) == 0) << rig.Diagnostics();
+  std::smatch m;
+  const std::string sl = rig.scheduler->Log(), cl = rig.component->Log();
+  ASSERT_TRUE(std::regex_search(sl, m, std::regex("rejected_samples=(\\d+) rejected_by_core=(\\d+)")))
+      << sl.substr(sl.size() > 2000 ? sl.size() - 2000 : 0);
+  const int rejected_samples = std::stoi(m[1]), rejected_by_core = std::stoi(m[2]);
+  EXPECT_GE(rejected_samples, 10);
+  EXPECT_GE(rejected_by_core, 3);
+  ASSERT_TRUE(std::regex_search(cl, m, std::regex("stopped grants=(\\d+) ignored=(\\d+)"))) << cl;
+  const int ignored = std::stoi(m[2]);
+  EXPECT_GE(ignored, 4);  // the unknown tasks, the repeated and the older revision (plus the anytime task's grants)
+  const std::regex rej("rejected sample topic=verge/cycle_grant rejected=(\\d+)");
+  int component_rejected = 0;
+  for (auto it = std::sregex_iterator(cl.begin(), cl.end(), rej); it != std::sregex_iterator(); ++it)
+    component_rejected = std::max(component_rejected, std::stoi((*it)[1]));
+  EXPECT_GE(component_rejected, static_cast<int>(bad_grants.size()));
+  std::cout << "scheduler: rejected_samples=" << rejected_samples << " rejected_by_core=" << rejected_by_core
+            << "; component: grant samples rejected (logged count) >= " << component_rejected
+            << ", grants ignored=" << ignored << "\n";
+  std::cout << "wall time " << Now() - t_start << " s\n";
+}
+
+}  // namespace
+}  // namespace verge::faults
