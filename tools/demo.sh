@@ -10,7 +10,7 @@
 #    (verge evaluate --policies specialised, a quick evaluation);
 # 4. runs the deployment through verge_launch (deploy/launch/demo.yaml): sim_head,
 #    the vergence component, the scheduler, two anytime tasks and a recorder
-#    (verge record) as separate processes over DDS (loopback QoS, a private
+#    (verge record, and verge can dump for the CAN log) as separate processes over DDS (loopback QoS, a private
 #    domain, private CAN-over-UDP ports) for DEMO_FRAMES scheduling frames, with a
 #    live status (verge top on a terminal, a status line otherwise);
 # 5. prints a summary and writes the report (tools/plots/run_report.py): PNG
@@ -19,7 +19,7 @@
 # It stops by itself and leaves no process behind. Knobs (environment):
 #   BUILD_DIR=build  DEMO_OUT=out  DEMO_FRAMES=20  DEMO_TIME_SCALE=5
 #   DEMO_TRAIN_TRIALS=9667  DEMO_EVAL_TRIALS=500  DEMO_SKIP_SETUP=1 (no apt, no build)
-#   DEMO_DOMAIN, DEMO_CAN_PORT (and +1): private by default, from the pid
+#   DEMO_DOMAIN, DEMO_CAN_PORT (and +1, +2 the CAN monitor): private by default, from the pid
 #   DEMO_LIVE=top|line|none (default: top on a terminal, else line)
 # docs/DEMO.md has the details.
 set -euo pipefail
@@ -52,13 +52,13 @@ fi
 
 # -- the deployment -------------------------------------------------------------
 rm -rf "$RUN"
-mkdir -p "$RUN"
+mkdir -p "$RUN/record"
 export SKIP_DEFAULT_XML_FILE=1
 export VERGE_DDS_DOMAIN=${DEMO_DOMAIN:-$((1 + $$ % 230))}
 export VERGE_DEMO_OUT=$RUN VERGE_TIME_SCALE=$SCALE VERGE_FRAMES=$FRAMES
 export VERGE_DEMO_QTABLE=$OUT/train/qtable.yaml VERGE_DEMO_PROFILES=$OUT/evaluate/profiles.yaml
-port=${DEMO_CAN_PORT:-$((32000 + 2 * ($$ % 15000)))}
-export VERGE_CAN_PORT_HEAD=$port VERGE_CAN_PORT_COMPONENT=$((port + 1))
+port=${DEMO_CAN_PORT:-$((32000 + 3 * ($$ % 10000)))}
+export VERGE_CAN_PORT_HEAD=$port VERGE_CAN_PORT_COMPONENT=$((port + 1)) VERGE_CAN_PORT_MONITOR=$((port + 2))
 echo "[demo] deployment: domain $VERGE_DDS_DOMAIN, $FRAMES frames at time scale $SCALE, logs in $RUN/launch.log"
 
 launch_pid="" live_pid=""
@@ -105,6 +105,10 @@ grep -E "scheduler \| .*(stopped|summary)|vergence \| .*stopped" "$RUN/launch.lo
 # -- summary and report --------------------------------------------------------------
 "$PY" tools/plots/run_report.py --frames "$RUN/frames.csv" --record "$RUN/record" --out "$RUN" \
   --summary "$RUN/summary.txt"
+if [ -f "$RUN/record/can.log" ]; then  # the CAN log: checked and summarised (verge can replay --check)
+  "$BIN/verge" can replay --log "$RUN/record/can.log" --check >>"$RUN/summary.txt" 2>&1 \
+    || echo "CAN log $RUN/record/can.log does not parse" >>"$RUN/summary.txt"
+fi
 cat "$RUN/summary.txt"
 printf '[demo] wall time %s s; report: %s/*.png\n' "$(elapsed)" "$RUN"
 exit "$launch_status"

@@ -13,6 +13,7 @@
 #include "common/event_loop.h"
 #include "common/log.h"
 #include "common/yaml_util.h"
+#include "dds/clock_skew.h"
 #include "dds/convert.h"
 #include "dds/endpoint.h"
 #include "dds/grant_tracker.h"
@@ -43,7 +44,7 @@ void Work(double seconds) {
 AnytimeTaskOptions AnytimeTaskOptions::FromYaml(const std::string& path, const std::string& task_override) {
   const YAML::Node root = LoadYamlFile(path);
   RejectUnknownKeys(root, {"task", "weight", "required_success", "max_k", "profile", "states", "state_persistence",
-                           "state_period_s", "drop_probability", "work_fraction", "seed"},
+                           "state_period_s", "drop_probability", "work_fraction", "seed", "clock_skew_tolerance_s"},
                     path);
   AnytimeTaskOptions o;
   o.task = task_override.empty() ? YamlGet<std::string>(root, "task", path, o.task) : task_override;
@@ -59,6 +60,8 @@ AnytimeTaskOptions AnytimeTaskOptions::FromYaml(const std::string& path, const s
       RequireInRange(YamlGet<double>(root, "state_period_s", path, o.state_period_s), 1e-3, 1e6, path + ": state_period_s");
   o.work_fraction = RequireInRange(YamlGet<double>(root, "work_fraction", path, o.work_fraction), 0, 0.9, path + ": work_fraction");
   o.seed = YamlGet<uint64_t>(root, "seed", path, o.seed);
+  o.clock_skew_tolerance_s = dds::CheckClockSkewTolerance(
+      YamlGet<double>(root, "clock_skew_tolerance_s", path, o.clock_skew_tolerance_s), path + ": clock_skew_tolerance_s");
   if (o.synthetic->overall_profile().max_k() > static_cast<int>(dds::msg::kMaxBudgets))
     throw InputError(path, fmt::format("profile has K = {}, more than {} budgets", o.synthetic->overall_profile().max_k(),
                                        dds::msg::kMaxBudgets));
@@ -90,6 +93,7 @@ struct AnytimeTaskProcess::Impl {
   std::unique_ptr<dds::Writer<dds::msg::TaskOutcome>> outcomes;
   std::unique_ptr<dds::Reader<dds::msg::CycleGrant>> grants;
   std::optional<dds::msg::PerformanceProfile> last_conditional;
+  std::unique_ptr<dds::ClockSkewMonitor> skew;  // the scheduler's grant stamps (DDS thread)
 
   explicit Impl(AnytimeTaskOptions o)
       : opt(std::move(o)),
@@ -228,6 +232,7 @@ struct AnytimeTaskProcess::Impl {
     po.profile = opt.qos_profile;
     po.name = opt.task;
     participant = std::make_unique<dds::Participant>(po);
+    skew = std::make_unique<dds::ClockSkewMonitor>(dds::ClockSkewOptions{.tolerance_s = opt.clock_skew_tolerance_s});
     profiles = std::make_unique<dds::Writer<dds::msg::PerformanceProfile>>(*participant);
     requests = std::make_unique<dds::Writer<dds::msg::CycleRequest>>(*participant);
     outcomes = std::make_unique<dds::Writer<dds::msg::TaskOutcome>>(*participant);
@@ -235,6 +240,8 @@ struct AnytimeTaskProcess::Impl {
         *participant, dds::Reader<dds::msg::CycleGrant>::Options{
                           .on_sample =
                               [this](const dds::msg::CycleGrant& g, const dds::SampleMeta&) {
+                                skew->ObserveNow({"scheduler", "verge/cycle_grant", "issued_at_unix_s"},
+                                                 g.issued_at_unix_s());
                                 if (g.task().to_string() != opt.task) return;
                                 loop->Post([this, g] { OnGrant(g); });
                               }});
@@ -276,6 +283,7 @@ AnytimeTaskSummary AnytimeTaskProcess::run() {
   Log()->info("stop task={} grants={} revisions={} revoked={} ignored={} outcomes={} successes={}", m.opt.task,
               m.summary.grants_started, m.summary.revisions, m.summary.revoked, m.summary.ignored, m.summary.outcomes,
               m.summary.successes);
+  for (const auto& line : m.skew->Summary()) Log()->info("clock {}", line);
   return m.summary;
 }
 

@@ -22,6 +22,7 @@
 //   drop_probability: 0.0        # each executed cycle dropped with it
 //   work_fraction: 0.2           # of each cycle period spent computing
 //   seed: 1
+//   clock_skew_tolerance_s: 0.02 # warn when grants' issued_at is off by more (dds/clock_skew.h); 0: off
 #pragma once
 
 #include <memory>
@@ -45,6 +46,7 @@ struct AnytimeTaskOptions {
   double duration_s = 0.0;        // stop after this many wall seconds (0: no limit)
   int domain_id = 0;
   std::string qos_profile = "loopback";
+  double clock_skew_tolerance_s = 0.020;  // warn when the scheduler's grant stamps are off by more (0: off)
 
   // Reads the file (format above); `task_override` replaces its `task`.
   // Throws InputError naming the file and key.

@@ -6,10 +6,12 @@
 
 #include <atomic>
 #include <iostream>
+#include <optional>
 
 #include "anytime_task_process.h"
 #include "common/error.h"
 #include "common/log.h"
+#include "dds/clock_skew.h"
 #include "dds/participant.h"
 #include "stop_signals.h"
 
@@ -25,12 +27,15 @@ int main(int argc, char** argv) {
   int domain = -1;
   double time_scale = 1.0, duration = 0.0;
   uint64_t seed = 0;
+  std::optional<double> clock_skew_tolerance;
   app.add_option("--config", config, "task YAML (deploy/config/anytime_*.yaml); default: a concave profile, K = 10");
   app.add_option("--task", task, "task name (overrides the config's `task`)");
   app.add_option("--domain", domain, "DDS domain id (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
   app.add_option("--time-scale", time_scale, "the scheduler's time scale (for state_period_s; default 1)");
   app.add_option("--seed", seed, "random seed (overrides the config's)");
   app.add_option("--duration", duration, "stop after this many wall seconds (0: no limit)");
+  app.add_option("--clock-skew-tolerance", clock_skew_tolerance,
+                 "warn when the scheduler's grant stamps are off by more than S seconds (default 0.02; 0: off)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
   try {
     app.parse(argc, argv);
@@ -50,6 +55,8 @@ int main(int argc, char** argv) {
     options.time_scale = time_scale;
     options.duration_s = duration;
     if (seed) options.seed = seed;
+    if (clock_skew_tolerance)
+      options.clock_skew_tolerance_s = verge::dds::CheckClockSkewTolerance(*clock_skew_tolerance, "--clock-skew-tolerance");
     options.domain_id = domain >= 0 ? domain : verge::dds::DomainIdFromEnvironment(0);
     sched::AnytimeTaskProcess process(std::move(options));
     process_ptr = &process;

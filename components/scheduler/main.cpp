@@ -6,11 +6,13 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <optional>
 
 #include "common/error.h"
 #include "common/log.h"
 #include "dds/participant.h"
 #include "scheduler/allocation.h"
+#include "dds/clock_skew.h"
 #include "scheduler_process.h"
 #include "stop_signals.h"
 
@@ -28,6 +30,7 @@ int main(int argc, char** argv) {
   std::string config, csv, policy, log_level;
   int domain = -1, frames = -1;
   double time_scale = 0, duration = -1;
+  std::optional<double> clock_skew_tolerance;
   app.add_option("--config", config, "scheduler YAML (default: built-in defaults; see deploy/config/scheduler.yaml)");
   app.add_option("--domain", domain, "DDS domain id (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
   app.add_option("--time-scale", time_scale, "clock seconds per wall second (default 1, or the config's)");
@@ -39,6 +42,8 @@ int main(int argc, char** argv) {
     return s;
   }());
   app.add_option("--csv", csv, "write the frame log (one CSV row per frame) to FILE");
+  app.add_option("--clock-skew-tolerance", clock_skew_tolerance,
+                 "warn when a task's timestamps are off by more than S seconds (default 0.02; 0: off)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
   try {
     app.parse(argc, argv);
@@ -60,6 +65,8 @@ int main(int argc, char** argv) {
       options.scheduler.policy = policy;
     }
     if (!csv.empty()) options.csv_path = csv;
+    if (clock_skew_tolerance)
+      options.clock_skew_tolerance_s = verge::dds::CheckClockSkewTolerance(*clock_skew_tolerance, "--clock-skew-tolerance");
     options.domain_id = domain >= 0 ? domain : verge::dds::DomainIdFromEnvironment(0);
     sched::SchedulerProcess process(std::move(options));
     process_ptr = &process;

@@ -15,6 +15,7 @@
 #include "common/event_loop.h"
 #include "common/log.h"
 #include "common/yaml_util.h"
+#include "dds/clock_skew.h"
 #include "dds/convert.h"
 #include "dds/endpoint.h"
 #include "dds/grant_tracker.h"
@@ -35,7 +36,7 @@ constexpr double kPxPerColumn = 8.0;
 SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   RejectUnknownKeys(root, {"scheduler", "time_scale", "frames", "duration_s", "first_frame_s", "request_grace_s", "csv",
-                           "qos_profile"},
+                           "qos_profile", "clock_skew_tolerance_s"},
                     path);
   SchedulerProcessOptions o;
   o.scheduler = SchedulerConfig::FromYaml(root["scheduler"], path + ": scheduler");
@@ -49,6 +50,8 @@ SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& pat
       RequireInRange(YamlGet<double>(root, "request_grace_s", path, o.request_grace_s), 0, 600, path + ": request_grace_s");
   o.csv_path = YamlGet<std::string>(root, "csv", path, o.csv_path);
   o.qos_profile = YamlGet<std::string>(root, "qos_profile", path, o.qos_profile);
+  o.clock_skew_tolerance_s = dds::CheckClockSkewTolerance(
+      YamlGet<double>(root, "clock_skew_tolerance_s", path, o.clock_skew_tolerance_s), path + ": clock_skew_tolerance_s");
   return o;
 }
 
@@ -67,6 +70,7 @@ struct SchedulerProcess::Impl {
   std::map<std::string, Pending> pending_requests;  // waiting for the task's first profile
   std::atomic<int64_t> rejected_samples{0};
   bool stopping = false;
+  dds::ClockSkewMonitor skew;  // the tasks' timestamps (DDS threads)
 
   // Endpoints last: they are destroyed first, so no callback outlives the rest.
   std::unique_ptr<dds::Participant> participant;
@@ -75,7 +79,11 @@ struct SchedulerProcess::Impl {
   std::unique_ptr<dds::Reader<dds::msg::CycleRequest>> requests;
   std::unique_ptr<dds::Reader<dds::msg::TaskOutcome>> outcomes;
 
-  explicit Impl(SchedulerProcessOptions o) : opt(std::move(o)), loop(EventLoop::MakeReal(opt.time_scale)), core(Config(opt)) {}
+  explicit Impl(SchedulerProcessOptions o)
+      : opt(std::move(o)),
+        loop(EventLoop::MakeReal(opt.time_scale)),
+        core(Config(opt)),
+        skew(dds::ClockSkewOptions{.tolerance_s = opt.clock_skew_tolerance_s}) {}
 
   static SchedulerConfig Config(const SchedulerProcessOptions& o) {
     SchedulerConfig c = o.scheduler;
@@ -257,6 +265,10 @@ struct SchedulerProcess::Impl {
         dds::Reader<dds::msg::PerformanceProfile>::Options{
             .on_sample =
                 [this](const dds::msg::PerformanceProfile& m, const dds::SampleMeta& meta) {
+                  // Transient-local: a late joiner receives old stamps; only future ones are skew.
+                  skew.ObserveNow({m.task().to_string(), "verge/performance_profile", "computed_at_unix_s",
+                                   dds::kOnlyFutureStamps},
+                                  m.computed_at_unix_s());
                   PerformanceProfile p = dds::FromMsg(m);
                   loop->Post([this, p = std::move(p), meta] { OnProfile(p, meta.writer, meta.source_timestamp_unix_s); });
                 },
@@ -276,6 +288,10 @@ struct SchedulerProcess::Impl {
         *participant, dds::Reader<dds::msg::CycleRequest>::Options{
                           .on_sample =
                               [this](const dds::msg::CycleRequest& m, const dds::SampleMeta& meta) {
+                                // Transient-local too: only future stamps are skew.
+                                skew.ObserveNow({m.task().to_string(), "verge/cycle_request", "sent_at_unix_s",
+                                                 dds::kOnlyFutureStamps},
+                                                m.sent_at_unix_s());
                                 loop->Post([this, m, meta] { OnRequest(m, meta.writer); });
                               },
                           .on_liveliness = liveliness,
@@ -284,6 +300,8 @@ struct SchedulerProcess::Impl {
         *participant, dds::Reader<dds::msg::TaskOutcome>::Options{
                           .on_sample =
                               [this](const dds::msg::TaskOutcome& m, const dds::SampleMeta& meta) {
+                                skew.ObserveNow({m.task().to_string(), "verge/task_outcome", "finished_at_unix_s"},
+                                                m.finished_at_unix_s());
                                 loop->Post([this, m, meta] { OnOutcome(m, meta.writer); });
                               },
                           .on_liveliness = liveliness,
@@ -335,6 +353,7 @@ SchedulerRunSummary SchedulerProcess::run() {
               m.summary.rejected_samples, m.summary.rejected_by_core,
               m.summary.frames ? m.summary.predicted_sum / double(m.summary.frames) : 0.0,
               m.summary.frames ? m.summary.realised_sum / double(m.summary.frames) : 0.0, flagged.empty() ? "-" : flagged);
+  for (const auto& line : m.skew.Summary()) Log()->info("clock {}", line);
   return m.summary;
 }
 

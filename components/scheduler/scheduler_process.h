@@ -41,6 +41,9 @@ struct SchedulerProcessOptions {
   std::string csv_path;          // frame log (CSV), "" none
   int domain_id = 0;
   std::string qos_profile = "loopback";
+  // Warn when a task's timestamps (profiles, requests, outcomes) are off by
+  // more than this (dds/clock_skew.h); 0: off.
+  double clock_skew_tolerance_s = 0.020;
 
   // Reads a scheduler YAML file (deploy/config/scheduler.yaml): `scheduler:`
   // (SchedulerConfig::FromYaml) and time_scale, frames, duration_s,

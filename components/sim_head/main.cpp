@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario, "scenario file (deploy/scenarios/*.yaml): scene changes draw a class");
   app.add_option("--change-scene-every", change_every, "change the scene every S clock seconds (0: on SIGUSR1 only)");
   app.add_option("--frame-rate", frame_rate, "frames per clock second (default 30)");
+  bool no_frames = false;
+  app.add_flag("--no-frames", no_frames, "drives only: publish no StereoFrames (e.g. verge replay feeds the camera)");
   app.add_option("--time-scale", time_scale, "run this many times faster than real time (default 1)");
   app.add_option("--domain", domain, "DDS domain id (default: configuration, else $VERGE_DDS_DOMAIN, else 0)");
   app.add_option("--seed", seed, "seed of the scenes and the sensor noise");
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
       if (!(*frame_rate >= 1 && *frame_rate <= 240)) throw InputError("--frame-rate", "must be in [1, 240]");
       c.camera.frame_period_s = 1.0 / *frame_rate;
     }
+    if (no_frames) c.publish_frames = false;
     if (time_scale) c.time_scale = *time_scale;
     if (domain) c.domain_id = *domain;
     if (seed) c.seed = *seed;

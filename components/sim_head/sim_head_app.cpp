@@ -116,11 +116,13 @@ SimHeadApp::SimHeadApp(SimHeadConfig config)
   transport_ = can::MakeBus(*loop_, config_.bus);
   bridge_ = std::make_unique<can::BusBridge>(*bridge_port_, *transport_);
 
-  participant_ = std::make_unique<dds::Participant>(dds::ParticipantOptions{.domain_id = config_.domain_id,
-                                                                            .name = "sim_head"});
-  frames_ = std::make_unique<dds::Writer<dds::msg::StereoFrame>>(*participant_);
-  log->info("up bus={} domain={} time_scale={} frame_period_s={:.4f}", transport_->name(), config_.domain_id,
-            config_.time_scale, config_.camera.frame_period_s);
+  if (config_.publish_frames) {
+    participant_ = std::make_unique<dds::Participant>(dds::ParticipantOptions{.domain_id = config_.domain_id,
+                                                                              .name = "sim_head"});
+    frames_ = std::make_unique<dds::Writer<dds::msg::StereoFrame>>(*participant_);
+  }
+  log->info("up bus={} domain={} time_scale={} frame_period_s={:.4f} frames={}", transport_->name(), config_.domain_id,
+            config_.time_scale, config_.camera.frame_period_s, config_.publish_frames ? "on" : "off");
 }
 
 SimHeadApp::~SimHeadApp() {
@@ -212,7 +214,7 @@ int SimHeadApp::Run() {
       stop_ = true;
     }
   });
-  ScheduleFrame(timing_.FirstFrameStartingAtOrAfter(loop_->Now()));
+  if (frames_) ScheduleFrame(timing_.FirstFrameStartingAtOrAfter(loop_->Now()));
   double next_change = config_.change_scene_every_s > 0 ? loop_->Now() + config_.change_scene_every_s : EventLoop::kForever;
   while (!stop_) {
     loop_->RunUntil([this] { return stop_.load(); }, std::min(next_change, loop_->Now() + 0.5 * config_.time_scale));

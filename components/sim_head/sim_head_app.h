@@ -43,6 +43,7 @@ struct SimHeadConfig {
   double change_scene_every_s = 0.0;  // clock seconds; 0: only on SIGUSR1
   double distance_min_m = 0.0, distance_max_m = 0.0;  // 0: the scene's / scenario's own range
   CameraTimingConfig camera;          // frame_period_s is 1 / frame_rate_hz
+  bool publish_frames = true;         // false: drives only (frames come from elsewhere, e.g. verge replay)
   uint64_t seed = 1;
   std::string log_level;
 };

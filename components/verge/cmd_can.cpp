@@ -4,6 +4,8 @@
 //   verge can sdo-read --node 0x11 --index 0x1008 --type str --bus udp:127.0.0.1:20000
 //   verge can sdo-write --node 0x11 --index 0x6081 --value 45000 --type u32 --bus ...
 //   verge can dump --bus socketcan:vcan0 --log bus.log --duration 10   (live dump; candump -l format log)
+//   verge can dump --bus udp-monitor:127.0.0.1:29002 --log can.log --ifname can0 --quiet   (CAN over UDP: the monitor port)
+//   verge can replay --log can.log --check | --bus socketcan:vcan0 [--speed 2]   (summary; canplayer-like replay)
 //   verge can emulate --axes deploy/axes --bus udp:127.0.0.1:20001:20000  (drive emulators, one per axis file)
 //   verge can move --axis deploy/axes/pan.yaml --to 10 --bus ...         (boot, enable, move, wait)
 //
@@ -12,9 +14,12 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <set>
 #include <stdexcept>
 
 #include "can/axis_config.h"
@@ -217,12 +222,13 @@ verge::cli::Registrar reg("can", [](CLI::App& app) {
   // dump
   {
     static Common c;
-    static std::string log_path;
+    static std::string log_path, ifname_override;
     static double duration_s = 0;
     static bool quiet = false;
     auto* cmd = can->add_subcommand("dump", "Live dump of the bus; optionally a log in candump's -l format");
     AddCommon(cmd, c);
     cmd->add_option("--log", log_path, "write every frame to this file as '(time) if ID#DATA' lines");
+    cmd->add_option("--ifname", ifname_override, "interface name in the log lines (default: the bus's, e.g. vcan0)");
     cmd->add_option("--duration", duration_s, "stop after this many seconds (default: until Ctrl-C)")->check(CLI::NonNegativeNumber);
     cmd->add_flag("--quiet", quiet, "no live dump on stdout (log only)");
     cmd->callback([] {
@@ -230,19 +236,90 @@ verge::cli::Registrar reg("can", [](CLI::App& app) {
       auto bus = MakeBus(*loop, c.bus);
       std::ofstream log;
       if (!log_path.empty()) {
+        const auto parent = std::filesystem::path(log_path).parent_path();
+        std::error_code ec;
+        if (!parent.empty()) std::filesystem::create_directories(parent, ec);  // as verge record --out
         log.open(log_path);
         if (!log) throw InputError(log_path, "cannot be opened for writing");
       }
-      const std::string ifname = bus->name();
+      const std::string ifname = ifname_override.empty() ? bus->name() : ifname_override;
+      if (ifname.empty() || ifname.find_first_of(" \t()#") != std::string::npos)
+        throw InputError("--ifname", "'" + ifname + "' is not an interface name (no blanks, parentheses or '#')");
       auto show = [&](const CanFrame& f) {
         if (log) log << ToCandumpLog(f, ifname, UnixTimeNow()) << "\n";
         if (!quiet) std::cout << ToCandumpHuman(f, ifname) << "\n";
       };
       bus->OnFrame(show);
       bus->OnError([&](const ErrorFrameInfo&, const CanFrame& f) { show(f); });
+      // Whole lines reach the file every 0.2 s: a recorder killed with the
+      // rest of a run leaves a log that ends at a line boundary.
+      std::function<void()> flush = [&] {
+        if (log) log.flush();
+        loop->CallAfter(0.2, flush);
+      };
+      loop->CallAfter(0.2, flush);
       RunInterruptible(*loop, duration_s);
+      if (log) log.flush();
       std::cerr << "verge can dump: " << bus->stats().rx_frames << " frames, " << bus->stats().error_frames
                 << " error frames, bus " << ToString(bus->state()) << "\n";
+    });
+  }
+
+  // replay
+  {
+    static std::string log_path, bus_spec;
+    static double speed = 1.0;
+    static bool check_only = false;
+    auto* cmd = can->add_subcommand(
+        "replay", "Check a candump -l log and summarise it, or send its frames onto a bus at their recorded times");
+    cmd->add_option("--log", log_path, "candump -l format log (verge can dump --log, candump -l)")->required();
+    cmd->add_option("--bus", bus_spec, "send the frames on this transport (socketcan:<if>, udp:...)");
+    cmd->add_flag("--check", check_only, "parse and summarise only, send nothing");
+    cmd->add_option("--speed", speed, "replay this many times faster than recorded (default 1)")
+        ->check(CLI::Range(0.01, 1000.0));
+    cmd->callback([] {
+      if (bus_spec.empty() && !check_only) throw InputError("verge can replay", "give --bus <spec> or --check");
+      std::ifstream in(log_path);
+      if (!in) throw InputError(log_path, "cannot be read");
+      std::vector<CandumpLogLine> lines;
+      std::map<std::string, uint64_t> kinds;
+      std::set<std::string> interfaces;
+      std::string text, problem;
+      for (size_t n = 1; std::getline(in, text); ++n) {
+        if (text.empty()) continue;
+        auto l = ParseCandumpLog(text, &problem);
+        if (!l) throw InputError(log_path + ":" + std::to_string(n), problem);
+        if (!lines.empty() && l->unix_time_s + 1.0 < lines.back().unix_time_s)
+          throw InputError(log_path + ":" + std::to_string(n), "timestamp goes back by more than 1 s");
+        ++kinds[CanOpenFunction(l->frame)];
+        interfaces.insert(l->interface);
+        lines.push_back(std::move(*l));
+      }
+      const double span = lines.empty() ? 0.0 : lines.back().unix_time_s - lines.front().unix_time_s;
+      std::printf("%s: %zu frames over %.3f s on", log_path.c_str(), lines.size(), span);
+      for (const auto& i : interfaces) std::printf(" %s", i.c_str());
+      std::printf("\n");
+      for (const auto& [k, n] : kinds) std::printf("  %-9s %llu\n", k.c_str(), static_cast<unsigned long long>(n));
+      if (check_only) return;
+      auto loop = EventLoop::MakeReal();
+      auto bus = MakeBus(*loop, bus_spec);
+      size_t next = 0;
+      uint64_t sent = 0, refused = 0;
+      const double t0 = loop->Now();
+      std::function<void()> pump = [&] {
+        const double now_rec = lines.empty() ? 0.0 : lines.front().unix_time_s + (loop->Now() - t0) * speed;
+        for (; next < lines.size() && lines[next].unix_time_s <= now_rec; ++next) {
+          if (lines[next].frame.error) continue;  // controller reports, not frames to send
+          bus->Send(lines[next].frame) ? ++sent : ++refused;
+        }
+        if (next < lines.size()) loop->CallAfter(0.001, pump);
+      };
+      loop->CallAfter(0.0, pump);
+      RunInterruptible(*loop, 0.0, [&] { return next >= lines.size(); });
+      loop->RunFor(0.05);  // the last datagrams leave
+      std::printf("sent %llu frames on %s (%llu refused)\n", static_cast<unsigned long long>(sent), bus->name().c_str(),
+                  static_cast<unsigned long long>(refused));
+      if (!lines.empty() && sent == 0) throw std::runtime_error(bus_spec + ": no frame could be sent");
     });
   }
 

@@ -8,8 +8,8 @@
 namespace verge::component {
 
 DdsStereoCamera::DdsStereoCamera(EventLoop& loop, const ClockMap& clock, dds::Participant& participant,
-                                 double sync_tolerance_s)
-    : PushedStereoCamera(loop), clock_(clock), sync_tolerance_s_(sync_tolerance_s) {
+                                 double sync_tolerance_s, dds::ClockSkewMonitor* skew)
+    : PushedStereoCamera(loop), clock_(clock), sync_tolerance_s_(sync_tolerance_s), skew_(skew) {
   reader_ = std::make_unique<dds::Reader<dds::msg::StereoFrame>>(
       participant, dds::Reader<dds::msg::StereoFrame>::Options{
                        .on_sample = [this](const dds::msg::StereoFrame& f, const dds::SampleMeta&) { OnFrame(f); }});
@@ -18,6 +18,11 @@ DdsStereoCamera::DdsStereoCamera(EventLoop& loop, const ClockMap& clock, dds::Pa
 DdsStereoCamera::~DdsStereoCamera() { reader_.reset(); }
 
 void DdsStereoCamera::OnFrame(const dds::msg::StereoFrame& f) {
+  const double arrival = UnixTimeNow();
+  if (skew_) {
+    skew_->Observe({"camera", "verge/stereo_frame", "exposure_unix_s", 0.5},
+                   0.5 * (f.left_exposure_unix_s() + f.right_exposure_unix_s()), arrival);
+  }
   const double skew = std::abs(f.left_exposure_unix_s() - f.right_exposure_unix_s());
   if (skew > sync_tolerance_s_) {
     const uint64_t n = ++unsynchronised_;

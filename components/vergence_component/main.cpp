@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   app.add_flag("--online-learning", online, "keep learning from the executed grants (off by default)");
   app.add_option("--camera", camera, "dds (StereoFrame topic) or video (camera.video in the configuration)");
   app.add_option("--time-scale", time_scale, "run this many times faster than real time (default 1)");
+  std::optional<double> clock_skew_tolerance;
+  app.add_option("--clock-skew-tolerance", clock_skew_tolerance,
+                 "warn when a peer's timestamps (grants, frames) are off by more than S seconds (default 0.02; 0: off)");
   app.add_option("--domain", domain, "DDS domain id (default: configuration, else $VERGE_DDS_DOMAIN, else 0)");
   app.add_option("--realtime-priority", realtime_priority,
                  "SCHED_FIFO priority 1..99 for every thread (0: default scheduler; field runs)");
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
     if (online) c.online.enabled = true;
     if (camera) c.camera_source = *camera;
     if (time_scale) c.time_scale = *time_scale;
+    if (clock_skew_tolerance) c.clock_skew_tolerance_s = *clock_skew_tolerance;
     if (domain) c.domain_id = *domain;
     if (log_level) c.log_level = *log_level;
     if (realtime_priority) c.realtime.priority = *realtime_priority;

@@ -102,8 +102,9 @@ VergenceApp::VergenceApp(VergenceConfig config)
   // axes are up the loop must keep running to keep the heartbeats going.
   participant_ = std::make_unique<dds::Participant>(
       dds::ParticipantOptions{.domain_id = config_.domain_id, .name = "vergence-" + config_.task});
+  skew_ = std::make_unique<dds::ClockSkewMonitor>(dds::ClockSkewOptions{.tolerance_s = config_.clock_skew_tolerance_s});
   if (config_.camera_source == "dds") {
-    camera_ = std::make_unique<DdsStereoCamera>(*loop_, *clock_, *participant_, config_.sync_tolerance_s);
+    camera_ = std::make_unique<DdsStereoCamera>(*loop_, *clock_, *participant_, config_.sync_tolerance_s, skew_.get());
   } else {
     camera_ = std::make_unique<VideoStereoCamera>(*loop_, config_.video);
   }
@@ -216,6 +217,7 @@ void VergenceApp::PublishConditionalProfile(const MatchResult& latest) {
 
 void VergenceApp::OnGrant(const dds::msg::CycleGrant& grant) {
   const double received = UnixTimeNow();
+  skew_->Observe({"scheduler", "verge/cycle_grant", "issued_at_unix_s"}, grant.issued_at_unix_s(), received);
   const auto r = tracker_.Accept(grant, received);
   if (!r.acts()) {
     if (r.decision != dds::GrantTracker::Decision::kIgnoreOtherTask) {
@@ -269,7 +271,9 @@ void VergenceApp::PublishTelemetry(const Pending& p, const CycleRecord& rec) {
   t.task(config_.task);
   t.grant_id(p.grant.id());
   t.cycle_index(static_cast<uint16_t>(std::clamp(rec.tick, 0, 65535)));
-  t.frame_sequence(rec.frame_exposure_s != 0 ? camera_->SequenceOf(rec.frame_exposure_s) : 0);
+  // The pair's own number: the camera keeps only its last few pairs, which a
+  // cycle's move outlasts (SequenceOf found none and reported 0).
+  t.frame_sequence(rec.frame_sequence);
   t.dropped(rec.dropped);
   t.match_valid(rec.valid);
   t.p_col(std::clamp(rec.obs.p_col, -dds::kMaxAbsColumn, dds::kMaxAbsColumn));
@@ -501,6 +505,7 @@ int VergenceApp::Run() {
   for (auto it = axes_.rbegin(); it != axes_.rend(); ++it) (*it)->Disable(0.5);
   Log()->info("stopped grants={} ignored={} revisions={} outcomes={} telemetry={}", stats_.grants_started,
               stats_.grants_ignored, stats_.revisions, stats_.outcomes, stats_.telemetry);
+  for (const auto& line : skew_->Summary()) Log()->info("clock {}", line);
   return kExitOk;
 }
 

@@ -31,6 +31,7 @@
 #include "can/cia402_axis.h"
 #include "common/event_loop.h"
 #include "common/realtime.h"
+#include "dds/clock_skew.h"
 #include "dds/endpoint.h"
 #include "dds/grant_tracker.h"
 #include "learning/learned_policy.h"
@@ -77,6 +78,7 @@ struct VergenceConfig {
   TrainConfig train;
   std::string camera_source = "dds";  // dds | video
   double sync_tolerance_s = 0.005;
+  double clock_skew_tolerance_s = dds::kDefaultClockSkewToleranceS;  // peers' stamps (grants, frames); 0: off
   VideoCameraConfig video;
   ExecutorConfig executor;
   OnlineLearningConfig online;
@@ -156,6 +158,7 @@ class VergenceApp {
   can::Cia402Axis* pan_ = nullptr;
   can::Cia402Axis* tilt_ = nullptr;
   double head_still_since_s_ = 0;
+  std::unique_ptr<dds::ClockSkewMonitor> skew_;  // peers' timestamps; outlives camera_, which points to it
   // DDS (created after the hardware, deleted before it).
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<PushedStereoCamera> camera_;

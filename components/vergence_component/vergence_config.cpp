@@ -44,6 +44,7 @@ void ValidateVergenceConfig(const VergenceConfig& c, const std::string& where) {
     throw InputError(where, "camera.source must be 'dds' or 'video', got '" + c.camera_source + "'");
   }
   RequireInRange(c.sync_tolerance_s, 0.0, 1.0, where + ": camera.sync_tolerance_s");
+  dds::CheckClockSkewTolerance(c.clock_skew_tolerance_s, where + ": clock_skew_tolerance_s");
   RequireInRange(c.executor.tick_period_s, 0.01, 60.0, where + ": executor.tick_period_s");
   RequireInRange(c.executor.move_timeout_s, 0.01, 60.0, where + ": executor.move_timeout_s");
   RequireInRange(c.executor.frame_timeout_s, 0.01, 10.0, where + ": camera.frame_timeout_s");
@@ -59,7 +60,7 @@ void ValidateVergenceConfig(const VergenceConfig& c, const std::string& where) {
 VergenceConfig LoadVergenceConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const std::string dir = fs::path(path).parent_path().string();
-  RejectUnknownKeys(root, {"task", "bus", "time_scale", "domain", "axes", "vergence_dynamics", "boot_wait_s",
+  RejectUnknownKeys(root, {"task", "bus", "time_scale", "domain", "axes", "vergence_dynamics", "boot_wait_s", "clock_skew_tolerance_s",
                            "sync_period_s", "qtable", "profiles", "train", "camera", "executor", "online_learning",
                            "realtime", "opencv_threads", "log_level"},
                     path);
@@ -77,6 +78,7 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
   c.vergence_simulator_dynamics = dyn == "simulator";
   c.boot_wait_s = YamlGet<double>(root, "boot_wait_s", path, c.boot_wait_s);
   c.sync_period_s = YamlGet<double>(root, "sync_period_s", path, c.sync_period_s);
+  c.clock_skew_tolerance_s = YamlGet<double>(root, "clock_skew_tolerance_s", path, c.clock_skew_tolerance_s);
   c.qtable = Resolve(dir, YamlGet<std::string>(root, "qtable", path, std::string()));
   c.profiles = Resolve(dir, YamlGet<std::string>(root, "profiles", path, std::string()));
   if (const auto t = root["train"]) {

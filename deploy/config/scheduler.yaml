@@ -16,3 +16,4 @@ first_frame_s: 1.0           # clock time of frame 0 (discovery)
 request_grace_s: 2.0         # wall seconds a request waits for its task's first profile
 csv: ""                      # frame log, one row per frame ("" none)
 qos_profile: loopback        # deploy/qos/<profile>.xml
+clock_skew_tolerance_s: 0.02 # warn when a task's profile/request/outcome stamps show its clock off by more (0: off)

@@ -42,6 +42,7 @@ bool BudgetExecutor::Perceive(double after_s, double deadline_s, CycleRecord& re
   }
   rec.frame_exposure_s = pair->exposure_s;
   rec.frame_ready_s = pair->ready_s;
+  rec.frame_sequence = pair->sequence;
   if (std::string why = CheckFrame(*pair); !why.empty()) {
     rec.invalid_reason = why;
     return false;

@@ -55,6 +55,7 @@ struct CycleRecord {
   bool valid = false;           // a usable frame and match were obtained
   std::string invalid_reason;   // why not (frame timeout, black frame, axis fault, ...)
   double tick_s = 0, frame_exposure_s = 0, frame_ready_s = 0, move_done_s = 0;
+  uint64_t frame_sequence = 0;  // the camera's sequence number of the cycle's pair (0: none or unknown)
   // The cycle's duration as the paper measures it (Table 1, Figure 6): from
   // its pair at the host to the next pair exposed after the move completed
   // (cycles begin at frame times); move completion minus exposure when the

@@ -2,7 +2,7 @@
 # tools/demo.sh in a short form; see CMakeLists.txt. Args: SOURCE_DIR BINARY_DIR.
 set -euo pipefail
 src=$1 bin=$2
-port=$((34000 + 2 * ($$ % 10000)))
+port=$((34000 + 3 * ($$ % 10000)))  # head, component, CAN monitor
 work=$(mktemp -d /tmp/verge_demo_test.XXXXXX)
 fail() { echo "FAIL: $*"; echo "---- launch.log (tail) ----"; tail -40 "$work/out/demo/launch.log" 2>/dev/null || true; exit 1; }
 start=$(date +%s)
@@ -26,9 +26,20 @@ for png in allocation outcomes vergence; do
   [ -s "$run/$png.png" ] || fail "$png.png missing"
 done
 grep -q "^vergence " "$run/summary.txt" || fail "summary has no vergence row"
+# The CAN log of the run: candump -l lines the project's parser accepts, with
+# the CANopen traffic between the vergence component and sim_head's drives.
+[ -s "$run/record/can.log" ] || fail "no CAN log (record/can.log)"
+head -1 "$run/record/can.log" | grep -Eq '^\([0-9]+\.[0-9]{6}\) can0 [0-9A-F]{3}#[0-9A-F]*$' \
+  || fail "can.log is not in candump -l format: $(head -1 "$run/record/can.log")"
+"$bin/bin/verge" can replay --log "$run/record/can.log" --check >"$work/can_summary.txt" || fail "can.log does not parse"
+cat "$work/can_summary.txt"
+for kind in sdo tpdo rpdo sync heartbeat nmt; do
+  awk -v k="$kind" '$1 == k && $2 > 0 { ok = 1 } END { exit ok ? 0 : 1 }' "$work/can_summary.txt" \
+    || fail "no $kind frames in the CAN log"
+done
 # No process of this run is left (their command lines name $work).
 sleep 0.5
-for pattern in "$work" "udp:127.0.0.1:$port:" "udp:127.0.0.1:$((port + 1)):"; do
+for pattern in "$work" "udp:127.0.0.1:$port:" "udp:127.0.0.1:$((port + 1)):" "udp-monitor:127.0.0.1:$((port + 2))"; do
   if pgrep -f "$pattern" >/dev/null; then pgrep -af "$pattern"; fail "processes left behind ($pattern)"; fi
 done
 rm -rf "$work"

@@ -42,3 +42,12 @@ if(VERGE_WITH_DDS)
   target_compile_definitions(test_deploy_top PRIVATE DEPLOY_PEER="$<TARGET_FILE:deploy_peer>"
                                                      VERGE_BIN="$<TARGET_FILE:verge>")
 endif()
+
+if(VERGE_WITH_DDS)
+  # The components' clock-offset warning (dds/clock_skew.h) at process level:
+  # anytime_task beside a stand-in scheduler whose clock is 1 s ahead.
+  add_test(NAME test_clock_skew_warning
+           COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test_clock_skew_warning.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(test_clock_skew_warning PROPERTIES TIMEOUT 60 LABELS "deploy;dds"
+                       ENVIRONMENT SKIP_DEFAULT_XML_FILE=1)
+endif()

@@ -17,6 +17,7 @@
 //       tries to publish grants for the task and a profile of its own.
 //   deploy_peer --role listen
 //       reports every grant, profile and outcome it receives.
+//   --clock-offset S: every timestamp written is S seconds off (clock skew tests).
 // Every role ends after --duration seconds (default 30) or on SIGINT/SIGTERM.
 // Exit: 0 done, 2 bad arguments, 3 the participant could not be created
 // (e.g. refused credentials), 1 another failure.
@@ -83,6 +84,10 @@ msg::PerformanceProfile MakeProfile(const std::string& task) {
   return p;
 }
 
+// --clock-offset: the stand-in's clock runs this far ahead (> 0) or behind
+// (< 0) of the host's: every timestamp it writes is shifted by it.
+double g_clock_offset_s = 0;
+
 msg::CycleGrant MakeGrant(const std::string& task, uint64_t epoch, uint64_t seq) {
   msg::CycleGrant g;
   g.id().epoch(epoch);
@@ -90,7 +95,7 @@ msg::CycleGrant MakeGrant(const std::string& task, uint64_t epoch, uint64_t seq)
   g.revision(0);
   g.task(task);
   g.cycles(3);
-  const double now = verge::UnixTimeNow();
+  const double now = verge::UnixTimeNow() + g_clock_offset_s;
   g.start_unix_s(now + 0.05);
   g.period_s(0.7);
   g.deadline_unix_s(now + 0.05 + 0.7 * 3);
@@ -226,6 +231,8 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
   app.add_option("--period", period_s, "seconds between grants (scheduler)")->check(CLI::Range(0.01, 60.0));
   app.add_option("--duration", duration_s, "end after this many seconds")->check(CLI::Range(0.0, 600.0));
+  app.add_option("--clock-offset", g_clock_offset_s, "shift every timestamp written by S seconds (a skewed host)")
+      ->check(CLI::Range(-10.0, 10.0));
   CLI11_PARSE(app, argc, argv);
 
   struct sigaction action {};
