@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <set>
 
 #include "common/atomic_file.h"
 #include "common/clock.h"
@@ -63,6 +64,10 @@ struct SchedulerProcess::Impl {
   SchedulerRunSummary summary;
   std::ofstream csv;
   std::map<std::string, std::string> writer_task;  // writer GUID -> task (loop thread)
+  // The live writers of each task: the task is lost with the last of them,
+  // not with any writer that once named it (a restarted task's old writers, a
+  // stray participant's samples going away).
+  std::map<std::string, std::set<std::string>> task_writers;
   struct Pending {
     TaskRequest request;
     EventLoop::TimerId timer = 0;
@@ -126,14 +131,24 @@ struct SchedulerProcess::Impl {
     if (!v.accepted) ++summary.rejected_by_core;
   }
 
-  void Remember(const std::string& writer, const std::string& task) { writer_task[writer] = task; }
+  // Called for samples the core accepted only: a rejected sample naming a
+  // task (a garbage outcome, a request for someone else) does not make its
+  // writer one of the task's.
+  void Remember(const std::string& writer, const std::string& task) {
+    auto [it, inserted] = writer_task.try_emplace(writer, task);
+    if (!inserted && it->second != task) {
+      task_writers[it->second].erase(writer);
+      it->second = task;
+    }
+    task_writers[task].insert(writer);
+  }
 
   void OnProfile(const PerformanceProfile& p, const std::string& writer, double source_unix_s) {
-    Remember(writer, p.task);
     const double now = loop->Now();
     const Verdict v = core.OnProfile(p, now, std::min(now, FromUnix(source_unix_s)));
     CountCoreVerdict(v);
     if (v.accepted) {
+      Remember(writer, p.task);
       if (auto it = pending_requests.find(p.task); it != pending_requests.end()) {
         loop->Cancel(it->second.timer);
         const TaskRequest r = it->second.request;
@@ -163,7 +178,6 @@ struct SchedulerProcess::Impl {
 
   void OnRequest(const dds::msg::CycleRequest& m, const std::string& writer) {
     const TaskRequest r = Convert(m);
-    Remember(writer, r.task);
     const double now = loop->Now();
     if (!core.PlanningProfile(r.task, now)) {
       // The profile may still be on its way (the topics are not ordered).
@@ -181,13 +195,14 @@ struct SchedulerProcess::Impl {
       });
       return;
     }
-    CountCoreVerdict(core.OnRequest(r, now));
+    const Verdict v = core.OnRequest(r, now);
+    CountCoreVerdict(v);
+    if (v.accepted) Remember(writer, r.task);
     Pump();
   }
 
   void OnOutcome(const dds::msg::TaskOutcome& m, const std::string& writer) {
     const std::string task = m.task().to_string();
-    Remember(writer, task);
     if (m.grant_id().epoch() > std::numeric_limits<uint32_t>::max()) {
       Log()->warn("rejected outcome task={} reason=\"grant epoch {} is not one of this scheduler's\"", task,
                   m.grant_id().epoch());
@@ -202,7 +217,10 @@ struct SchedulerProcess::Impl {
     o.final_p_cols = m.final_p_px() / kPxPerColumn;
     const Verdict v = core.OnOutcome(o, loop->Now());
     CountCoreVerdict(v);
-    if (v.accepted) ++summary.outcomes_accepted;
+    if (v.accepted) {
+      ++summary.outcomes_accepted;
+      Remember(writer, task);
+    }
     Pump();
   }
 
@@ -210,11 +228,14 @@ struct SchedulerProcess::Impl {
     const auto it = writer_task.find(e.writer);
     if (it == writer_task.end()) return;  // a writer that never sent a sample
     const std::string task = it->second;
-    if (e.alive_count == -1) writer_task.erase(it);  // unmatched: gone for good
+    auto& live = task_writers[task];
     if (e.alive) {
+      live.insert(e.writer);
       core.OnTaskJoined(task, loop->Now());
     } else {
-      core.OnLivelinessLost(task, loop->Now());
+      live.erase(e.writer);
+      if (e.alive_count == -1) writer_task.erase(it);  // unmatched: gone for good
+      if (live.empty()) core.OnLivelinessLost(task, loop->Now());
     }
     Pump();
   }

@@ -356,7 +356,7 @@ struct Rig {
     head = std::make_unique<ChildProcess>(
         std::vector<std::string>{Bin("sim_head"), "--bus",
                                  "udp:127.0.0.1:" + std::to_string(head_port) + ":" + std::to_string(tap->head_side()),
-                                 "--domain", D(), "--time-scale", S()},
+                                 "--domain", D(), "--time-scale", S(), "--frame-rate", "10"},
         (dir / "sim_head.log").string(), Env());
   }
   void StartComponent() {
@@ -796,7 +796,8 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   using namespace dds::msg;
 
   // (a) Other types under the project's topic names: never matched.
-  RawParticipant wrong(rig.domain);
+  auto wrong_owner = std::make_unique<RawParticipant>(rig.domain);
+  RawParticipant& wrong = *wrong_owner;
   std::vector<fdds::DataWriter*> wrong_writers{
       wrong.Writer(fdds::TypeSupport(new CycleRequestPubSubType()), "verge/cycle_grant", "cycle_request.writer"),
       wrong.Writer(fdds::TypeSupport(new TaskOutcomePubSubType()), "verge/performance_profile", "task_outcome.writer"),
@@ -819,7 +820,8 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   }
 
   // (b), (c): the right type names.
-  RawParticipant raw(rig.domain);
+  auto raw_owner = std::make_unique<RawParticipant>(rig.domain);
+  RawParticipant& raw = *raw_owner;
   auto* grants = raw.Writer(fdds::TypeSupport(new CycleGrantPubSubType()), "verge/cycle_grant", "cycle_grant.writer");
   auto* profiles = raw.Writer(fdds::TypeSupport(new PerformanceProfilePubSubType()), "verge/performance_profile",
                               "performance_profile.writer");
@@ -834,7 +836,10 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
     return RawParticipant::Matched(grants) >= 2 && RawParticipant::Matched(outcomes) >= 2 &&
            RawParticipant::Matched(profiles) >= 2 && RawParticipant::Matched(requests) >= 1 &&
            RawParticipant::Matched(frames) >= 1;
-  }, 10.0));
+  }, 20.0)) << "matched readers: grants " << RawParticipant::Matched(grants) << ", outcomes "
+            << RawParticipant::Matched(outcomes) << ", profiles " << RawParticipant::Matched(profiles) << ", requests "
+            << RawParticipant::Matched(requests) << ", frames " << RawParticipant::Matched(frames) << "\n"
+            << rig.Diagnostics();
 
   const std::string v = rig.vergence;
   const std::string bad_name(64, '\x01'), long_name(64, 'z');
@@ -925,7 +930,7 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
     ASSERT_TRUE(WaitUntil([&] {
       return RawParticipant::Matched(rg) >= 1 && RawParticipant::Matched(ro) >= 1 && RawParticipant::Matched(rp) >= 1 &&
              RawParticipant::Matched(rr) >= 1;
-    }, 10.0));
+    }, 20.0)) << rig.Diagnostics();
     int n = 0;
     n += WriteRandomPayloads<CycleGrant>(rg, rng, 200);
     n += WriteRandomPayloads<TaskOutcome>(ro, rng, 200);
@@ -948,9 +953,6 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   }
   const double t_after = Now();
   std::cout << "garbage written in " << t_after - t_garbage << " s\n";
-
-  // Wrong types were never matched.
-  for (auto* w : wrong_writers) EXPECT_EQ(RawParticipant::Matched(w), 0) << w->get_topic()->get_name();
 
   // Nothing crashed.
   ASSERT_TRUE(rig.component->running()) << rig.Diagnostics();
@@ -993,9 +995,22 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
     if (::testing::Test::HasFailure()) std::cout << rig.Diagnostics();
   }
 
-  // Real grants keep being served: both tasks, the same scheduler epoch.
+  // The garbage participants leave. Their writers sent samples naming the
+  // real tasks (outcomes the scheduler refused): their going away must not
+  // make the scheduler take a real task for dead (it did, before the fix in
+  // components/scheduler/scheduler_process.cpp: a task is lost with the last
+  // of its own writers, and a writer is its own once the core accepted one of
+  // its samples).
+  for (auto* w : wrong_writers) EXPECT_EQ(RawParticipant::Matched(w), 0) << w->get_topic()->get_name();
+  wrong_owner.reset();
+  raw_owner.reset();
+  const double t_left = Now();
+  // Real grants keep being served: both tasks, the same scheduler epoch, for
+  // longer than the lease of the participants that left.
   ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_after, epoch); }, 20.0)) << rig.Diagnostics();
   std::cout << "both tasks served again " << Now() - t_after << " s after the garbage\n";
+  ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_left + 2.0, epoch); }, 20.0)) << rig.Diagnostics();
+  EXPECT_EQ(rig.scheduler->Log().find("liveliness lost task=" + v), std::string::npos) << rig.Diagnostics();
   // The foreign-epoch grant was executed (valid) with exactly one outcome.
   int foreign_outcomes = 0;
   for (const auto& o : rig.obs->Outcomes(v))
