@@ -579,10 +579,28 @@ TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewS
   rig.StartAll();
   ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_start); }, 40.0)) << rig.Diagnostics();
   const uint64_t epoch1 = EpochOf(rig.obs->Grants(rig.vergence));
+  const Axis& va = rig.vergence_axis();
 
-  rig.scheduler->Signal(SIGKILL);
-  const double t_kill = Now();
+  // Kill the scheduler while a vergence grant is under way (started, a
+  // set-point just sent, no outcome yet).
+  std::optional<dds::msg::CycleGrant> running;
+  double t_kill = 0;
+  ASSERT_TRUE(WaitUntil([&] {
+    const double now = Now();
+    for (const auto& g : rig.obs->Grants(rig.vergence, now - 3.0)) {
+      if (g.sample.revision() != 0 || rig.obs->OutcomeOf(g.sample.id())) continue;
+      if (g.sample.start_unix_s() > UnixTimeNow()) continue;
+      if (rig.SetPoints(va, std::max(g.t, now - 0.05), now).empty()) continue;
+      rig.scheduler->Signal(SIGKILL);
+      t_kill = Now();
+      running = g.sample;
+      return true;
+    }
+    return false;
+  }, 20.0)) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
   rig.scheduler->Kill();
+  const size_t moves_before = rig.SetPoints(va, 0, t_kill).size();
+  EXPECT_GT(moves_before, 0u);  // the tap does see moves when there are grants
   // Grants issued before the kill still run (the component needs no
   // scheduler for them); wait for their outcomes.
   const auto issued = rig.obs->Grants(rig.vergence);
@@ -599,7 +617,14 @@ TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewS
     }
     return true;
   }, 15.0)) << rig.Diagnostics();
-  std::cout << "last outcome of the old scheduler's grants " << t_last - t_kill << " s after the kill\n";
+  // The grant under way was finished without a scheduler: its outcome came after the kill.
+  const auto finished = rig.obs->OutcomeOf(running->id());
+  ASSERT_TRUE(finished.has_value());
+  EXPECT_GT(finished->t, t_kill);
+  std::cout << "scheduler killed during grant " << dds::ToString(running->id()) << " (" << running->cycles()
+            << " cycles, " << moves_before << " set-points before the kill); its outcome " << finished->t - t_kill
+            << " s after the kill (executed " << finished->sample.cycles_executed() << "), last outcome of the old "
+            << "scheduler's grants " << t_last - t_kill << " s after the kill\n";
 
   // Nothing moves without a grant: 3 s with no set-point, axes still.
   const double w0 = std::max(Now(), t_last + 0.2), w1 = w0 + 3.0;
