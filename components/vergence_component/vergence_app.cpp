@@ -463,8 +463,24 @@ int VergenceApp::Run() {
                 config_.boot_wait_s);
   }
   PublishProfiles();
+  // The queued grant that starts first; it enters the executor once its start
+  // is at most kStartLeadS (wall) away, so that a grant starting far ahead (a
+  // valid one may start up to a day ahead) waits in the queue instead of
+  // holding up the grants that start before it.
+  constexpr double kStartLeadS = 0.5;
+  auto earliest = [this] {
+    return std::min_element(queue_.begin(), queue_.end(), [](const Pending& a, const Pending& b) {
+      return a.grant.start_unix_s() < b.grant.start_unix_s();
+    });
+  };
   while (!stop_) {
-    loop_->RunUntil([this] { return stop_.load() || !queue_.empty(); }, loop_->Now() + 0.25 * config_.time_scale);
+    // Wake on a new grant, or when the earliest queued grant is due.
+    double wake = loop_->Now() + 0.25 * config_.time_scale;
+    if (auto next = earliest(); next != queue_.end()) {
+      wake = std::min(wake, clock_->ToLoop(next->grant.start_unix_s() - kStartLeadS));
+    }
+    const uint64_t arrivals = stats_.grants_started;
+    loop_->RunUntil([this, arrivals] { return stop_.load() || stats_.grants_started != arrivals; }, wake);
     if (profiles_dirty_ && UnixTimeNow() - last_republish_unix_s_ >= config_.online.republish_min_interval_s) {
       // Online learning: the serving profile's budgets with enough recent trials are re-evaluated.
       const std::vector<TrialRecord> window(recent_.begin(), recent_.end());
@@ -484,9 +500,10 @@ int VergenceApp::Run() {
       last_republish_unix_s_ = UnixTimeNow();
       profiles_dirty_ = false;
     }
-    if (!stop_ && !queue_.empty()) {
-      Pending p = queue_.front();
-      queue_.pop_front();
+    if (auto next = earliest(); !stop_ && next != queue_.end() &&
+                                 next->grant.start_unix_s() - UnixTimeNow() <= kStartLeadS) {
+      Pending p = *next;
+      queue_.erase(next);
       Execute(std::move(p));
     }
   }

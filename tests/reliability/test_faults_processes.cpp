@@ -900,6 +900,11 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, Grant(v, foreign, 1, 0, 2)));  // repeated
   ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, Grant(v, foreign, 1, 3, 1)));  // shortened to 1
   ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, Grant(v, foreign, 1, 2, 2)));  // older than 3
+  // A valid grant that starts an hour from now (the validator allows up to a
+  // day ahead): it must wait without holding up the real grants.
+  auto later = Grant(v, foreign + 1, 1, 0, 2);
+  later.start_unix_s(UnixTimeNow() + 3600);
+  ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, later));
 
   // Profiles, requests and outcomes to the scheduler.
   auto nan_profile = Profile("nanp-" + rig.sfx, 4);
@@ -1041,6 +1046,7 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   for (const auto& o : rig.obs->Outcomes(v))
     if (o.sample.grant_id().epoch() == foreign) ++foreign_outcomes;
   EXPECT_EQ(foreign_outcomes, 1);
+  EXPECT_FALSE(rig.obs->OutcomeOf(later.id()).has_value()) << "the grant an hour ahead ran already";
 
   // Counters at a clean stop.
   rig.scheduler->Signal(SIGTERM);
@@ -1049,6 +1055,9 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   ASSERT_TRUE(s && c) << rig.Diagnostics();
   EXPECT_TRUE(WIFEXITED(*s) && WEXITSTATUS(*s) == 0) << rig.Diagnostics();
   EXPECT_TRUE(WIFEXITED(*c) && WEXITSTATUS(*c) == 0) << rig.Diagnostics();
+  // The grant an hour ahead still had its one outcome, at the stop.
+  ASSERT_TRUE(WaitUntil([&] { return rig.obs->OutcomeOf(later.id()).has_value(); }, 3.0));
+  EXPECT_EQ(rig.obs->OutcomeOf(later.id())->sample.failure().to_string(), "component shutting down");
   std::smatch m;
   const std::string sl = rig.scheduler->Log(), cl = rig.component->Log();
   ASSERT_TRUE(std::regex_search(sl, m, std::regex("rejected_samples=(\\d+) rejected_by_core=(\\d+)")))
