@@ -564,6 +564,25 @@ TEST(FaultsProcesses, ComponentKilledMidGrantIsNoticedDrivesStopAndARestartIsSer
   EXPECT_FALSE(rig.SetPoints(va, t_restart, Now()).empty()) << "no set-point from the restarted component";
   std::cout << "restarted component: profiles after " << t_profiles - t_restart << " s, first outcome of a new grant "
             << t_served - t_restart << " s after the restart\n";
+
+  // A restart faster than the lease (as a supervisor does it): SIGKILL and
+  // start again at once. The new instance's profiles may reach the scheduler
+  // before the old instance's writers are declared lost; their loss must not
+  // take the new instance for dead (it did before the fix in
+  // components/scheduler/scheduler_process.cpp). It is served 2 s after.
+  rig.component->Kill();
+  const double t_quick = Now();
+  rig.StartComponent();
+  ASSERT_TRUE(WaitUntil([&] { return rig.Served(rig.vergence, t_quick + 2.0); }, 20.0)) << rig.Diagnostics();
+  {
+    const std::string log = rig.scheduler->Log();
+    const size_t first_loss = log.find(lost);
+    const size_t second_loss = log.find(lost, first_loss + 1);
+    std::cout << "quick restart: served again " << Now() - t_quick << " s after the kill; the scheduler "
+              << (second_loss == std::string::npos ? "never took the task for dead"
+                                                   : "took the task for dead, then back")
+              << "\n";
+  }
   EXPECT_TRUE(rig.scheduler->running());
   EXPECT_TRUE(rig.task->running());
   EXPECT_TRUE(rig.head->running());
