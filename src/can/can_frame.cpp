@@ -1,6 +1,7 @@
 #include "can/can_frame.h"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "can/can_error.h"
 
@@ -160,8 +161,9 @@ std::optional<CandumpLogLine> ParseCandumpLog(const std::string& line, std::stri
   for (size_t i = 0; i < ts.size(); ++i) {
     if (i != dot && (ts[i] < '0' || ts[i] > '9')) return fail("timestamp '" + ts + "' is not <seconds>.<fraction>");
   }
+  if (dot > 12 || ts.size() - dot - 1 > 9) return fail("timestamp '" + ts + "' has too many digits");
   CandumpLogLine out;
-  out.unix_time_s = std::stod(ts);
+  out.unix_time_s = std::strtod(ts.c_str(), nullptr);  // digits only: finite, no exception
   if (close + 1 >= text.size() || text[close + 1] != ' ') return fail("expected a space after the timestamp");
   const size_t if_start = close + 2;
   const size_t if_end = text.find(' ', if_start);

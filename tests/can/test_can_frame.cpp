@@ -46,7 +46,8 @@ TEST(CanFrame, CandumpLogLines) {
   EXPECT_EQ(l->frame.id, 0x80u);
   EXPECT_EQ(l->frame.dlc, 0);
   for (const char* bad : {"", "1700000000.0 can0 123#00", "(1700000000) can0 123#00", "(17x.5) can0 123#00",
-                          "(1.5)can0 123#00", "(1.5) can0", "(1.5) can0 123#0", "(1.5)  123#00"}) {
+                          "(1.5)can0 123#00", "(1.5) can0", "(1.5) can0 123#0", "(1.5)  123#00",
+                          "(1234567890123.5) can0 123#00", "(1.1234567890) can0 123#00"}) {
     EXPECT_FALSE(ParseCandumpLog(bad, &problem)) << bad;
     EXPECT_FALSE(problem.empty());
   }

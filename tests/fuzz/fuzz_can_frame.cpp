@@ -34,6 +34,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     } else if (problem.empty()) {
       abort();  // a refusal says why
     }
+    // The same text as a candump -l log line (verge can replay).
+    problem.clear();
+    const auto line = can::ParseCandumpLog(text, &problem);
+    if (line) {
+      if (!can::ValidateFrame(line->frame).empty()) abort();
+      (void)can::CanOpenFunction(line->frame);
+    } else if (problem.empty()) {
+      abort();
+    }
     return 0;
   }
   const can::CanFrame f = fuzz::ConsumeFrame(in);
