@@ -621,17 +621,20 @@ TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewS
   const size_t moves_before = rig.SetPoints(va, 0, t_kill).size();
   EXPECT_GT(moves_before, 0u);  // the tap does see moves when there are grants
   // Grants issued before the kill still run (the component needs no
-  // scheduler for them); wait for their outcomes.
-  const auto issued = rig.obs->Grants(rig.vergence);
+  // scheduler for them); wait for their outcomes: the one under way and those
+  // that start after it. (Not the earlier ones: a grant issued just as the
+  // component published its profiles can miss its grant reader, not yet
+  // matched; docs/RELIABILITY.md "Faults: processes".)
+  std::vector<Seen<dds::msg::CycleGrant>> issued;
+  for (const auto& g : rig.obs->Grants(rig.vergence))
+    if (g.sample.start_unix_s() >= running->start_unix_s()) issued.push_back(g);
   double t_last = t_kill;
   ASSERT_TRUE(WaitUntil([&] {
     t_last = t_kill;
     for (const auto& g : issued) {
       if (g.sample.cycles() == 0) continue;
       const auto o = rig.obs->OutcomeOf(g.sample.id());
-      // A grant revoked before it started has an outcome too; one whose start
-      // lies after its revocation... every issued grant gets exactly one.
-      if (!o) return false;
+      if (!o) return false;  // a grant revoked before it started has its outcome too
       t_last = std::max(t_last, o->t);
     }
     return true;
