@@ -4,6 +4,7 @@ description: well-textured static scenes (the learned length-5 target is r >= 0.
 seed: 2
 distance_m: [0.3, 6.0]
 start_error_deg: [-8, 8]
+fixation_spread_deg: 6      # the gaze lands up to 6 deg off the target centre (docs/LEARNING.md)
 sensor_noise_sd: 2.0
 classes:
   - {class: natural, share: 0.6}

@@ -56,6 +56,8 @@ class DriveEmulator {
   double velocity_deg_s() const;
   bool powered() const { return powered_; }
   const DriveModel& model() const { return model_; }
+  // The simulator's rig sets the transmission gain per trial (DriveModel::SetTransmissionGain).
+  DriveModel& model() { return model_; }
   ObjectDictionary& od() { return od_; }
   const EmulatorCounters& counters() const { return counters_; }
   const SdoCounters& sdo_counters() const { return sdo_.counters(); }

@@ -106,9 +106,15 @@ std::vector<TrialRecord> Evaluator::Run(const EvalOptions& options, const Progre
         auto policy = MakePolicy(name, table_, baselines_, focal);
         auto& out = per_policy[i];
         out.reserve(static_cast<size_t>(options.trials));
+        // The short-cut policy is measured the paper's way, after the first
+        // 1, 2, ... cycles of length-5 trials: each of its worlds is run with
+        // every budget 1..K (paired across k, so that r and sigma_c against k
+        // compare the same scenes); same number of trials as the others.
+        const bool paired = name == "shortcut-5";
         for (int64_t t = 0; t < options.trials; ++t) {
-          int budget = EvalBudget(options.seed, t, max_cycles_);
-          out.push_back(RunTrial(rig, *policy, name, budget, TrialSeed(options.seed, t)));
+          const int64_t world = paired ? t / max_cycles_ : t;
+          const int budget = paired ? static_cast<int>(t % max_cycles_) + 1 : EvalBudget(options.seed, t, max_cycles_);
+          out.push_back(RunTrial(rig, *policy, name, budget, TrialSeed(options.seed, world)));
           const int64_t d = ++done;
           if (progress) {
             std::lock_guard lock(progress_mutex);

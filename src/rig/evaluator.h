@@ -40,7 +40,9 @@ const std::vector<std::string>& KnownPolicies();
 std::unique_ptr<VergencePolicy> MakePolicy(const std::string& name, const QTable* table, const Baselines& baselines,
                                            double focal_px);
 
-// The budget of evaluation trial i (uniform 1..K, the same for every policy).
+// The budget of evaluation trial i (uniform 1..K, the same for every policy
+// but shortcut-5, whose trial i is world i / K with budget i % K + 1: every
+// world cut after 1..K cycles, the paper's short-cut measurement).
 int EvalBudget(uint64_t seed, int64_t trial, int max_cycles);
 
 class Evaluator {

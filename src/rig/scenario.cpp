@@ -53,8 +53,8 @@ Scenario ParseScenario(const std::string& text, const std::string& name, const s
                        const std::string& base_dir) {
   const YAML::Node doc = ParseYaml(text, name);
   if (!doc.IsMap()) throw InputError(name, "a scenario must be a YAML mapping");
-  RejectUnknownKeys(doc, {"name", "seed", "distance_m", "start_error_deg", "sensor_noise_sd", "textures_per_class",
-                          "classes", "description"},
+  RejectUnknownKeys(doc, {"name", "seed", "distance_m", "start_error_deg", "start_vergence", "fixation_spread_deg", "drive",
+                          "sensor_noise_sd", "textures_per_class", "classes", "description"},
                     name);
   Scenario s;
   s.name = YamlGet<std::string>(doc, "name", name, std::filesystem::path(name).stem().string());
@@ -79,6 +79,23 @@ Scenario ParseScenario(const std::string& text, const std::string& name, const s
   if (!(s.start_error_min_deg <= s.start_error_max_deg) || std::abs(s.start_error_min_deg) > 30 ||
       std::abs(s.start_error_max_deg) > 30) {
     throw InputError(name, "start_error_deg must be [min, max] within [-30, 30]");
+  }
+  const std::string start = YamlGet<std::string>(doc, "start_vergence", name, "error");
+  if (start == "error") {
+    s.start_vergence = StartVergence::kError;
+  } else if (start == "fixation") {
+    s.start_vergence = StartVergence::kFixation;
+  } else {
+    throw InputError(name, "start_vergence must be 'error' or 'fixation', got '" + start + "'");
+  }
+  s.fixation_spread_deg =
+      RequireInRange(YamlGet<double>(doc, "fixation_spread_deg", name, 0.0), 0, 15, name + ": fixation_spread_deg");
+  if (const YAML::Node d = doc["drive"]) {
+    const std::string w = name + ": drive";
+    if (!d.IsMap()) throw InputError(w, "must be a mapping");
+    RejectUnknownKeys(d, {"backlash_deg", "gain_error_sd"}, w);
+    s.drive.backlash_deg = RequireInRange(YamlGet<double>(d, "backlash_deg", w, s.drive.backlash_deg), 0, 2, w + ".backlash_deg");
+    s.drive.gain_error_sd = RequireInRange(YamlGet<double>(d, "gain_error_sd", w, s.drive.gain_error_sd), 0, 0.3, w + ".gain_error_sd");
   }
   s.sensor_noise_sd = RequireInRange(YamlGet<double>(doc, "sensor_noise_sd", name, 2.0), 0, 50, name + ": sensor_noise_sd");
   s.textures_per_class = YamlGet<int>(doc, "textures_per_class", name, 16);

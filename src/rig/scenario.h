@@ -7,6 +7,10 @@
 //   seed: 1
 //   distance_m: [0.3, 6.0]
 //   start_error_deg: [-8, 8]        # total vergence error at trial start, uniform
+//   start_vergence: error           # or 'fixation': the head starts verged on a
+//                                   # point at an independent random distance
+//   fixation_spread_deg: 6          # gaze lands up to 6 deg off the target's centre
+//   drive: {backlash_deg: 0.2, gain_error_sd: 0.03}   # transmission imperfection
 //   sensor_noise_sd: 2.0            # grey levels, every scene
 //   textures_per_class: 16          # distinct textures drawn per class (a pool)
 //   classes:
@@ -35,11 +39,34 @@ struct ScenarioClass {
   std::vector<std::string> photos;  // photo class: files in the texture folder
 };
 
+// Imperfection of the vergence transmission (motor -> camera) applied by the
+// rig to the drive emulator's DriveModel (sim/drive_model.h, SettlingModel).
+// The defaults are those of a geared head like the paper's (docs/SIMULATOR.md
+// "Drive imperfection"); `drive: {backlash_deg: 0, gain_error_sd: 0}` is the exact drive.
+struct DriveImperfection {
+  double backlash_deg = 0.2;    // total play (deg of total vergence: 0.1 deg per camera)
+  double gain_error_sd = 0.03;  // relative sd of the effective gain, redrawn every trial
+};
+
+// How a trial's starting vergence is drawn.
+enum class StartVergence {
+  kError,     // fixating vergence - U(start_error_deg)
+  kFixation,  // the vergence fixating an independent distance drawn like the target's
+              // (the head was verged on something else), then clamped to the axis range
+};
+
 struct Scenario {
   std::string name = "default";
   uint64_t seed = 1;
   double distance_min_m = 0.3, distance_max_m = 6.0;
   double start_error_min_deg = -8.0, start_error_max_deg = 8.0;
+  StartVergence start_vergence = StartVergence::kError;
+  // The gaze lands on a random point of the target, up to this many degrees
+  // off its centre in x and y (uniform): the paper's head was pointed at a
+  // random direction. 0: always the centre (the target still covers the fovea
+  // for spreads up to (size_deg - 23 deg) / 2).
+  double fixation_spread_deg = 0.0;
+  DriveImperfection drive;
   double sensor_noise_sd = 2.0;
   int textures_per_class = 16;
   std::vector<ScenarioClass> classes;

@@ -1,5 +1,6 @@
 #include "rig/sim_rig.h"
 
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -12,12 +13,16 @@ namespace {
 // Moves the target plane of `scene` (drawn at distance d0) to distance d,
 // keeping its angular size, and so that a moving target is at its drawn
 // place at clock time t_s.
-void PlaceTarget(Scene& scene, double d0, double d, double t_s) {
+// The fixated point of the target is (ax, ay) degrees off its centre: the
+// plane is shifted within itself by -d tan(a).
+void PlaceTarget(Scene& scene, double d0, double d, double t_s, double ax_deg = 0.0, double ay_deg = 0.0) {
   Plane& target = scene.planes[static_cast<size_t>(scene.target_index)];
   const double k = d / d0;
   target.centre_m *= k;
   target.width_m *= k;
   target.height_m *= k;
+  target.centre_m -= target.rotation.col(0) * (d * std::tan(ax_deg * M_PI / 180.0)) +
+                     target.rotation.col(1) * (d * std::tan(ay_deg * M_PI / 180.0));
   if (target.motion.moving()) target.centre_m -= target.motion.velocity_m_s * t_s;
   scene.target_distance_m = d;
 }
@@ -53,6 +58,9 @@ can::AxisConfig WithSimulatorVergenceDynamics(can::AxisConfig axis) {
 SimRig::SimRig(const Scenario& scenario, RigConfig config)
     : scenario_(scenario), config_(std::move(config)), head_(), matcher_(config_.fovea) {
   if (scenario_.classes.empty()) throw std::runtime_error("scenario '" + scenario_.name + "' has no classes");
+  // The scenario's transmission imperfection (docs/SIMULATOR.md "Drive imperfection").
+  config_.vergence_axis.settling.backlash_deg = scenario_.drive.backlash_deg;
+  config_.vergence_axis.settling.gain_error_sd = scenario_.drive.gain_error_sd;
   head_ = StereoHead(scenario_.classes.front().spec.head);
   loop_ = EventLoop::MakeVirtual();
   hub_ = std::make_unique<can::MemoryBusHub>(*loop_, 1000000, "rig");
@@ -72,7 +80,7 @@ SimRig::SimRig(const Scenario& scenario, RigConfig config)
       *loop_, scene_, CameraTiming(config_.camera),
       [this](double t_s) {
         HeadPose pose;
-        pose.vergence_deg = drive_->model().Position(t_s);
+        pose.vergence_deg = drive_->model().LoadPosition(t_s);  // the camera is on the load side
         return pose;
       },
       config_.seed ^ 0x5bd1e995ULL);
@@ -109,13 +117,27 @@ TrialSetup SimRig::BeginTrial(uint64_t trial_seed) {
   t.distance_m = std::uniform_real_distribution<double>(scenario_.distance_min_m, scenario_.distance_max_m)(rng);
   const double err = std::uniform_real_distribution<double>(scenario_.start_error_min_deg, scenario_.start_error_max_deg)(rng);
   const double fixating = head_.VergenceForDistance(t.distance_m);
+  double start = fixating - err;
+  if (scenario_.start_vergence == StartVergence::kFixation) {
+    // Drawn after every other quantity so that the rest of the trial is the same in both modes.
+    const double other = std::uniform_real_distribution<double>(scenario_.distance_min_m, scenario_.distance_max_m)(rng);
+    start = head_.VergenceForDistance(other);
+  }
   const auto& cfg = head_.config();
-  t.start_vergence_deg = std::clamp(fixating - err, cfg.vergence_min_deg + 0.2, cfg.vergence_max_deg - 0.2);
-  t.start_error_deg = fixating - t.start_vergence_deg;
+  // Where on the target the gaze lands (drawn last, like the start above).
+  const double fx = scenario_.fixation_spread_deg;
+  const double ax = fx > 0 ? std::uniform_real_distribution<double>(-fx, fx)(rng) : 0.0;
+  const double ay = fx > 0 ? std::uniform_real_distribution<double>(-fx, fx)(rng) : 0.0;
+  // This trial's effective transmission gain error (a property of the trial, like its scene).
+  const double gsd = scenario_.drive.gain_error_sd;
+  const double gain_error = gsd > 0 ? std::clamp(std::normal_distribution<double>(0, gsd)(rng), -3 * gsd, 3 * gsd) : 0.0;
+  t.start_vergence_deg = std::clamp(start, cfg.vergence_min_deg + 0.2, cfg.vergence_max_deg - 0.2);
   if (axis_->fault()) axis_->FaultReset(0.5), axis_->Enable(1.0);
   MoveVergenceTo(t.start_vergence_deg);
+  drive_->model().SetTransmissionGain(loop_->Now(), gain_error);  // anchored where the head now is
+  t.start_error_deg = fixating - t.start_vergence_deg;  // as commanded (the camera is within the play of it)
   scene_ = PoolScene(t.class_index, tex);
-  PlaceTarget(scene_, 1.0, t.distance_m, loop_->Now());
+  PlaceTarget(scene_, 1.0, t.distance_m, loop_->Now(), ax, ay);
   camera_->SetScene(scene_);
   return t;
 }

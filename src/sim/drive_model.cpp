@@ -54,6 +54,29 @@ double ProfileDurationS(double distance, double v, double a, double d) {
 DriveModel::DriveModel(DriveLimits limits, SettlingModel settling, uint64_t seed)
     : limits_(limits), settling_(settling), rng_(seed) {}
 
+double DriveModel::LoadPosition(double t_s) const {
+  const double out = OutputAt(Position(t_s));
+  const double half = 0.5 * settling_.backlash_deg;
+  if (half <= 0) return out;
+  // Play: during a monotone profile in direction dir the load stays where it
+  // was until the output has taken up the dead band, then trails it by half of it.
+  return profile_.dir > 0 ? std::max(load_start_, out - half) : std::min(load_start_, out + half);
+}
+
+void DriveModel::AnchorLoad(double t_s) { load_start_ = LoadPosition(t_s); }
+
+void DriveModel::SetTransmissionGain(double t_s, double gain_error) {
+  // The scale restarts at the current pose: the output is put back on the
+  // motor (the error of the previous gain does not carry over); the load keeps
+  // its side of the play.
+  const double load = LoadPosition(t_s);
+  const double motor = Position(t_s);
+  const double half = 0.5 * settling_.backlash_deg;
+  anchor_motor_ = anchor_out_ = motor;
+  gain_ = gain_error;
+  load_start_ = std::clamp(load, motor - half, motor + half);
+}
+
 DriveModel::Profile DriveModel::Plan(double t0, double p0, double v0, double p_end, double v, double a, double d) {
   // Plans a trapezoid that starts at rest. Simplification: a set-point that
   // replaces a move under way restarts from zero velocity (v0 is ignored).
@@ -123,6 +146,7 @@ void DriveModel::StartMove(double t_s, double target, double velocity, double ac
   const double a = (accel > 0) ? std::min(accel, limits_.max_accel) : limits_.max_accel;
   const double d = (decel > 0) ? std::min(decel, limits_.max_decel) : limits_.max_decel;
   const double p0 = Position(t_s);
+  AnchorLoad(t_s);
   double err = 0;
   if (settling_.position_error_sd > 0) err = std::normal_distribution<double>(0, settling_.position_error_sd)(rng_);
   target_ = target;
@@ -148,6 +172,7 @@ void DriveModel::Stop(double t_s, double decel) {
   double v = 0;
   const double p = Eval(t_s, &v);
   const double stop_dist = v * v / (2 * d);
+  AnchorLoad(t_s);
   const double p_end = p + (v >= 0 ? stop_dist : -stop_dist);
   Profile pr;
   pr.t0 = t_s;
@@ -166,6 +191,7 @@ void DriveModel::Stop(double t_s, double decel) {
 }
 
 void DriveModel::SetPosition(double t_s, double position) {
+  anchor_motor_ = anchor_out_ = load_start_ = position;  // homing: the load is where the motor is
   profile_ = Profile{};
   profile_.t0 = t_s;
   profile_.p0 = position;

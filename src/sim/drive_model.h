@@ -44,6 +44,18 @@ struct SettlingModel {
   double stiction_extra_s = 0.0;        // extra bound for small moves (see E above)
   double stiction_scale = 1.0;          // axis units (deg) over which it decays
   double slow_move_tail_exponent = 1.0; // 1: uniform; > 1: short stalls more common
+  // The transmission between the motor (whose encoder the drive reports in
+  // 0x6064 and whose target-reached bit it sets) and the load (the camera):
+  // issue 5, docs/SIMULATOR.md "Drive imperfection". The defaults (0) make
+  // the load follow the motor exactly.
+  //   output(t) = anchor_out + (1 + G) (motor(t) - anchor_motor)
+  //   load(t)   = play(output(t), backlash_deg): the load stays put while the
+  //               output crosses the dead band after a reversal, then follows
+  //               it at a distance backlash_deg / 2
+  // G ~ N(0, gain_error_sd) is drawn by the rig once per trial from the
+  // trial's seed and set with SetTransmissionGain() at the trial's start pose.
+  double backlash_deg = 0.0;   // total play of the transmission (axis units)
+  double gain_error_sd = 0.0;  // relative sd of the effective gain (0.03 = 3 %)
 };
 
 // Limits and settling of one axis, and the presets of the simulated head.
@@ -77,8 +89,19 @@ class DriveModel {
   // Stops as fast as `decel` allows (quick stop / halt); a non-positive decel means max_decel.
   void Stop(double t_s, double decel);
 
+  // The motor (encoder) side: what the drive reports.
   double Position(double t_s) const;
   double Velocity(double t_s) const;
+  // The load side (what the camera's pose is): Position() through the
+  // transmission (gain error G and backlash; equal to Position() when both are 0).
+  double LoadPosition(double t_s) const;
+  // Sets the transmission's gain error G (load travel = (1 + G) x motor
+  // travel from here on), anchored at the current motor position: the output
+  // returns onto the motor (the previous gain's error does not accumulate from
+  // trial to trial; call it with the head at rest), the load keeps its side of
+  // the play. The timing draws (settling, stalls) are unchanged by it.
+  void SetTransmissionGain(double t_s, double gain_error);
+  double transmission_gain() const { return 1.0 + gain_; }
   // True once the profile has ended and the axis has settled (CiA 402 bit 10).
   bool TargetReached(double t_s) const { return t_s >= reached_at_s_; }
   // When TargetReached() becomes true for the current move.
@@ -107,6 +130,9 @@ class DriveModel {
   };
   static Profile Plan(double t0, double p0, double v0, double p_end, double v, double a, double d);
   double Eval(double t_s, double* velocity) const;
+  double OutputAt(double motor) const { return anchor_out_ + (1.0 + gain_) * (motor - anchor_motor_); }
+  // Re-anchors the load's play state at t_s (before the profile changes).
+  void AnchorLoad(double t_s);
 
   DriveLimits limits_;
   SettlingModel settling_;
@@ -117,6 +143,11 @@ class DriveModel {
   double last_motion_s_ = 0.0;
   double last_settle_s_ = 0.0;
   bool last_move_slow_ = false;
+  // Transmission state (see SettlingModel): the gain's anchor, and the load
+  // position at the start of the current profile.
+  double gain_ = 0.0;
+  double anchor_motor_ = 0.0, anchor_out_ = 0.0;
+  double load_start_ = 0.0;
 };
 
 }  // namespace verge

@@ -97,9 +97,10 @@ TextureSpec ParseTexture(const YAML::Node& node, const std::string& where) {
 MotionSpec ParseMotion(const YAML::Node& node, const std::string& where) {
   MotionSpec m;
   if (!node || node.IsNull()) return m;
-  RejectUnknownKeys(node, {"velocity_m_s", "depth_sway_m", "sway_period_s"}, where);
+  RejectUnknownKeys(node, {"velocity_m_s", "depth_sway_m", "depth_sway_rel", "sway_period_s"}, where);
   m.velocity_m_s = GetVec3(node, "velocity_m_s", where, m.velocity_m_s);
   m.depth_sway_m = YamlGet<double>(node, "depth_sway_m", where, m.depth_sway_m);
+  m.depth_sway_rel = YamlGet<double>(node, "depth_sway_rel", where, m.depth_sway_rel);
   m.sway_period_s = YamlGet<double>(node, "sway_period_s", where, m.sway_period_s);
   return m;
 }
@@ -117,6 +118,7 @@ void ValidateTexture(const TextureSpec& t, const std::string& where) {
 void ValidateMotion(const MotionSpec& m, const std::string& where) {
   RequireInRange(m.velocity_m_s.norm(), 0.0, 10.0, where + ": motion.velocity_m_s (norm)");
   RequireInRange(m.depth_sway_m, 0.0, 5.0, where + ": motion.depth_sway_m");
+  RequireInRange(m.depth_sway_rel, 0.0, 0.9, where + ": motion.depth_sway_rel");
   RequireInRange(m.sway_period_s, 0.01, 1e4, where + ": motion.sway_period_s");
 }
 
@@ -144,7 +146,8 @@ std::string DefaultTextureDir() {
 Eigen::Vector3d Plane::CentreAt(double t_s) const {
   if (!motion.moving()) return centre_m;
   Eigen::Vector3d c = centre_m + motion.velocity_m_s * t_s;
-  if (motion.depth_sway_m > 0) c.z() += motion.depth_sway_m * std::sin(2 * M_PI * t_s / motion.sway_period_s);
+  const double amplitude = motion.depth_sway_m + motion.depth_sway_rel * centre_m.z();
+  if (amplitude > 0) c.z() += amplitude * std::sin(2 * M_PI * t_s / motion.sway_period_s);
   return c;
 }
 
@@ -366,8 +369,8 @@ SceneSpec DefaultSceneSpec(NoiseClass noise_class) {
       s.target.texture.period_px = 24;
       break;
     case NoiseClass::kMoving:
-      s.target.motion.velocity_m_s = {0.05, 0.0, 0.0};
-      s.target.motion.depth_sway_m = 0.1;
+      // Along the gaze (a vergence system tracks depth): +-8 % of the distance, 3 s period.
+      s.target.motion.depth_sway_rel = 0.08;
       s.target.motion.sway_period_s = 3.0;
       break;
   }

@@ -46,8 +46,9 @@ struct Range {
 struct MotionSpec {
   Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();  // constant drift
   double depth_sway_m = 0.0;     // + amplitude of a sinusoidal motion in depth
+  double depth_sway_rel = 0.0;   // + amplitude as a fraction of the plane's distance (z of its centre)
   double sway_period_s = 2.0;
-  bool moving() const { return velocity_m_s.squaredNorm() > 0 || depth_sway_m > 0; }
+  bool moving() const { return velocity_m_s.squaredNorm() > 0 || depth_sway_m > 0 || depth_sway_rel > 0; }
 };
 
 struct PlaneSpec {

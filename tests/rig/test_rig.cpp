@@ -153,8 +153,22 @@ TEST(Scenario, BadFilesAreRefusedWithTheKey) {
   bad("distance_m: [-1, 2]\nclasses:\n  - {class: natural, share: 1}\n", "distance_m");
   bad("typo: 1\nclasses:\n  - {class: natural, share: 1}\n", "typo");
   bad("classes:\n  - {class: photo, share: 1, photos: [missing.jpg]}\n", "missing.jpg");
+  bad("start_vergence: sideways\nclasses:\n  - {class: natural, share: 1}\n", "start_vergence");
+  bad("drive: {backlash_deg: -1}\nclasses:\n  - {class: natural, share: 1}\n", "backlash_deg");
+  bad("drive: {gain_err: 0.1}\nclasses:\n  - {class: natural, share: 1}\n", "gain_err");
+  bad("fixation_spread_deg: 40\nclasses:\n  - {class: natural, share: 1}\n", "fixation_spread_deg");
   const Scenario ok = ParseScenario("classes:\n  - {class: natural, share: 3}\n  - {class: periodic, share: 1}\n", "s.yaml", ".", ".");
   EXPECT_NEAR(ok.hard_share(), 0.25, 1e-12);
+  // The drive imperfection defaults to the geared head's (docs/SIMULATOR.md); keys override it.
+  EXPECT_GT(ok.drive.backlash_deg, 0);
+  EXPECT_GT(ok.drive.gain_error_sd, 0);
+  const Scenario exact = ParseScenario(
+      "start_vergence: fixation\nfixation_spread_deg: 5\ndrive: {backlash_deg: 0, gain_error_sd: 0}\nclasses:\n  - {class: natural, share: 1}\n",
+      "s.yaml", ".", ".");
+  EXPECT_EQ(exact.drive.backlash_deg, 0);
+  EXPECT_EQ(exact.drive.gain_error_sd, 0);
+  EXPECT_EQ(exact.start_vergence, StartVergence::kFixation);
+  EXPECT_EQ(exact.fixation_spread_deg, 5);
 }
 
 TEST(Scenario, DefaultMixIsAtLeast30PercentHard) {

@@ -51,6 +51,55 @@ TEST(DriveModelTest, VergencePresetSettlesWithASmallErrorAndRareSlowMoves) {
   EXPECT_GT(max_settle_small, max_settle_large + 0.3);
 }
 
+// The transmission (issue 5): the camera (load) is behind a play of
+// backlash_deg and turns (1 + G) times what the motor turns.
+TEST(DriveModelTest, BacklashAndGainErrorActOnTheLoadOnly) {
+  DriveLimits lim{250, 30000, 30000};
+  SettlingModel exact;
+  DriveModel e(lim, exact, 1);
+  e.SetPosition(0, 5);
+  e.StartMove(0, 7, 0, 0, 0);
+  for (double t = 0; t < 0.05; t += 0.001) EXPECT_DOUBLE_EQ(e.LoadPosition(t), e.Position(t));  // exact drive
+
+  SettlingModel play;
+  play.backlash_deg = 0.2;
+  DriveModel d(lim, play, 1);
+  d.SetPosition(0, 5);
+  d.StartMove(0, 6, 0, 0, 0);  // takes up the play, then trails by 0.1
+  EXPECT_DOUBLE_EQ(d.Position(1), 6);
+  EXPECT_NEAR(d.LoadPosition(1), 5.9, 1e-12);
+  d.StartMove(1, 5.85, 0, 0, 0);  // a reversal smaller than the play: the load stays
+  EXPECT_NEAR(d.LoadPosition(2), 5.9, 1e-12);
+  d.StartMove(2, 5.5, 0, 0, 0);  // the rest of the play, then it follows 0.1 ahead
+  EXPECT_NEAR(d.LoadPosition(3), 5.6, 1e-12);
+  d.StartMove(3, 5.0, 0, 0, 0);  // same direction: no play to take up
+  EXPECT_NEAR(d.LoadPosition(4), 5.1, 1e-12);
+  for (double t = 4; t < 4.05; t += 0.001) {  // during a move the load never leaves the play band
+    EXPECT_LE(std::abs(d.LoadPosition(t) - d.Position(t)), 0.1 + 1e-12);
+  }
+
+  SettlingModel gain;
+  DriveModel g(lim, gain, 1);
+  g.SetPosition(0, 10);
+  g.SetTransmissionGain(0, 0.05);
+  EXPECT_DOUBLE_EQ(g.LoadPosition(0), 10);  // anchored here
+  g.StartMove(0, 12, 0, 0, 0);
+  EXPECT_NEAR(g.LoadPosition(1), 12.1, 1e-12);  // 2 deg of motor -> 2.1 deg of camera
+  EXPECT_DOUBLE_EQ(g.Position(1), 12);          // the encoder side is exact
+  g.SetTransmissionGain(1, -0.02);              // next trial: the error does not carry over
+  EXPECT_NEAR(g.LoadPosition(1), 12, 1e-12);
+  g.StartMove(1, 11, 0, 0, 0);
+  EXPECT_NEAR(g.LoadPosition(2), 12 - 0.98, 1e-12);
+  // With play, re-anchoring keeps the load on its side of the dead band.
+  DriveModel bg(lim, play, 1);
+  bg.SetPosition(0, 5);
+  bg.StartMove(0, 6, 0, 0, 0);
+  bg.SetTransmissionGain(1, 0.03);
+  EXPECT_NEAR(bg.LoadPosition(1), 5.9, 1e-12);
+  bg.StartMove(1, 7, 0, 0, 0);
+  EXPECT_NEAR(bg.LoadPosition(2), 6 + 1.03 - 0.1, 1e-12);
+}
+
 TEST(DriveModelTest, PresetsAreSane) {
   for (const DriveConfig& c : {DefaultVergenceDrive(), DefaultPanDrive(), DefaultTiltDrive()}) {
     EXPECT_GT(c.limits.max_velocity, 0);
