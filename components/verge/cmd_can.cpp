@@ -306,17 +306,22 @@ verge::cli::Registrar reg("can", [](CLI::App& app) {
       size_t next = 0;
       uint64_t sent = 0, refused = 0;
       const double t0 = loop->Now();
+      double finished = -1;  // loop time the last frame went out
       std::function<void()> pump = [&] {
         const double now_rec = lines.empty() ? 0.0 : lines.front().unix_time_s + (loop->Now() - t0) * speed;
         for (; next < lines.size() && lines[next].unix_time_s <= now_rec; ++next) {
           if (lines[next].frame.error) continue;  // controller reports, not frames to send
           bus->Send(lines[next].frame) ? ++sent : ++refused;
         }
-        if (next < lines.size()) loop->CallAfter(0.001, pump);
+        if (next < lines.size()) {
+          loop->CallAfter(0.001, pump);
+        } else {
+          finished = loop->Now();
+        }
       };
       loop->CallAfter(0.0, pump);
-      RunInterruptible(*loop, 0.0, [&] { return next >= lines.size(); });
-      loop->RunFor(0.05);  // the last datagrams leave
+      // Done 0.1 s after the last frame (the last datagrams leave).
+      RunInterruptible(*loop, 0.0, [&] { return finished >= 0 && loop->Now() >= finished + 0.1; });
       std::printf("sent %llu frames on %s (%llu refused)\n", static_cast<unsigned long long>(sent), bus->name().c_str(),
                   static_cast<unsigned long long>(refused));
       if (!lines.empty() && sent == 0) throw std::runtime_error(bus_spec + ": no frame could be sent");

@@ -102,6 +102,13 @@ UdpCanBus::UdpCanBus(EventLoop& loop, const std::string& host, uint16_t local_po
   name_ = "udp-monitor:" + std::to_string(local_port);
   if (local_port == 0) throw InputError(spec, "the port must be in 1..65535");
   Bind(host, local_port, spec);
+  // A recorder on a busy host may be descheduled for a while: room for about
+  // 4 MB of copies (one datagram per frame) rather than the default ~200 KB.
+  // SO_RCVBUFFORCE passes net.core.rmem_max where permitted (CAP_NET_ADMIN).
+  const int bytes = 4 << 20;
+  if (::setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &bytes, sizeof bytes) != 0) {
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof bytes);
+  }
 }
 
 std::unique_ptr<UdpCanBus> UdpCanBus::ListenOnly(EventLoop& loop, const std::string& host, uint16_t port) {

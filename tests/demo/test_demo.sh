@@ -37,6 +37,18 @@ for kind in sdo tpdo rpdo sync heartbeat nmt; do
   awk -v k="$kind" '$1 == k && $2 > 0 { ok = 1 } END { exit ok ? 0 : 1 }' "$work/can_summary.txt" \
     || fail "no $kind frames in the CAN log"
 done
+# verge can replay sends the log onto a bus again (as canplayer): a listener
+# on that bus's monitor port receives every frame.
+"$bin/bin/verge" can dump --bus "udp-monitor:127.0.0.1:$((port + 2))" --log "$work/replayed.log" --quiet --duration 20 &
+dump_pid=$!
+sleep 0.5
+"$bin/bin/verge" can replay --log "$run/record/can.log" --speed 5 \
+  --bus "udp:127.0.0.1:$port:$((port + 1)),monitor=$((port + 2))" || { kill $dump_pid; fail "verge can replay --bus"; }
+sleep 0.3
+kill $dump_pid; wait $dump_pid 2>/dev/null || true
+logged=$(wc -l <"$run/record/can.log") replayed=$(wc -l <"$work/replayed.log")
+echo "CAN log: $logged frames, $replayed received again after verge can replay --speed 5"
+[ "$((replayed * 100))" -ge "$((logged * 99))" ] && [ "$replayed" -le "$logged" ] || fail "verge can replay: $logged frames in the log, $replayed received"
 # No process of this run is left (their command lines name $work).
 sleep 0.5
 for pattern in "$work" "udp:127.0.0.1:$port:" "udp:127.0.0.1:$((port + 1)):" "udp-monitor:127.0.0.1:$((port + 2))"; do
