@@ -29,6 +29,8 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <memory>
@@ -154,6 +156,11 @@ uint64_t UndecodableSamples() {
 }
 
 template <class T>
+bool IsAligned(const void* p) {
+  return reinterpret_cast<std::uintptr_t>(p) % alignof(T) == 0;
+}
+
+template <class T>
 class Writer : private fdds::DataWriterListener {
  public:
   struct Options {
@@ -200,9 +207,19 @@ class Writer : private fdds::DataWriterListener {
       detail::LogWriteFailure(options_.topic, "loan_sample() failed", ++failed_);
       return false;
     }
-    T* sample = static_cast<T*>(memory);
-    fill(*sample);
-    if (writer_->write(sample)) {
+    if (IsAligned<T>(memory)) {
+      fill(*static_cast<T*>(memory));
+    } else {
+      // Fast DDS 2.9 places a loaned plain sample after the payload's 4-byte
+      // encapsulation header: 4-byte aligned only, where T (doubles) needs 8
+      // (UBSan: misaligned reference). Such a loan is filled through an
+      // aligned sample and copied in (plain type: its bytes are the sample).
+      std::lock_guard lock(scratch_mutex_);
+      if (!scratch_) scratch_ = std::make_unique<T>();
+      fill(*scratch_);
+      std::memcpy(memory, static_cast<const void*>(scratch_.get()), sizeof(T));
+    }
+    if (writer_->write(memory)) {
       ++written_;
       return true;
     }
@@ -258,6 +275,8 @@ class Writer : private fdds::DataWriterListener {
   std::atomic<int> matched_{0};
   std::atomic<uint64_t> written_{0};
   std::atomic<uint64_t> failed_{0};
+  std::mutex scratch_mutex_;
+  std::unique_ptr<T> scratch_;  // aligned copy for a misaligned loan (WriteLoaned)
 };
 
 template <class T>
@@ -315,7 +334,19 @@ class Reader : private fdds::DataReaderListener {
     fdds::SampleInfoSeq infos;
     for (int round = 0; round < kMaxTakesPerCallback; ++round) {
       if (reader->take(data, infos, 64) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) break;
-      for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) Handle(data[i], infos[i]);
+      for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+        // A loaned plain sample (StereoFrame) sits 4 bytes into its payload
+        // (see WriteLoaned): misaligned for T, it is copied to an aligned one.
+        const void* element = data.buffer()[i];
+        if (IsAligned<T>(element)) {
+          Handle(*static_cast<const T*>(element), infos[i]);
+        } else {
+          std::lock_guard lock(scratch_mutex_);
+          if (!scratch_) scratch_ = std::make_unique<T>();
+          std::memcpy(static_cast<void*>(scratch_.get()), element, sizeof(T));
+          Handle(*scratch_, infos[i]);
+        }
+      }
       reader->return_loan(data, infos);
     }
   }
@@ -441,6 +472,8 @@ class Reader : private fdds::DataReaderListener {
   mutable std::mutex stats_mutex_;
   ReaderStats stats_;
   std::mutex callback_mutex_;  // one user callback at a time; guards instances_
+  std::mutex scratch_mutex_;
+  std::unique_ptr<T> scratch_;  // aligned copy of a misaligned loaned sample
   std::map<std::string, Instance> instances_;
 };
 
