@@ -347,8 +347,13 @@ void VergenceApp::Execute(Pending pending) {
   VergencePolicy& policy = learning ? static_cast<VergencePolicy&>(*learning) : greedy;
   if (vergence_->fault()) {
     Log()->warn("vergence drive in fault before grant {}: resetting", dds::ToString(g.id()));
-    vergence_->FaultReset(0.5);
-    vergence_->Enable(1.0);
+    if (vergence_->FaultReset(0.5) != AxisResult::kOk || vergence_->Enable(1.0) != AxisResult::kOk) {
+      // A lost heartbeat (the link was cut, or the host stalled) is cleared
+      // only by booting the node again; the drive has quick-stopped meanwhile.
+      const AxisResult r = vergence_->Boot();
+      const AxisResult e = r == AxisResult::kOk ? vergence_->Enable(1.0) : r;
+      Log()->warn("vergence drive booted again before grant {}: {}", dds::ToString(g.id()), ToString(e));
+    }
   }
   current_executor_ = &executor;
   if (stop_) executor.SetBudget(0);

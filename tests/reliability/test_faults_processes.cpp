@@ -126,6 +126,8 @@ class CanTap {
     realtime_ = pthread_setschedparam(thread_.native_handle(), SCHED_FIFO, &sp) == 0;
   }
   bool realtime() const { return realtime_; }
+  // Drops every packet, both ways, for `seconds` (a cut cable).
+  void Cut(double seconds) { drop_until_ = Now() + seconds; }
   ~CanTap() {
     stop_ = true;
     thread_.join();
@@ -200,6 +202,7 @@ class CanTap {
       const ssize_t n = ::recvfrom(from_fd, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &fl);
       if (n < 0) return;
       if (ntohs(from.sin_port) != expected_port) continue;
+      if (Now() < drop_until_.load()) continue;
       std::string problem;
       if (auto frames = can::UdpCanBus::Decode(buf, static_cast<size_t>(n), &problem)) {
         const double t = Now();
@@ -224,6 +227,7 @@ class CanTap {
   std::atomic<bool> stop_{false};
   std::atomic<uint8_t> seq_{0};
   bool realtime_ = false;
+  std::atomic<double> drop_until_{0.0};
   mutable std::mutex mutex_;
   std::vector<Event> events_;
   std::thread thread_;
@@ -718,6 +722,43 @@ TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewS
   std::cout << "new scheduler (epoch " << epoch2 << ", old " << epoch1 << "): first outcome " << first - t_new
             << " s after its start, both tasks served " << Now() - t_new << " s after\n";
   if (!host_stalled) EXPECT_FALSE(rig.SetPoints(rig.vergence_axis(), t_new, Now()).empty());
+  std::cout << "wall time " << Now() - t_start << " s\n";
+}
+
+// ---------------------------------------------------------------- 2b
+
+// The CAN link cut for 0.6 s (both ways): the drives lose the controller's
+// heartbeat and quick-stop, the component loses the drives' heartbeats. Once
+// the link is back the component must move the head again: it did not before
+// the fix in components/vergence_component/vergence_app.cpp (a lost heartbeat
+// stays a fault of the axis until it boots again; a fault reset does not
+// clear it, so every later set-point was refused).
+TEST(FaultsProcesses, CanLinkCutBrieflyTheComponentMovesTheHeadAgain) {
+  Rig rig("cut");
+  ASSERT_NO_FATAL_FAILURE(rig.EnsureLearned());
+  const double t_start = Now();
+  rig.StartAll();
+  ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_start); }, 40.0)) << rig.Diagnostics();
+  const Axis& va = rig.vergence_axis();
+  const double t_cut = Now();
+  rig.tap->Cut(0.6);
+  ASSERT_TRUE(WaitForLog(*rig.head, "controller heartbeat lost", 5.0).has_value()) << rig.Diagnostics();
+  ASSERT_TRUE(WaitForLog(*rig.component, "heartbeat lost", 5.0).has_value()) << rig.Diagnostics();
+  const double t_back = t_cut + 0.6;
+  std::this_thread::sleep_for(std::chrono::duration<double>(std::max(0.0, t_back - Now())));
+  // Served again: a grant received after the link came back, with executed
+  // cycles, and set-points on the bus.
+  auto moved_again = [&] {
+    if (rig.SetPoints(va, t_back, Now()).empty()) return false;
+    for (const auto& g : rig.obs->Grants(rig.vergence, t_back))
+      if (auto o = rig.obs->OutcomeOf(g.sample.id()); o && o->sample.cycles_executed() > 0) return true;
+    return false;
+  };
+  ASSERT_TRUE(WaitUntil(moved_again, 20.0)) << rig.Diagnostics();
+  double first = Now();
+  for (const auto& e : rig.SetPoints(va, t_back, Now())) first = std::min(first, e.t);
+  std::cout << "link cut 0.6 s: first set-point " << first - t_back << " s after it came back\n";
+  EXPECT_TRUE(rig.component->running() && rig.scheduler->running() && rig.head->running());
   std::cout << "wall time " << Now() - t_start << " s\n";
 }
 
