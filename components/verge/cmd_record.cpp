@@ -12,7 +12,10 @@
 // what was on the wire). The CSV files are rewritten atomically every
 // --flush-every seconds and at the end, so a killed recorder leaves complete
 // files; frames.bin is streamed to a temporary file and renamed at the end.
-// CAN traffic is recorded beside it by `verge can dump --log FILE --quiet`.
+// CAN traffic is recorded beside it in candump -l format by `verge can dump
+// --log DIR/can.log --quiet` (SocketCAN: --bus socketcan:can0; CAN over UDP:
+// --bus udp-monitor:127.0.0.1:<port>, the port both ends mirror to), as
+// deploy/launch/demo.yaml does.
 //
 // frames.bin: per frame a 32-byte header (uint64 sequence_number, double
 // left_exposure_unix_s, double right_exposure_unix_s, double received_unix_s;

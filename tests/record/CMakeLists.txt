@@ -11,7 +11,7 @@ endif()
 # Replay into the vergence component: recorded frames through verge replay are
 # the component's only camera (sim_head --no-frames drives the axes); the
 # scheduler's grants are executed on them. Uses the components_learn fixture's
-# Q-table and profiles (tests/components). About 35 s.
+# Q-table and profiles (tests/components). About 26 s.
 if(VERGE_WITH_DDS)
   add_test(NAME test_replay_component
            COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_component.sh ${PROJECT_SOURCE_DIR}
