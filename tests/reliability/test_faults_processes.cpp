@@ -587,7 +587,9 @@ TEST(FaultsProcesses, ComponentKilledMidGrantIsNoticedDrivesStopAndARestartIsSer
   double t_served = Now();
   for (const auto& g : rig.obs->Grants(rig.vergence, t_restart))
     if (auto o = rig.obs->OutcomeOf(g.sample.id())) t_served = std::min(t_served, o->t);
-  EXPECT_FALSE(rig.SetPoints(va, t_restart, Now()).empty()) << "no set-point from the restarted component";
+  // The first grants may run invalid cycles (no fresh frame yet): wait for a move.
+  EXPECT_TRUE(WaitUntil([&] { return !rig.SetPoints(va, t_restart, Now()).empty(); }, 10.0))
+      << "no set-point from the restarted component\n" << rig.Diagnostics();
   std::cout << "restarted component: profiles after " << t_profiles - t_restart << " s, first outcome of a new grant "
             << t_served - t_restart << " s after the restart\n";
 
