@@ -4,7 +4,7 @@
 #   tools/sanitize.sh            AddressSanitizer + UBSan: the clang-14 tree of
 #                                tools/clang_tree.sh (build-fuzz/, shared with
 #                                tools/fuzz.sh), the whole ctest suite but the
-#                                labels in SAN_EXCLUDE_LABELS (docs/RELIABILITY.md)
+#                                labels in SAN_EXCLUDE_LABELS (default: demo; docs/RELIABILITY.md)
 #   tools/sanitize.sh thread     ThreadSanitizer (GCC): build-tsan/, the project's own
 #                                multi-threaded tests (EventLoop, evaluator threads,
 #                                DDS listener -> loop hand-off), suppressions tools/tsan.supp
@@ -41,11 +41,21 @@ export SKIP_DEFAULT_XML_FILE=1
 # halt_on_error: any report fails the test that produced it (child processes
 # of the multi-process tests inherit these options: a report in sim_head or the
 # component makes it exit non-zero, and the test fails).
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:halt_on_error=1:detect_stack_use_after_return=0}
+# new_delete_type_mismatch=0: Debian's libfastrtps 2.9 (GCC, sized delete)
+# frees its StatisticsReaderImpl (64 bytes) through RTPSReader's sized delete
+# (56 bytes) whenever a DataReader is deleted; clang 14 does not emit sized
+# deletes, so the check can only fire inside Fast DDS (docs/RELIABILITY.md).
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:halt_on_error=1:detect_stack_use_after_return=0:new_delete_type_mismatch=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# Leaks inside third-party libraries only (tools/lsan.supp); OpenCV's gPhoto2
+# backend, which probes USB cameras and leaks in libgphoto2, is switched off.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tools/lsan.supp}
+export OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0
 export TSAN_OPTIONS=${TSAN_OPTIONS:-suppressions=$root/tools/tsan.supp:halt_on_error=1:second_deadlock_stack=1}
-# Labels left out of the ASan run, each for a reason in docs/RELIABILITY.md.
-SAN_EXCLUDE_LABELS=${SAN_EXCLUDE_LABELS:-}
+# Labels left out of the ASan run, each for a reason in docs/RELIABILITY.md
+# ("Sanitizers"): demo (test_demo_short's fixed 110 s budget). Set it empty to
+# run everything.
+SAN_EXCLUDE_LABELS=${SAN_EXCLUDE_LABELS-demo}
 exclude=()
 [ -z "$SAN_EXCLUDE_LABELS" ] || exclude=(-LE "$SAN_EXCLUDE_LABELS")
 rc=0

@@ -67,6 +67,13 @@ BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double sta
   bool moving = false;                      // the last commanded move has not reached its target
   double reached_at = std::nan("");         // set by the axis' target-reached callback
   int moving_cycle = -1;                    // index in out.cycles of the cycle whose move is under way
+  // The target-reached callback captures these locals: it must not outlive
+  // Run (a later move outside Run, e.g. the rig's next BeginTrial, would write
+  // into a dead frame; ASan stack-buffer-underflow). Cleared on every return.
+  struct ClearReachedCallback {
+    HeadAxis& axis;
+    ~ClearReachedCallback() { axis.OnTargetReached(nullptr); }
+  } clear_reached{axis_};
 
   auto record = [&](CycleRecord rec) {
     out.cycles.push_back(std::move(rec));

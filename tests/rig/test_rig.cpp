@@ -2,6 +2,7 @@
 // -> policy -> CiA 402 set-points on the in-memory CAN bus -> drive emulator.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -136,6 +137,33 @@ TEST(Rig, CheckpointResumesExactlyWhereItStopped) {
   for (auto v : loaded.table.raw_visits_sa()) updates += v;
   EXPECT_GT(updates, 80u);
   std::filesystem::remove(path);
+}
+
+// The evaluator's worker threads (one rig each): every policy gets its
+// trials, in order, with the budgets of one thread (the records themselves
+// depend on each rig's history, so they are not compared). Also the TSan test
+// of those threads (tools/sanitize.sh thread).
+TEST(Evaluator, ThreadsRunEveryPolicyOnTheSameBudgets) {
+  const Scenario sc = ProceduralScenario(false);
+  Evaluator ev(sc, TestRig(7), nullptr, Baselines{}, 3);
+  EvalOptions one;
+  one.trials = 8;
+  one.threads = 1;
+  one.policies = {"pd", "pd"};
+  EvalOptions two = one;
+  two.threads = 2;
+  std::atomic<int64_t> reported{0};
+  const auto a = ev.Run(one);
+  const auto b = ev.Run(two, [&](int64_t done, int64_t total) { reported = std::max<int64_t>(reported, done); });
+  ASSERT_EQ(a.size(), 16u);
+  ASSERT_EQ(b.size(), a.size());
+  EXPECT_EQ(reported.load(), 16);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].policy, b[i].policy) << i;
+    EXPECT_EQ(a[i].budget, b[i].budget) << i;
+    EXPECT_EQ(b[i].budget, EvalBudget(one.seed, static_cast<int64_t>(i % 8), 3)) << i;
+    EXPECT_LE(b[i].executed + b[i].dropped, b[i].budget) << i;
+  }
 }
 
 TEST(Scenario, BadFilesAreRefusedWithTheKey) {
