@@ -27,10 +27,15 @@ echo "$line"
 for want in "peer=scheduler" "topic=verge/cycle_grant" "field=issued_at_unix_s" "direction=ahead" "tolerance_ms=20.000"; do
   grep -q -- "$want" <<<"$line" || fail "the warning lacks $want"
 done
+# The first warning comes with the first sample: -1000 ms plus that sample's
+# delivery time (tens of ms on a loaded host). The summary at the stop is the
+# minimum over the window, where delivery times no longer count.
 offset=$(sed -E 's/.*offset_ms=(-?[0-9.]+).*/\1/' <<<"$line")
-awk -v o="$offset" 'BEGIN { exit (o < -990 && o > -1010) ? 0 : 1 }' || fail "offset_ms=$offset, expected about -1000"
+awk -v o="$offset" 'BEGIN { exit (o < -700 && o > -1010) ? 0 : 1 }' || fail "offset_ms=$offset, expected -1000 plus a delivery time"
 [ "$(grep -c "peer clock offset beyond tolerance" "$work/ahead.log")" -le 1 ] || fail "warnings not rate-limited"
-grep -q "clock stream=scheduler:verge/cycle_grant.issued_at_unix_s" "$work/ahead.log" || fail "no clock summary at stop"
+summary=$(grep -m1 "clock stream=scheduler:verge/cycle_grant.issued_at_unix_s" "$work/ahead.log") || fail "no clock summary at stop"
+offset=$(sed -E 's/.*offset_ms=(-?[0-9.]+).*/\1/' <<<"$summary")
+awk -v o="$offset" 'BEGIN { exit (o < -990 && o > -1010) ? 0 : 1 }' || fail "summary offset_ms=$offset, expected about -1000"
 
 run 0 synced
 ! grep -q "peer clock offset beyond tolerance" "$work/synced.log" || fail "warning with synchronised clocks"
