@@ -4,7 +4,7 @@
 #   tools/sanitize.sh            AddressSanitizer + UBSan: the clang-14 tree of
 #                                tools/clang_tree.sh (build-fuzz/, shared with
 #                                tools/fuzz.sh), the whole ctest suite but the
-#                                labels in SAN_EXCLUDE_LABELS (default: demo; docs/RELIABILITY.md)
+#                                labels in SAN_EXCLUDE_LABELS (default: demo|components; docs/RELIABILITY.md)
 #   tools/sanitize.sh thread     ThreadSanitizer (GCC): build-tsan/, the project's own
 #                                multi-threaded tests (EventLoop, evaluator threads,
 #                                DDS listener -> loop hand-off), suppressions tools/tsan.supp
@@ -53,9 +53,10 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tools/lsan.supp}
 export OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0
 export TSAN_OPTIONS=${TSAN_OPTIONS:-suppressions=$root/tools/tsan.supp:halt_on_error=1:second_deadlock_stack=1}
 # Labels left out of the ASan run, each for a reason in docs/RELIABILITY.md
-# ("Sanitizers"): demo (test_demo_short's fixed 110 s budget). Set it empty to
+# ("Sanitizers"): demo (test_demo_short's fixed 110 s budget) and components
+# (the Components.* multi-process tests' wall-clock timeouts). Set it empty to
 # run everything.
-SAN_EXCLUDE_LABELS=${SAN_EXCLUDE_LABELS-demo}
+SAN_EXCLUDE_LABELS=${SAN_EXCLUDE_LABELS-demo|components}
 exclude=()
 [ -z "$SAN_EXCLUDE_LABELS" ] || exclude=(-LE "$SAN_EXCLUDE_LABELS")
 rc=0

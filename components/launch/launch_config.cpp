@@ -69,6 +69,10 @@ std::map<std::string, std::string> GetEnvironment(const YAML::Node& node, const 
   if (!v || v.IsNull()) return out;
   if (!v.IsMap()) throw InputError(where + ": environment", "must be a mapping NAME: value");
   for (const auto& kv : v) {
+    if (!kv.first.IsScalar()) {
+      throw InputError(where + ": environment",
+                       "a variable name is not a scalar (line " + std::to_string(kv.first.Mark().line + 1) + ")");
+    }
     const std::string name = kv.first.as<std::string>();
     const std::string item_where = where + ": environment: " + name;
     if (!std::regex_match(name, kName)) throw InputError(item_where, "not a valid environment variable name");
