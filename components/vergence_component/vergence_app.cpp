@@ -154,10 +154,20 @@ void VergenceApp::LoadOrTrain() {
     }
   }
   if (config_.online.enabled) {
+    if (config_.online.checkpoint.empty()) config_.online.checkpoint = config_.qtable + ".online.yaml";
+    // Online learning resumes from its own last checkpoint (a restart after a
+    // crash or SIGKILL loses at most checkpoint_every grants); a corrupt or
+    // mismatched checkpoint is refused (InputError naming it), never overwritten.
+    if (!config_.train.enabled && std::filesystem::exists(config_.online.checkpoint)) {
+      LearnerState resumed = LoadLearnerState(config_.online.checkpoint);
+      RequireCompatible(resumed.table.config(), learner_->table.config(), config_.online.checkpoint);
+      Log()->warn("online learning resumes from {} at trial {} (the Q-table file {} is at trial {})",
+                  config_.online.checkpoint, resumed.trials_done, config_.qtable, learner_->trials_done);
+      *learner_ = std::move(resumed);
+    }
     learner_->table = WithMinAlpha(learner_->table, config_.online.min_alpha);
     explorer_ = std::make_unique<Explorer>(learner_->table, learner_->seed ^ 0x9e3779b97f4a7c15ULL);
     if (!learner_->explorer_rng.empty()) explorer_->LoadRng(learner_->explorer_rng);
-    if (config_.online.checkpoint.empty()) config_.online.checkpoint = config_.qtable + ".online.yaml";
   }
 }
 

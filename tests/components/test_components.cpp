@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <set>
 
 #include "component_test_util.h"
@@ -367,6 +368,78 @@ TEST_F(Components, OnlineLearningLearnsCheckpointsAndRepublishes) {
   // The file the component was started with is untouched.
   const LearnerState original = LoadLearnerState((learned_ / "qtable.yaml").string());
   EXPECT_EQ(original.trials_done, before.trials_done);
+}
+
+// Persistence while learning online (issue 9): the component is SIGKILLed
+// right after checkpoints while grants run; every read of the checkpoint
+// loads and never goes back; a restart resumes from the last checkpoint.
+TEST_F(Components, OnlineLearningSigkillResumesFromTheLastCheckpoint) {
+  const LearnerState before = LoadLearnerState((learned_ / "qtable.yaml").string());
+  const fs::path checkpoint = dir_ / "online.yaml";
+  {
+    const std::string axes = std::string(VERGE_SOURCE_DIR) + "/deploy/axes/";
+    std::ofstream cfg(dir_ / "online_config.yaml");
+    cfg << "axes: [" << axes << "pan.yaml, " << axes << "tilt.yaml, " << axes << "vergence.yaml]\n"
+        << "online_learning:\n  enabled: true\n  checkpoint: " << checkpoint.string()
+        << "\n  checkpoint_every: 1\n  republish_min_interval_s: 600\n";
+  }
+  const std::vector<std::string> args = {"--config", (dir_ / "online_config.yaml").string()};
+  Start(10.0, {}, args);
+  std::mt19937 rng(static_cast<unsigned>(::getpid()));
+  uint64_t seq = 900;
+  int64_t last_seen = before.trials_done;
+  // Reads the checkpoint: it must load whenever it exists, and never go back.
+  auto read_checkpoint = [&]() -> int64_t {
+    if (!fs::exists(checkpoint)) return last_seen;
+    const LearnerState s = LoadLearnerState(checkpoint.string());  // throws on a torn file: the test fails
+    EXPECT_GE(s.trials_done, last_seen) << "the checkpoint went back";
+    last_seen = std::max(last_seen, s.trials_done);
+    return s.trials_done;
+  };
+  for (int round = 0; round < 3; ++round) {
+    SchedulerPeer peer(domain_);
+    WaitForService(peer);
+    const int64_t at_start = last_seen;
+    // Grants of 1 cycle, two outstanding, until 3 more checkpoints; then a
+    // kill 0-40 ms after the next one changes (a write may be under way).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    int64_t seen = at_start;
+    size_t sent = 0;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (sent < peer.outcomes().size() + 2) {
+        ASSERT_TRUE(peer.grants().Write(SchedulerPeer::MakeGrant(task_, seq++, 1)));
+        ++sent;
+      }
+      const int64_t now_seen = read_checkpoint();
+      if (now_seen >= at_start + 4 && now_seen > seen) break;
+      seen = now_seen;
+      std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    }
+    ASSERT_GE(last_seen, at_start + 4) << "no checkpoints while learning online (round " << round << ")";
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(0, 40)(rng)));
+    component_->Stop(SIGKILL, 5.0);
+    const int64_t kept = read_checkpoint();
+    // Restart: it must resume from that checkpoint, not from the Q-table file.
+    std::vector<std::string> c = {Bin("vergence_component"), "--bus", comp_bus_, "--domain", std::to_string(domain_),
+                                  "--task", task_, "--time-scale", "10", "--qtable",
+                                  (learned_ / "qtable.yaml").string(), "--profiles",
+                                  (learned_ / "profiles.yaml").string(), "--log-level", "info"};
+    c.insert(c.end(), args.begin(), args.end());
+    const std::string log = (dir_ / ("vergence_restart" + std::to_string(round) + ".log")).string();
+    component_ = std::make_unique<Child>(c, log);
+    ASSERT_TRUE(WaitUntil(
+        [&] {
+          std::ifstream in(log);
+          const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+          return text.find("online learning resumes from " + checkpoint.string() + " at trial " +
+                           std::to_string(kept)) != std::string::npos;
+        },
+        30.0))
+        << "the restarted component did not resume from the checkpoint at trial " << kept;
+  }
+  EXPECT_GE(last_seen, before.trials_done + 12);
+  // The Q-table file the component was started with is untouched.
+  EXPECT_EQ(LoadLearnerState((learned_ / "qtable.yaml").string()).trials_done, before.trials_done);
 }
 
 TEST_F(Components, SigtermShutsBothDownCleanly) {
