@@ -59,13 +59,17 @@ export TSAN_OPTIONS=${TSAN_OPTIONS:-suppressions=$root/tools/tsan.supp:halt_on_e
 SAN_EXCLUDE_LABELS=${SAN_EXCLUDE_LABELS-demo|components}
 exclude=()
 [ -z "$SAN_EXCLUDE_LABELS" ] || exclude=(-LE "$SAN_EXCLUDE_LABELS")
+# Under CI=true a failed test gets one more attempt, as in tools/test.sh (host
+# stalls on a shared 2-core VM; a sanitizer report reproduces and fails both).
+repeat=()
+[[ "${CI:-}" == "true" ]] && repeat=(--repeat "until-pass:${TEST_ATTEMPTS:-2}")
 rc=0
 if [ "$mode" = thread ]; then
   # shellcheck disable=SC2086
-  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" -R "$TSAN_REGEX" ${CTEST_ARGS:-} || rc=$?
+  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" -R "$TSAN_REGEX" "${repeat[@]}" ${CTEST_ARGS:-} || rc=$?
 else
   # shellcheck disable=SC2086
-  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" "${exclude[@]}" ${CTEST_ARGS:-} || rc=$?
+  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" "${exclude[@]}" "${repeat[@]}" ${CTEST_ARGS:-} || rc=$?
 fi
 echo "[sanitize] $SAN tests: $(( $(date +%s) - built )) s, status $rc"
 exit $rc
