@@ -143,6 +143,9 @@ void RunEvaluate(EvalArgs& a) {
   std::map<std::pair<std::string, int>, std::vector<const TrialRecord*>> groups;
   for (const auto& t : trials) groups[{t.policy, t.budget}].push_back(&t);
   for (const auto& p : profiles) {
+    // The summary is per policy; the conditional profiles (issue 7) are in
+    // profiles.yaml only (their ground-truth columns would be the policy's).
+    if (!p.condition.empty()) continue;
     for (const auto& b : p.budgets) {
       std::vector<double> err, off;
       int centred = 0, valid = 0;
