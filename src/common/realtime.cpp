@@ -1,7 +1,9 @@
 #include "common/realtime.h"
 
+#include <fcntl.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -35,6 +37,20 @@ std::string ApplyRealtime(const RealtimeConfig& c) {
     }
   } else {
     what = "default scheduler";
+  }
+  if (c.priority > 0) {
+    // PM QoS: no deep idle states while the process runs (what cyclictest does).
+    // An idle core (or a VM's halted vCPU) otherwise takes milliseconds to wake
+    // for the next grant. The request holds while the descriptor stays open:
+    // it is left open for the life of the process.
+    const int fd = ::open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
+    const int32_t zero = 0;
+    if (fd >= 0 && ::write(fd, &zero, sizeof zero) == static_cast<ssize_t>(sizeof zero)) {
+      what += ", cpu_dma_latency 0";
+    } else {
+      what += std::string(", cpu_dma_latency not set: ") + std::strerror(errno);
+      if (fd >= 0) ::close(fd);
+    }
   }
   if (c.lock_memory) {
     if (::mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {

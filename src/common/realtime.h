@@ -27,7 +27,8 @@ struct RealtimeConfig {
 // Checks the ranges; throws InputError naming `where`.
 void ValidateRealtimeConfig(const RealtimeConfig& c, const std::string& where);
 
-// Applies `c` to the calling process. Returns a one-line description of what is
+// Applies `c` to the calling process. With a priority it also asks the kernel
+// (/dev/cpu_dma_latency = 0, held open) to keep cores out of deep idle states. Returns a one-line description of what is
 // in force ("SCHED_FIFO 50, memory locked", "default scheduler: <why>").
 std::string ApplyRealtime(const RealtimeConfig& c);
 
