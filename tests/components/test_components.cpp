@@ -94,6 +94,17 @@ class Components : public ::testing::Test {
     ASSERT_TRUE(component_->Running()) << "vergence_component exited";
   }
 
+  // A component configuration with online learning on, checkpointing to
+  // `checkpoint`; `settings` adds online_learning keys (indented lines).
+  std::string OnlineConfig(const fs::path& checkpoint, const std::string& settings) {
+    const std::string axes = std::string(VERGE_SOURCE_DIR) + "/deploy/axes/";
+    const fs::path path = dir_ / "online_config.yaml";
+    std::ofstream(path) << "axes: [" << axes << "pan.yaml, " << axes << "tilt.yaml, " << axes << "vergence.yaml]\n"
+                        << "online_learning:\n  enabled: true\n  checkpoint: " << checkpoint.string() << "\n"
+                        << settings;
+    return path.string();
+  }
+
   std::vector<dds::msg::TaskOutcome> AwaitOutcome(SchedulerPeer& peer, uint64_t seq, double timeout_s = 60.0) {
     WaitUntil([&] { return !peer.OutcomesOf(seq).empty(); }, timeout_s);
     return peer.OutcomesOf(seq);
@@ -279,15 +290,10 @@ TEST_F(Components, OnlineLearningLearnsCheckpointsAndRepublishes) {
   const int K = before.table.config().max_cycles;
   const fs::path checkpoint = dir_ / "online.yaml";
   constexpr double kRepublishMin = 2.0;  // wall seconds
-  {
-    const std::string axes = std::string(VERGE_SOURCE_DIR) + "/deploy/axes/";
-    std::ofstream cfg(dir_ / "online_config.yaml");
-    cfg << "axes: [" << axes << "pan.yaml, " << axes << "tilt.yaml, " << axes << "vergence.yaml]\n"
-        << "online_learning:\n  enabled: true\n  min_alpha: 0.05\n  checkpoint: " << checkpoint.string()
-        << "\n  checkpoint_every: 5\n  window: 200\n  min_trials: 3\n  republish_min_interval_s: " << kRepublishMin
-        << "\n";
-  }
-  Start(10.0, {}, {"--config", (dir_ / "online_config.yaml").string()});
+  Start(10.0, {},
+        {"--config", OnlineConfig(checkpoint, "  min_alpha: 0.05\n  checkpoint_every: 5\n  window: 200\n"
+                                              "  min_trials: 3\n  republish_min_interval_s: " +
+                                                  std::to_string(kRepublishMin) + "\n")});
   SchedulerPeer peer(domain_);
   // Every publication of the serving overall profile, with its arrival time.
   struct Publication {
@@ -376,14 +382,8 @@ TEST_F(Components, OnlineLearningLearnsCheckpointsAndRepublishes) {
 TEST_F(Components, OnlineLearningSigkillResumesFromTheLastCheckpoint) {
   const LearnerState before = LoadLearnerState((learned_ / "qtable.yaml").string());
   const fs::path checkpoint = dir_ / "online.yaml";
-  {
-    const std::string axes = std::string(VERGE_SOURCE_DIR) + "/deploy/axes/";
-    std::ofstream cfg(dir_ / "online_config.yaml");
-    cfg << "axes: [" << axes << "pan.yaml, " << axes << "tilt.yaml, " << axes << "vergence.yaml]\n"
-        << "online_learning:\n  enabled: true\n  checkpoint: " << checkpoint.string()
-        << "\n  checkpoint_every: 1\n  republish_min_interval_s: 600\n";
-  }
-  const std::vector<std::string> args = {"--config", (dir_ / "online_config.yaml").string()};
+  const std::vector<std::string> args = {
+      "--config", OnlineConfig(checkpoint, "  checkpoint_every: 1\n  republish_min_interval_s: 600\n")};
   Start(10.0, {}, args);
   std::mt19937 rng(static_cast<unsigned>(::getpid()));
   uint64_t seq = 900;
