@@ -11,6 +11,7 @@
 #include "anytime_task_process.h"
 #include "common/error.h"
 #include "common/log.h"
+#include "common/process_main.h"
 #include "dds/clock_skew.h"
 #include "dds/participant.h"
 #include "stop_signals.h"
@@ -37,12 +38,7 @@ int main(int argc, char** argv) {
   app.add_option("--clock-skew-tolerance", clock_skew_tolerance,
                  "warn when the scheduler's grant stamps are off by more than S seconds (default 0.02; 0: off)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitBadInput;  // --help is 0, a bad flag 2 (README)
-  }
-  try {
+  return RunMain("anytime_task", app, argc, argv, [&] {
     log::Init("anytime_task", log_level);
     sched::AnytimeTaskOptions options;
     if (!config.empty()) {
@@ -64,11 +60,5 @@ int main(int argc, char** argv) {
     process.run();
     process_ptr = nullptr;
     return kExitOk;
-  } catch (const InputError& e) {
-    std::cerr << "anytime_task: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "anytime_task: " << e.what() << "\n";
-    return kExitFailure;
-  }
+  });
 }

@@ -10,6 +10,7 @@
 
 #include "common/error.h"
 #include "common/log.h"
+#include "common/process_main.h"
 #include "dds/participant.h"
 #include "scheduler/allocation.h"
 #include "dds/clock_skew.h"
@@ -45,12 +46,7 @@ int main(int argc, char** argv) {
   app.add_option("--clock-skew-tolerance", clock_skew_tolerance,
                  "warn when a task's timestamps are off by more than S seconds (default 0.02; 0: off)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitBadInput;  // --help is 0, a bad flag 2 (README)
-  }
-  try {
+  return RunMain("scheduler", app, argc, argv, [&] {
     log::Init("scheduler", log_level);
     sched::SchedulerProcessOptions options;
     if (!config.empty()) options = sched::SchedulerProcessOptions::FromYaml(config);
@@ -74,11 +70,5 @@ int main(int argc, char** argv) {
     process.run();
     process_ptr = nullptr;
     return kExitOk;
-  } catch (const InputError& e) {
-    std::cerr << "scheduler: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "scheduler: " << e.what() << "\n";
-    return kExitFailure;
-  }
+  });
 }

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "common/log.h"
+#include "common/process_main.h"
 #include "dds/participant.h"
 #include "sim_head/sim_head_app.h"
 
@@ -30,12 +31,7 @@ int main(int argc, char** argv) {
   app.add_option("--domain", domain, "DDS domain id (default: configuration, else $VERGE_DDS_DOMAIN, else 0)");
   app.add_option("--seed", seed, "seed of the scenes and the sensor noise");
   app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
-  }
-  try {
+  return RunMain("sim_head", app, argc, argv, [&] {
     sim_head::SimHeadConfig c = sim_head::LoadSimHeadConfig(config_path);
     c.domain_id = verge::dds::DomainIdFromEnvironment(c.domain_id);
     if (bus) c.bus = *bus;
@@ -55,11 +51,5 @@ int main(int argc, char** argv) {
     sim_head::ValidateSimHeadConfig(c, config_path + " (with the command line)");
     sim_head::SimHeadApp head(std::move(c));
     return head.Run();
-  } catch (const InputError& e) {
-    std::cerr << "sim_head: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "sim_head: " << e.what() << "\n";
-    return kExitFailure;
-  }
+  });
 }

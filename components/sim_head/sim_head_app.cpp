@@ -13,15 +13,6 @@
 namespace verge::sim_head {
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string Resolve(const std::string& base_dir, const std::string& p) {
-  if (p.empty() || fs::path(p).is_absolute()) return p;
-  return (fs::path(base_dir) / p).lexically_normal().string();
-}
-
-}  // namespace
-
 void ValidateSimHeadConfig(const SimHeadConfig& c, const std::string& where) {
   RequireInRange(c.time_scale, 0.01, 1000.0, where + ": time_scale");
   RequireInRange(c.domain_id, 0, 232, where + ": domain");
@@ -48,15 +39,10 @@ SimHeadConfig LoadSimHeadConfig(const std::string& path) {
   c.bus = YamlGet<std::string>(root, "bus", path, c.bus);
   c.time_scale = YamlGet<double>(root, "time_scale", path, 1.0);
   c.domain_id = YamlGet<int>(root, "domain", path, 0);
-  if (root["axes"]) {
-    if (!root["axes"].IsSequence()) throw InputError(path, "'axes' must be a list of axis files");
-    for (const auto& a : root["axes"]) c.axes.push_back(Resolve(dir, a.as<std::string>()));
-  }
-  const std::string dyn = YamlGet<std::string>(root, "vergence_dynamics", path, std::string("simulator"));
-  if (dyn != "simulator" && dyn != "file") throw InputError(path, "vergence_dynamics must be 'simulator' or 'file'");
-  c.vergence_simulator_dynamics = dyn == "simulator";
-  c.scene = Resolve(dir, YamlGet<std::string>(root, "scene", path, std::string()));
-  c.scenario = Resolve(dir, YamlGet<std::string>(root, "scenario", path, std::string()));
+  c.axes = YamlPathList(root, "axes", path, dir);
+  c.vergence_simulator_dynamics = component::YamlVergenceSimulatorDynamics(root, path);
+  c.scene = ResolvePath(dir, YamlGet<std::string>(root, "scene", path, std::string()));
+  c.scenario = ResolvePath(dir, YamlGet<std::string>(root, "scenario", path, std::string()));
   c.change_scene_every_s = YamlGet<double>(root, "change_scene_every_s", path, 0.0);
   if (const auto d = root["distance_m"]) {
     if (!d.IsSequence() || d.size() != 2) throw InputError(path, "distance_m must be [min, max]");

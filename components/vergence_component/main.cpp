@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "common/log.h"
+#include "common/process_main.h"
 #include "dds/participant.h"
 #include "vergence_component/vergence_app.h"
 
@@ -42,12 +43,7 @@ int main(int argc, char** argv) {
   app.add_option("--realtime-priority", realtime_priority,
                  "SCHED_FIFO priority 1..99 for every thread (0: default scheduler; field runs)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
-  }
-  try {
+  return RunMain("vergence_component", app, argc, argv, [&] {
     component::VergenceConfig c = component::LoadVergenceConfig(config_path);
     c.domain_id = verge::dds::DomainIdFromEnvironment(c.domain_id);
     if (task) c.task = *task;
@@ -76,11 +72,5 @@ int main(int argc, char** argv) {
     }
     component::VergenceApp vergence(std::move(c));
     return vergence.Run();
-  } catch (const InputError& e) {
-    std::cerr << "vergence_component: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "vergence_component: " << e.what() << "\n";
-    return kExitFailure;
-  }
+  });
 }

@@ -16,6 +16,7 @@
 #include "can/axis_config.h"
 #include "common/clock.h"
 #include "common/event_loop.h"
+#include "common/yaml_util.h"
 
 namespace verge::component {
 
@@ -59,6 +60,16 @@ inline can::AxisConfig ScaleHeartbeats(can::AxisConfig axis, double time_scale) 
     axis.controller_consumer_ms = scale(axis.controller_consumer_ms);
   }
   return axis;
+}
+
+// `vergence_dynamics` of a head process' configuration (sim_head and the
+// vergence component read it alike): "simulator" (default; the drive
+// emulator's vergence axis follows the simulated head) or "file" (the axis
+// file's own dynamics). Returns true for "simulator".
+inline bool YamlVergenceSimulatorDynamics(const YAML::Node& root, const std::string& path) {
+  const std::string dyn = YamlGet<std::string>(root, "vergence_dynamics", path, std::string("simulator"));
+  if (dyn != "simulator" && dyn != "file") throw InputError(path, "vergence_dynamics must be 'simulator' or 'file'");
+  return dyn == "simulator";
 }
 
 class SignalWatch {

@@ -11,16 +11,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string Resolve(const std::string& base_dir, const std::string& p) {
-  if (p.empty() || fs::path(p).is_absolute()) return p;
-  return (fs::path(base_dir) / p).lexically_normal().string();
-}
-
 // A source that names a device or a pipeline stays as it is; a file is resolved.
 std::string ResolveSource(const std::string& base_dir, const std::string& s) {
   const bool device = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (device || s.find('!') != std::string::npos || s.rfind("/dev/", 0) == 0) return s;
-  return Resolve(base_dir, s);
+  return ResolvePath(base_dir, s);
 }
 
 }  // namespace
@@ -69,27 +64,22 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
   c.bus = YamlGet<std::string>(root, "bus", path, c.bus);
   c.time_scale = YamlGet<double>(root, "time_scale", path, 1.0);
   c.domain_id = YamlGet<int>(root, "domain", path, 0);
-  if (root["axes"]) {
-    if (!root["axes"].IsSequence()) throw InputError(path, "'axes' must be a list of axis files");
-    for (const auto& a : root["axes"]) c.axes.push_back(Resolve(dir, a.as<std::string>()));
-  }
-  const std::string dyn = YamlGet<std::string>(root, "vergence_dynamics", path, std::string("simulator"));
-  if (dyn != "simulator" && dyn != "file") throw InputError(path, "vergence_dynamics must be 'simulator' or 'file'");
-  c.vergence_simulator_dynamics = dyn == "simulator";
+  c.axes = YamlPathList(root, "axes", path, dir);
+  c.vergence_simulator_dynamics = component::YamlVergenceSimulatorDynamics(root, path);
   c.boot_wait_s = YamlGet<double>(root, "boot_wait_s", path, c.boot_wait_s);
   c.sync_period_s = YamlGet<double>(root, "sync_period_s", path, c.sync_period_s);
   c.clock_skew_tolerance_s = YamlGet<double>(root, "clock_skew_tolerance_s", path, c.clock_skew_tolerance_s);
-  c.qtable = Resolve(dir, YamlGet<std::string>(root, "qtable", path, std::string()));
-  c.profiles = Resolve(dir, YamlGet<std::string>(root, "profiles", path, std::string()));
+  c.qtable = ResolvePath(dir, YamlGet<std::string>(root, "qtable", path, std::string()));
+  c.profiles = ResolvePath(dir, YamlGet<std::string>(root, "profiles", path, std::string()));
   if (const auto t = root["train"]) {
     const std::string w = path + ": train";
     RejectUnknownKeys(t, {"enabled", "scenario", "trials", "eval_trials", "seed", "out"}, w);
     c.train.enabled = YamlGet<bool>(t, "enabled", w, false);
-    c.train.scenario = Resolve(dir, YamlGet<std::string>(t, "scenario", w, std::string()));
+    c.train.scenario = ResolvePath(dir, YamlGet<std::string>(t, "scenario", w, std::string()));
     c.train.trials = YamlGet<int64_t>(t, "trials", w, c.train.trials);
     c.train.eval_trials = YamlGet<int64_t>(t, "eval_trials", w, c.train.eval_trials);
     c.train.seed = YamlGet<uint64_t>(t, "seed", w, c.train.seed);
-    c.train.out = Resolve(dir, YamlGet<std::string>(t, "out", w, std::string()));
+    c.train.out = ResolvePath(dir, YamlGet<std::string>(t, "out", w, std::string()));
   }
   if (const auto cam = root["camera"]) {
     const std::string w = path + ": camera";
@@ -104,8 +94,8 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
                         wv);
       c.video.left = ResolveSource(dir, YamlGet<std::string>(v, "left", wv));
       c.video.right = ResolveSource(dir, YamlGet<std::string>(v, "right", wv));
-      c.video.calibration_left = Resolve(dir, YamlGet<std::string>(v, "calibration_left", wv, std::string()));
-      c.video.calibration_right = Resolve(dir, YamlGet<std::string>(v, "calibration_right", wv, std::string()));
+      c.video.calibration_left = ResolvePath(dir, YamlGet<std::string>(v, "calibration_left", wv, std::string()));
+      c.video.calibration_right = ResolvePath(dir, YamlGet<std::string>(v, "calibration_right", wv, std::string()));
       c.video.sync_tolerance_s = YamlGet<double>(v, "sync_tolerance_s", wv, c.video.sync_tolerance_s);
       c.video.rate_hz = YamlGet<double>(v, "rate_hz", wv, c.video.rate_hz);
       c.video.loop_files = YamlGet<bool>(v, "loop", wv, false);
@@ -125,7 +115,7 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
                       w);
     c.online.enabled = YamlGet<bool>(o, "enabled", w, false);
     c.online.min_alpha = YamlGet<double>(o, "min_alpha", w, c.online.min_alpha);
-    c.online.checkpoint = Resolve(dir, YamlGet<std::string>(o, "checkpoint", w, std::string()));
+    c.online.checkpoint = ResolvePath(dir, YamlGet<std::string>(o, "checkpoint", w, std::string()));
     c.online.checkpoint_every = YamlGet<int>(o, "checkpoint_every", w, c.online.checkpoint_every);
     c.online.window = YamlGet<int>(o, "window", w, c.online.window);
     c.online.min_trials = YamlGet<int>(o, "min_trials", w, c.online.min_trials);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "common/atomic_file.h"
 
@@ -43,6 +44,26 @@ double RequireInRange(double v, double lo, double hi, const std::string& where) 
                                 "], got " + fmt::format("{:g}", v));
   }
   return v;
+}
+
+std::string ResolvePath(const std::string& base_dir, const std::string& p) {
+  if (p.empty() || std::filesystem::path(p).is_absolute()) return p;
+  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+}
+
+std::vector<std::string> YamlPathList(const YAML::Node& node, const std::string& key, const std::string& where,
+                                      const std::string& base_dir) {
+  std::vector<std::string> out;
+  const YAML::Node list = node[key];
+  if (!list || list.IsNull()) return out;
+  if (!list.IsSequence()) throw InputError(where, "'" + key + "' must be a list of files");
+  for (const auto& item : list) {
+    if (!item.IsScalar() || item.Scalar().empty()) {
+      throw InputError(where, "'" + key + "' must be a list of files (line " + std::to_string(item.Mark().line + 1) + ")");
+    }
+    out.push_back(ResolvePath(base_dir, item.Scalar()));
+  }
+  return out;
 }
 
 }  // namespace verge

@@ -53,4 +53,13 @@ T YamlGet(const YAML::Node& node, const std::string& key, const std::string& whe
 // Throws InputError("<where>", "must be in [lo, hi], got v") unless lo <= v <= hi.
 double RequireInRange(double v, double lo, double hi, const std::string& where);
 
+// A path read from a configuration file: relative ones are taken from the
+// file's folder `base_dir`; empty and absolute paths stay as they are.
+std::string ResolvePath(const std::string& base_dir, const std::string& p);
+// Optional key `key` of `node` as a list of paths (ResolvePath against
+// `base_dir`); absent: empty. Not a list: InputError "<where>: '<key>' must be
+// a list of files".
+std::vector<std::string> YamlPathList(const YAML::Node& node, const std::string& key, const std::string& where,
+                                      const std::string& base_dir);
+
 }  // namespace verge

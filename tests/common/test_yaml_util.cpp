@@ -35,5 +35,22 @@ TEST(YamlUtil, UnknownKeysAndRangesAreRejected) {
   EXPECT_DOUBLE_EQ(RequireInRange(5, 0, 10, "s.yaml: distance"), 5);
 }
 
+TEST(YamlUtil, PathListsResolveAgainstTheFilesFolder) {
+  auto node = ParseYaml("axes: [pan.yaml, ../axes/tilt.yaml, /abs/vergence.yaml]\n", "cfg/x.yaml");
+  EXPECT_EQ(YamlPathList(node, "axes", "cfg/x.yaml", "deploy/config"),
+            (std::vector<std::string>{"deploy/config/pan.yaml", "deploy/axes/tilt.yaml", "/abs/vergence.yaml"}));
+  EXPECT_TRUE(YamlPathList(node, "absent", "cfg/x.yaml", "deploy/config").empty());
+  EXPECT_EQ(ResolvePath("deploy/config", ""), "");
+  for (const char* bad : {"axes: pan.yaml\n", "axes: [pan.yaml, [nested]]\n", "axes: [pan.yaml, '']\n"}) {
+    try {
+      YamlPathList(ParseYaml(bad, "cfg/x.yaml"), "axes", "cfg/x.yaml", "deploy/config");
+      FAIL() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("cfg/x.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("'axes' must be a list of files"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace verge
