@@ -111,7 +111,17 @@ SimHeadApp::SimHeadApp(SimHeadConfig config)
             config_.time_scale, config_.camera.frame_period_s, config_.publish_frames ? "on" : "off");
 }
 
+void SimHeadApp::StopCamera() {
+  {
+    std::lock_guard lock(camera_mutex_);
+    camera_stop_ = true;
+  }
+  camera_wake_.notify_one();
+  if (camera_thread_.joinable()) camera_thread_.join();
+}
+
 SimHeadApp::~SimHeadApp() {
+  StopCamera();
   // Reverse order of creation: DDS first, then the bus bridge, the drives.
   frames_.reset();
   participant_.reset();
@@ -139,31 +149,35 @@ void SimHeadApp::NextScene() {
   if (config_.distance_max_m > 0) {
     distance = std::uniform_real_distribution<double>(config_.distance_min_m, config_.distance_max_m)(rng_);
   }
-  scene_ = std::make_unique<Scene>(Instantiate(spec, rng_, distance));
+  scene_ = std::make_shared<const Scene>(Instantiate(spec, rng_, distance));
   ++scene_changes_;
   log->info("scene name={} class={} target_distance_m={:.3f} change={}", scene_->name, ToString(scene_->noise_class),
             scene_->target_distance_m, scene_changes_);
 }
 
 void SimHeadApp::ScheduleFrame(int64_t frame) {
-  loop_->CallAt(timing_.MidExposureS(frame), [this, frame] { RenderFrame(frame); });
+  loop_->CallAt(timing_.MidExposureS(frame), [this, frame] { ExposeFrame(frame); });
 }
 
-void SimHeadApp::RenderFrame(int64_t frame) {
-  const double mid_s = timing_.MidExposureS(frame);
-  HeadPose pose;
-  pose.vergence_deg = vergence_->model().Position(mid_s);
-  if (pan_) pose.pan_deg = pan_->model().Position(mid_s);
-  if (tilt_) pose.tilt_deg = tilt_->model().Position(mid_s);
-  renderer_->Render(*scene_, pose, mid_s, &left_, &right_);
-  if (left_.cols != static_cast<int>(dds::msg::kFrameWidth) || left_.rows != static_cast<int>(dds::msg::kFrameHeight)) {
-    const cv::Size size(dds::msg::kFrameWidth, dds::msg::kFrameHeight);
-    cv::resize(left_, left_, size, 0, 0, cv::INTER_AREA);
-    cv::resize(right_, right_, size, 0, 0, cv::INTER_AREA);
+// On the loop thread at mid-exposure: the pose of the head now, handed to
+// the camera thread (or the frame dropped while the previous one renders).
+void SimHeadApp::ExposeFrame(int64_t frame) {
+  RenderJob job;
+  job.frame = frame;
+  job.mid_s = timing_.MidExposureS(frame);
+  job.pose.vergence_deg = vergence_->model().Position(job.mid_s);
+  if (pan_) job.pose.pan_deg = pan_->model().Position(job.mid_s);
+  if (tilt_) job.pose.tilt_deg = tilt_->model().Position(job.mid_s);
+  job.scene = scene_;
+  {
+    std::lock_guard lock(camera_mutex_);
+    if (camera_busy_ || camera_job_) {
+      ++skipped_;
+    } else {
+      camera_job_ = std::move(job);
+      camera_wake_.notify_one();
+    }
   }
-  // The pair reaches the host after the pipeline latency (camera timing model).
-  const double ready_s = timing_.ReadyS(frame);
-  loop_->CallAt(ready_s, [this, frame, mid_s] { PublishFrame(frame, mid_s); });
   // The next frame; frames whose exposure already passed (an overloaded host) are skipped.
   int64_t next = frame + 1;
   const int64_t first_future = timing_.FirstFrameStartingAtOrAfter(loop_->Now());
@@ -174,7 +188,38 @@ void SimHeadApp::RenderFrame(int64_t frame) {
   ScheduleFrame(next);
 }
 
-void SimHeadApp::PublishFrame(int64_t frame, double mid_s) {
+void SimHeadApp::CameraThread() {
+  for (;;) {
+    RenderJob job;
+    {
+      std::unique_lock lock(camera_mutex_);
+      camera_wake_.wait(lock, [this] { return camera_stop_ || camera_job_.has_value(); });
+      if (camera_stop_) return;
+      job = std::move(*camera_job_);
+      camera_job_.reset();
+      camera_busy_ = true;
+    }
+    // Fresh images every frame: the previous pair may still wait for its publication.
+    cv::Mat left, right;
+    renderer_->Render(*job.scene, job.pose, job.mid_s, &left, &right);
+    if (left.cols != static_cast<int>(dds::msg::kFrameWidth) || left.rows != static_cast<int>(dds::msg::kFrameHeight)) {
+      const cv::Size size(dds::msg::kFrameWidth, dds::msg::kFrameHeight);
+      cv::resize(left, left, size, 0, 0, cv::INTER_AREA);
+      cv::resize(right, right, size, 0, 0, cv::INTER_AREA);
+    }
+    // The pair reaches the host after the pipeline latency (camera timing
+    // model); a render slower than that publishes as soon as it is done.
+    const int64_t frame = job.frame;
+    const double mid_s = job.mid_s;
+    loop_->Post([this, frame, mid_s, left, right] {
+      loop_->CallAt(timing_.ReadyS(frame), [this, frame, mid_s, left, right] { PublishFrame(frame, mid_s, left, right); });
+    });
+    std::lock_guard lock(camera_mutex_);
+    camera_busy_ = false;
+  }
+}
+
+void SimHeadApp::PublishFrame(int64_t frame, double mid_s, const cv::Mat& left, const cv::Mat& right) {
   const double exposure_unix = clock_->ToUnix(mid_s);
   const bool ok = frames_->WriteLoaned([&](dds::msg::StereoFrame& f) {
     f.sequence_number(static_cast<uint64_t>(frame));
@@ -182,9 +227,9 @@ void SimHeadApp::PublishFrame(int64_t frame, double mid_s) {
     f.right_exposure_unix_s(exposure_unix);
     f.width(dds::msg::kFrameWidth);
     f.height(dds::msg::kFrameHeight);
-    for (int y = 0; y < left_.rows; ++y) {
-      std::memcpy(f.left().data() + static_cast<size_t>(y) * left_.cols, left_.ptr(y), static_cast<size_t>(left_.cols));
-      std::memcpy(f.right().data() + static_cast<size_t>(y) * right_.cols, right_.ptr(y), static_cast<size_t>(right_.cols));
+    for (int y = 0; y < left.rows; ++y) {
+      std::memcpy(f.left().data() + static_cast<size_t>(y) * left.cols, left.ptr(y), static_cast<size_t>(left.cols));
+      std::memcpy(f.right().data() + static_cast<size_t>(y) * right.cols, right.ptr(y), static_cast<size_t>(right.cols));
     }
   });
   if (ok) ++published_;
@@ -200,7 +245,10 @@ int SimHeadApp::Run() {
       stop_ = true;
     }
   });
-  if (frames_) ScheduleFrame(timing_.FirstFrameStartingAtOrAfter(loop_->Now()));
+  if (frames_) {
+    camera_thread_ = std::thread([this] { CameraThread(); });
+    ScheduleFrame(timing_.FirstFrameStartingAtOrAfter(loop_->Now()));
+  }
   double next_change = config_.change_scene_every_s > 0 ? loop_->Now() + config_.change_scene_every_s : EventLoop::kForever;
   while (!stop_) {
     loop_->RunUntil([this] { return stop_.load(); }, std::min(next_change, loop_->Now() + 0.5 * config_.time_scale));
@@ -209,6 +257,7 @@ int SimHeadApp::Run() {
       next_change += config_.change_scene_every_s;
     }
   }
+  StopCamera();
   // Clean stop: the drives decelerate and disable (as on a lost controller).
   for (auto& d : drives_) d->PowerOff();
   log->info("stopped frames_published={} frames_skipped={} scene_changes={}", published_, skipped_, scene_changes_);

@@ -6,14 +6,18 @@
 //  - StereoFrame publication at the camera's frame rate (30 Hz) of the views
 //    rendered for the axis positions at each frame's mid-exposure, on the
 //    camera timing model (exposure, pipeline latency, delivery jitter).
-// Everything runs on one real-time EventLoop scaled by `time_scale`.
+// Everything runs on one real-time EventLoop scaled by `time_scale`, but the
+// rendering of the frames, which runs on a camera thread of its own.
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -64,10 +68,19 @@ class SimHeadApp {
   uint64_t frames_published() const { return published_; }
 
  private:
+  // A frame to render: the pose sampled on the loop at mid-exposure.
+  struct RenderJob {
+    int64_t frame = 0;
+    double mid_s = 0;
+    HeadPose pose;
+    std::shared_ptr<const Scene> scene;
+  };
   void NextScene();
   void ScheduleFrame(int64_t frame);
-  void RenderFrame(int64_t frame);
-  void PublishFrame(int64_t frame, double mid_s);
+  void ExposeFrame(int64_t frame);
+  void CameraThread();
+  void StopCamera();
+  void PublishFrame(int64_t frame, double mid_s, const cv::Mat& left, const cv::Mat& right);
 
   SimHeadConfig config_;
   std::unique_ptr<EventLoop> loop_;
@@ -86,10 +99,19 @@ class SimHeadApp {
   // Scene and renderer.
   std::optional<Scenario> scenario_;
   std::optional<SceneSpec> scene_spec_;
-  std::unique_ptr<Scene> scene_;
+  std::shared_ptr<const Scene> scene_;
   std::unique_ptr<StereoHead> head_;
-  std::unique_ptr<StereoRenderer> renderer_;
-  cv::Mat left_, right_;
+  // The camera: frames are rendered on their own thread (the camera's own
+  // hardware), so a slow render never delays the drives' CAN traffic on the
+  // loop thread. One frame in the pipeline at a time: an exposure that comes
+  // while the previous frame still renders is dropped (frames_skipped).
+  std::unique_ptr<StereoRenderer> renderer_;  // camera thread only, once started
+  std::mutex camera_mutex_;
+  std::condition_variable camera_wake_;
+  std::optional<RenderJob> camera_job_;  // guarded by camera_mutex_
+  bool camera_busy_ = false;             // guarded by camera_mutex_: a job taken, not yet handed back
+  bool camera_stop_ = false;             // guarded by camera_mutex_
+  std::thread camera_thread_;
   // DDS, created last, deleted first.
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Writer<dds::msg::StereoFrame>> frames_;
