@@ -33,14 +33,19 @@ if [ ! -f "$learned/qtable.yaml" ] || [ ! -f "$learned/profiles.yaml" ]; then
     >"$work/train.log" 2>&1 || fail "training"
 fi
 
-# 1. Record 2 s of sim_head's frames (15 per clock second at scale 2: 30 Hz)
+# 1. Record 60 of sim_head's frames (2 s: 15 per clock second at scale 2, 30 Hz;
+#    up to 8 s for a slow start of verge record, ~3.5 s under ASan)
 #    and the CAN traffic of its drives with nobody driving them (heartbeats).
+#    The recording starts once sim_head is up (its start-up, seconds under
+#    ASan on a busy host, must not eat into the recording).
+start "$bin/sim_head" --config "$src/deploy/config/sim_head.yaml" --time-scale $scale --frame-rate 15 \
+  --log-level info --bus "udp:127.0.0.1:$port:$((port + 1)),monitor=$((port + 2))" >"$work/sim_head_rec.log" 2>&1
+head_pid=${pids[-1]}
+for _ in $(seq 300); do grep -q "msg=\"up " "$work/sim_head_rec.log" && break; sleep 0.1; done
+grep -q "msg=\"up " "$work/sim_head_rec.log" || fail "sim_head did not come up within 30 s"
 start "$bin/verge" can dump --bus "udp-monitor:127.0.0.1:$((port + 2))" --log "$work/rec/can.log" --ifname can0 --quiet \
   --duration 4
-start "$bin/sim_head" --config "$src/deploy/config/sim_head.yaml" --time-scale $scale --frame-rate 15 \
-  --bus "udp:127.0.0.1:$port:$((port + 1)),monitor=$((port + 2))" >"$work/sim_head_rec.log" 2>&1
-head_pid=${pids[-1]}
-timeout 30 "$bin/verge" record --out "$work/rec" --frames --max-frames 60 --duration 3 2>"$work/record1.log" \
+timeout 30 "$bin/verge" record --out "$work/rec" --frames --max-frames 60 --duration 8 2>"$work/record1.log" \
   || fail "verge record"
 kill "$head_pid"; wait "$head_pid" 2>/dev/null || true
 n=$(($(wc -l <"$work/rec/frames.csv") - 1))
