@@ -15,6 +15,7 @@ namespace verge::sched {
 
 struct SchedulerCore::TaskState {
   bool alive = false;
+  bool grant_reader = false;  // matched (only with config.require_grant_reader)
   std::map<std::string, PerformanceProfile> overall;  // by policy
   std::optional<PerformanceProfile> conditional;
   double conditional_received_s = 0.0;
@@ -101,6 +102,10 @@ const PerformanceProfile* SchedulerCore::PlanningProfileOf(const TaskState& ts, 
       (!serving || ts.conditional->policy == serving->policy))
     return &*ts.conditional;
   return serving;
+}
+
+bool SchedulerCore::Plannable(const TaskState& ts) const {
+  return ts.alive && (ts.grant_reader || !cfg_.require_grant_reader);
 }
 
 const PerformanceProfile* SchedulerCore::PlanningProfile(const std::string& task, double now_s) const {
@@ -197,6 +202,13 @@ void SchedulerCore::OnLivelinessLost(const std::string& task, double now_s) {
   Plan(now_s, "liveliness");
 }
 
+void SchedulerCore::SetGrantReader(const std::string& task, bool matched, double now_s) {
+  const auto it = tasks_.find(task);
+  if (it == tasks_.end() || it->second->grant_reader == matched) return;
+  it->second->grant_reader = matched;
+  if (cfg_.require_grant_reader && it->second->alive) Plan(now_s, matched ? "grant-reader" : "grant-reader-lost");
+}
+
 void SchedulerCore::OnTime(double now_s) {
   const double len = cfg_.frame_length_s();
   // Tolerates rounding: n * len and start + len may differ in the last bit.
@@ -247,7 +259,7 @@ void SchedulerCore::Plan(double now_s, const char* why) {
   // Tasks that are gone: withdraw grants not started, cut running ones.
   for (TaskPlan& tp : fr.tasks) {
     const auto it = tasks_.find(tp.task);
-    const bool live = it != tasks_.end() && it->second->alive && PlanningProfileOf(*it->second, now_s);
+    const bool live = it != tasks_.end() && Plannable(*it->second) && PlanningProfileOf(*it->second, now_s);
     if (live || !tp.active) continue;
     tp.active = false;
     if (!tp.grant) continue;
@@ -272,7 +284,7 @@ void SchedulerCore::Plan(double now_s, const char* why) {
   };
   std::vector<Entry> entries;
   for (const auto& [name, ts] : tasks_) {
-    if (!ts->alive) continue;
+    if (!Plannable(*ts)) continue;
     const PerformanceProfile* prof = PlanningProfileOf(*ts, now_s);
     if (!prof) continue;
     const size_t plan_index = plan_of(name);

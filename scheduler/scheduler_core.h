@@ -59,6 +59,12 @@ struct SchedulerConfig {
   // first grant then starts that much in the past). 0 on a virtual clock.
   double frame_start_tolerance_slots = 0.0;
   uint32_t epoch = 1;
+  // Plan a task only while its grant reader is known to be matched
+  // (SetGrantReader). The scheduler process sets it: a grant written before
+  // the grant writer matched the task's reader is lost (the grant topic is
+  // volatile). Off (every live task is planned) on a virtual clock. Not a
+  // YAML key.
+  bool require_grant_reader = false;
   // Reads the keys of a `scheduler:` map (all optional; unknown keys are
   // errors naming `where`): horizon_slots, period_s, policy, utility,
   // use_conditional_profiles, max_k, calibration_margin,
@@ -164,6 +170,11 @@ class SchedulerCore {
   void OnTaskJoined(const std::string& task, double now_s);
   void OnTaskLeft(const std::string& task, double now_s);       // forgets its profiles
   void OnLivelinessLost(const std::string& task, double now_s); // keeps them for a return
+  // Whether the task's grant reader is matched (config.require_grant_reader):
+  // false withdraws its grants not started and cuts a running one, as a loss
+  // of liveliness does, but leaves the task alive (its requests and outcomes
+  // are still judged). Ignored for a task without a profile.
+  void SetGrantReader(const std::string& task, bool matched, double now_s);
   // Starts every frame whose start has passed (plans the latest of them).
   void OnTime(double now_s);
 
@@ -188,6 +199,7 @@ class SchedulerCore {
   struct GrantRecord;
   Verdict Reject(double now_s, const std::string& what, const std::string& task, const std::string& reason);
   const PerformanceProfile* PlanningProfileOf(const TaskState& ts, double now_s) const;
+  bool Plannable(const TaskState& ts) const;
   void Plan(double now_s, const char* why);
   void Issue(GrantRecord& g);
   void Summarise(FrameRecord& fr);

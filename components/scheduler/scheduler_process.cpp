@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 
 #include "common/atomic_file.h"
@@ -22,6 +23,7 @@
 #include "dds/grant_tracker.h"
 #include "dds/validate.h"
 #include "scheduler/frame_log.h"
+#include "scheduler/grant_reader_gate.h"
 
 namespace verge::sched {
 namespace {
@@ -36,8 +38,8 @@ constexpr double kPxPerColumn = 8.0;
 
 SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
-  RejectUnknownKeys(root, {"scheduler", "time_scale", "frames", "duration_s", "first_frame_s", "request_grace_s", "csv",
-                           "qos_profile", "clock_skew_tolerance_s"},
+  RejectUnknownKeys(root, {"scheduler", "time_scale", "frames", "duration_s", "first_frame_s", "request_grace_s",
+                           "grant_reader_report_s", "csv", "qos_profile", "clock_skew_tolerance_s"},
                     path);
   SchedulerProcessOptions o;
   o.scheduler = SchedulerConfig::FromYaml(root["scheduler"], path + ": scheduler");
@@ -49,6 +51,8 @@ SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& pat
       RequireInRange(YamlGet<double>(root, "first_frame_s", path, o.first_frame_s), 0, 3600, path + ": first_frame_s");
   o.request_grace_s =
       RequireInRange(YamlGet<double>(root, "request_grace_s", path, o.request_grace_s), 0, 600, path + ": request_grace_s");
+  o.grant_reader_report_s = RequireInRange(YamlGet<double>(root, "grant_reader_report_s", path, o.grant_reader_report_s),
+                                           0, 3600, path + ": grant_reader_report_s");
   o.csv_path = YamlGet<std::string>(root, "csv", path, o.csv_path);
   o.qos_profile = YamlGet<std::string>(root, "qos_profile", path, o.qos_profile);
   o.clock_skew_tolerance_s = dds::CheckClockSkewTolerance(
@@ -73,6 +77,9 @@ struct SchedulerProcess::Impl {
     EventLoop::TimerId timer = 0;
   };
   std::map<std::string, Pending> pending_requests;  // waiting for the task's first profile
+  GrantReaderGate gate;  // which tasks the grant writer reaches (loop thread; clock seconds)
+  EventLoop::TimerId report_timer = 0;
+  double report_at = 0;
   std::atomic<int64_t> rejected_samples{0};
   bool stopping = false;
   dds::ClockSkewMonitor skew;  // the tasks' timestamps (DDS threads)
@@ -88,6 +95,7 @@ struct SchedulerProcess::Impl {
       : opt(std::move(o)),
         loop(EventLoop::MakeReal(opt.time_scale)),
         core(Config(opt)),
+        gate(opt.grant_reader_report_s * opt.time_scale),
         skew(dds::ClockSkewOptions{.tolerance_s = opt.clock_skew_tolerance_s}) {}
 
   static SchedulerConfig Config(const SchedulerProcessOptions& o) {
@@ -100,6 +108,7 @@ struct SchedulerProcess::Impl {
     // millisecond is not a concern).
     c.epoch = static_cast<uint32_t>(static_cast<uint64_t>(UnixTimeNow() * 1000.0) & 0xffffffffULL);
     if (c.epoch == 0) c.epoch = 1;
+    c.require_grant_reader = true;  // grants only to tasks whose grant reader matched (the gate)
     return c;
   }
 
@@ -143,12 +152,56 @@ struct SchedulerProcess::Impl {
     task_writers[task].insert(writer);
   }
 
+  // Hands the gate's changes to the core (which re-plans) and arms the
+  // report of tasks waiting too long for their grant reader.
+  void SyncGate() {
+    const double now = loop->Now();
+    for (const std::string& task : gate.TakeChanged()) {
+      const bool reachable = gate.Reachable(task);
+      if (reachable) {
+        Log()->info("grant reader matched task={}", task);
+      } else {
+        Log()->warn("grant reader lost task={} msg=\"no grants until one matches again\"", task);
+      }
+      core.SetGrantReader(task, reachable, now);
+    }
+    const std::optional<double> next = gate.next_report_s();
+    if (next && (report_timer == 0 || *next < report_at)) {
+      if (report_timer) loop->Cancel(report_timer);
+      report_at = *next;
+      report_timer = loop->CallAt(std::max(*next, now), [this] { ReportGrantReaderWaits(); });
+    }
+  }
+
+  void ReportGrantReaderWaits() {
+    report_timer = 0;
+    const std::vector<std::string> live = core.live_tasks();
+    for (const auto& o : gate.TakeOverdue(loop->Now())) {
+      // A task that is not alive any more (its writers were lost too) has had its own message.
+      if (std::find(live.begin(), live.end(), o.task) == live.end()) continue;
+      ++summary.grant_reader_waits;
+      Log()->warn("no grant reader task={} waited_s={:.2f} msg=\"not granted until its grant reader matches\"", o.task,
+                  o.waited_s / opt.time_scale);
+    }
+    SyncGate();
+  }
+
+  void OnGrantReader(const dds::MatchEvent& e) {
+    gate.OnGrantReader(e.peer, e.matched, loop->Now());
+    SyncGate();
+    Pump();
+  }
+
   void OnProfile(const PerformanceProfile& p, const std::string& writer, double source_unix_s) {
     const double now = loop->Now();
     const Verdict v = core.OnProfile(p, now, std::min(now, FromUnix(source_unix_s)));
     CountCoreVerdict(v);
     if (v.accepted) {
       Remember(writer, p.task);
+      gate.OnProfileWriter(p.task, writer, now);
+      SyncGate();
+      // Always: the core forgets a task that left, the gate does not.
+      core.SetGrantReader(p.task, gate.Reachable(p.task), now);
       if (auto it = pending_requests.find(p.task); it != pending_requests.end()) {
         loop->Cancel(it->second.timer);
         const TaskRequest r = it->second.request;
@@ -277,7 +330,9 @@ struct SchedulerProcess::Impl {
     po.profile = opt.qos_profile;
     po.name = "scheduler";
     participant = std::make_unique<dds::Participant>(po);
-    grants = std::make_unique<dds::Writer<dds::msg::CycleGrant>>(*participant);
+    dds::Writer<dds::msg::CycleGrant>::Options grant_options;
+    grant_options.on_matched = [this](const dds::MatchEvent& e) { loop->Post([this, e] { OnGrantReader(e); }); };
+    grants = std::make_unique<dds::Writer<dds::msg::CycleGrant>>(*participant, std::move(grant_options));
     auto on_rejected = [this](const std::string&) { ++rejected_samples; };
     auto liveliness = [this](const dds::LivelinessEvent& e) { loop->Post([this, e] { OnLiveliness(e); }); };
     const int max_budgets = std::min(opt.scheduler.max_k, static_cast<int>(dds::msg::kMaxBudgets));
@@ -369,9 +424,10 @@ SchedulerRunSummary SchedulerProcess::run() {
   std::string flagged;
   for (const auto& t : m.summary.calibration_flagged) flagged += (flagged.empty() ? "" : ",") + t;
   Log()->info("stop frames={} grants_published={} grant_write_failures={} outcomes={} rejected_samples={} "
-              "rejected_by_core={} predicted_utility_mean={:.4f} realised_utility_mean={:.4f} calibration_flagged={}",
+              "rejected_by_core={} grant_reader_waits={} predicted_utility_mean={:.4f} realised_utility_mean={:.4f} "
+              "calibration_flagged={}",
               m.summary.frames, m.summary.grants_published, m.summary.grant_write_failures, m.summary.outcomes_accepted,
-              m.summary.rejected_samples, m.summary.rejected_by_core,
+              m.summary.rejected_samples, m.summary.rejected_by_core, m.summary.grant_reader_waits,
               m.summary.frames ? m.summary.predicted_sum / double(m.summary.frames) : 0.0,
               m.summary.frames ? m.summary.realised_sum / double(m.summary.frames) : 0.0, flagged.empty() ? "-" : flagged);
   for (const auto& line : m.skew.Summary()) Log()->info("clock {}", line);

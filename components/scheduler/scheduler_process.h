@@ -20,6 +20,16 @@
 // instance means the task left. A request that arrives before its task's
 // first profile (the two topics are not ordered) waits `request_grace_s`
 // wall seconds for it and is then rejected as from an unknown task.
+//
+// Grant readers: a task is granted cycles only while the grant writer has
+// matched a grant reader of the DDS participant its samples come from
+// (scheduler/grant_reader_gate.h): a grant written before that match would
+// be lost (the grant topic is volatile), which once happened to a component
+// whose first profile arrived within milliseconds of its reader's creation.
+// A task waiting for its reader longer than `grant_reader_report_s` wall
+// seconds is logged (`no grant reader task=...`) and counted; it keeps
+// waiting. A task whose last grant reader goes away is not granted until one
+// matches again.
 #pragma once
 
 #include <atomic>
@@ -38,6 +48,7 @@ struct SchedulerProcessOptions {
   double duration_s = 0.0;       // stop after this many wall seconds (0: no limit)
   double first_frame_s = 1.0;    // clock time of frame 0 (time for discovery)
   double request_grace_s = 2.0;  // wall seconds a request waits for its task's profile
+  double grant_reader_report_s = 2.0;  // wall seconds a task waits for its grant reader before it is logged
   std::string csv_path;          // frame log (CSV), "" none
   int domain_id = 0;
   std::string qos_profile = "loopback";
@@ -47,7 +58,7 @@ struct SchedulerProcessOptions {
 
   // Reads a scheduler YAML file (deploy/config/scheduler.yaml): `scheduler:`
   // (SchedulerConfig::FromYaml) and time_scale, frames, duration_s,
-  // first_frame_s, request_grace_s, csv, qos_profile. Relative `csv` paths
+  // first_frame_s, request_grace_s, grant_reader_report_s, csv, qos_profile. Relative `csv` paths
   // are relative to the working folder. Throws InputError naming the file and key.
   static SchedulerProcessOptions FromYaml(const std::string& path);
 };
@@ -60,6 +71,7 @@ struct SchedulerRunSummary {
   int64_t outcomes_accepted = 0;
   int64_t rejected_samples = 0;  // refused by DDS validation (bad fields)
   int64_t rejected_by_core = 0;  // refused by the core (unknown task or grant, k > max_k, ...)
+  int64_t grant_reader_waits = 0;  // live tasks logged as waiting grant_reader_report_s for their grant reader
   double predicted_sum = 0, realised_sum = 0;
   std::vector<std::string> calibration_flagged;
 };

@@ -649,13 +649,11 @@ TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewS
   const size_t moves_before = rig.SetPoints(va, 0, t_kill).size();
   EXPECT_GT(moves_before, 0u);  // the tap does see moves when there are grants
   // Grants issued before the kill still run (the component needs no
-  // scheduler for them); wait for their outcomes: the one under way and those
-  // that start after it. (Not the earlier ones: a grant issued just as the
-  // component published its profiles can miss its grant reader, not yet
-  // matched; docs/RELIABILITY.md "Faults: processes".)
-  std::vector<Seen<dds::msg::CycleGrant>> issued;
-  for (const auto& g : rig.obs->Grants(rig.vergence))
-    if (g.sample.start_unix_s() >= running->start_unix_s()) issued.push_back(g);
+  // scheduler for them); every one of them gets its outcome, the first ones
+  // included (the scheduler grants a task only once its grant writer matched
+  // the task's grant reader; before that fix a grant issued just as the
+  // component published its profiles could miss the reader).
+  const auto issued = rig.obs->Grants(rig.vergence);
   double t_last = t_kill;
   ASSERT_TRUE(WaitUntil([&] {
     t_last = t_kill;

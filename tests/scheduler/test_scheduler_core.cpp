@@ -292,5 +292,69 @@ TEST(Utility, ExpressionOfRateAndAccuracy) {
   }
 }
 
+// The scheduler process's gating (SchedulerConfig::require_grant_reader): a
+// task is planned only while its grant reader is known to be matched.
+const std::vector<double> kShort = {0.5, 0.67, 0.75, 0.8, 0.83};
+SchedulerConfig GatedConfig() {
+  SchedulerConfig c = Config();
+  c.require_grant_reader = true;
+  return c;
+}
+
+TEST(SchedulerCoreGrantReader, NoGrantBeforeTheReaderMatchedThenAGrantAtOnce) {
+  SchedulerCore core(GatedConfig());
+  core.OnTime(0.0);
+  ASSERT_TRUE(core.OnProfile(Profile("a", kShort), 0.5).accepted);
+  EXPECT_TRUE(core.TakeGrants().empty());  // alive, but no reader yet
+  EXPECT_EQ(core.live_tasks(), std::vector<std::string>{"a"});
+  // Its requests are judged all the same.
+  EXPECT_TRUE(core.OnRequest({.task = "a", .weight = 2.0}, 0.6).accepted);
+  EXPECT_FALSE(core.OnRequest({.task = "a", .max_k = 500}, 0.6).accepted);
+  EXPECT_TRUE(core.TakeGrants().empty());
+  core.SetGrantReader("a", true, 0.7);
+  const auto gs = core.TakeGrants();
+  const CycleGrant* a = Find(gs, "a");
+  ASSERT_NE(a, nullptr);
+  EXPECT_GT(a->cycles, 0);
+  EXPECT_GE(a->start_s, 1.0);  // the next slot
+  core.SetGrantReader("a", true, 0.8);  // no change, no revision
+  EXPECT_TRUE(core.TakeGrants().empty());
+}
+
+TEST(SchedulerCoreGrantReader, LostReaderWithdrawsTheGrantAndTheTaskWaitsForTheNextMatch) {
+  SchedulerCore core(GatedConfig());
+  for (const char* t : {"a", "b"}) {
+    ASSERT_TRUE(core.OnProfile(Profile(t, kShort), 0).accepted);
+    core.SetGrantReader(t, true, 0);
+  }
+  core.OnTime(0.0);
+  const auto first = core.TakeGrants();
+  const CycleGrant* b0 = Find(first, "b");
+  ASSERT_TRUE(Find(first, "a") && b0);
+  ASSERT_GT(b0->start_s, 0.5);  // b runs second: not started at 0.5
+  core.SetGrantReader("b", false, 0.5);
+  const auto rev = core.TakeGrants();
+  const CycleGrant* b = Find(rev, "b");
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(b->id, b0->id);
+  EXPECT_EQ(b->cycles, 0);  // withdrawn
+  EXPECT_EQ(core.live_tasks().size(), 2u);  // still alive: only unreachable
+  core.OnTime(10.0);
+  const auto next = core.TakeGrants();
+  EXPECT_EQ(Find(next, "b"), nullptr);
+  ASSERT_NE(Find(next, "a"), nullptr);
+  core.SetGrantReader("b", true, 10.5);
+  const auto back = core.TakeGrants();
+  ASSERT_NE(Find(back, "b"), nullptr);
+  EXPECT_GT(Find(back, "b")->cycles, 0);
+}
+
+TEST(SchedulerCoreGrantReader, WithoutTheOptionEveryLiveTaskIsPlanned) {
+  SchedulerCore core(Config());  // require_grant_reader off
+  ASSERT_TRUE(core.OnProfile(Profile("a", kShort), 0).accepted);
+  core.OnTime(0.0);
+  EXPECT_NE(Find(core.TakeGrants(), "a"), nullptr);
+}
+
 }  // namespace
 }  // namespace verge::sched

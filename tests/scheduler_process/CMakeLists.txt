@@ -2,7 +2,7 @@
 # task executables as child processes, each test on its own DDS domain.
 if(VERGE_WITH_DDS)
   verge_add_test(test_scheduler_process
-    SOURCES test_scheduler_process.cpp
+    SOURCES test_scheduler_process.cpp test_grant_start_race.cpp
     LIBS verge_scheduler verge_dds
     LABELS dds multiprocess
     TIMEOUT 120)

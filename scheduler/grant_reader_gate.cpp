@@ -1,0 +1,98 @@
+#include "scheduler/grant_reader_gate.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "common/yaml_util.h"
+
+namespace verge::sched {
+namespace {
+
+constexpr size_t kGuidHexDigits = 32;    // 12-byte prefix + 4-byte entity id
+constexpr size_t kPrefixHexDigits = 24;  // the participant's GUID prefix
+
+}  // namespace
+
+GrantReaderGate::GrantReaderGate(double report_after_s) : report_after_s_(report_after_s) {
+  RequireInRange(report_after_s, 0, 1e9, "grant reader gate: report_after_s");
+}
+
+std::string GrantReaderGate::ParticipantOf(const std::string& guid) {
+  if (guid.size() != kGuidHexDigits) return {};
+  if (!std::all_of(guid.begin(), guid.end(), [](unsigned char c) { return std::isxdigit(c) != 0; })) return {};
+  return guid.substr(0, kPrefixHexDigits);
+}
+
+void GrantReaderGate::Update(const std::string& name, Task& task, double now_s) {
+  const bool reachable = readers_.count(task.participant) != 0;
+  if (reachable == task.reachable) return;
+  task.reachable = reachable;
+  changed_.insert(name);
+  if (!reachable) {
+    task.waiting_since_s = now_s;
+    task.reported = false;
+  }
+}
+
+void GrantReaderGate::OnProfileWriter(const std::string& task, const std::string& writer_guid, double now_s) {
+  const std::string participant = ParticipantOf(writer_guid);
+  if (participant.empty()) return;
+  auto [it, inserted] = tasks_.try_emplace(task);
+  Task& t = it->second;
+  if (!inserted && t.participant == participant) return;
+  t.participant = participant;
+  if (!t.reachable) {
+    // First seen, or another participant while still waiting (a restart): a new wait.
+    t.waiting_since_s = now_s;
+    t.reported = false;
+  }
+  Update(task, t, now_s);
+}
+
+void GrantReaderGate::OnGrantReader(const std::string& reader_guid, bool matched, double now_s) {
+  const std::string participant = ParticipantOf(reader_guid);
+  if (participant.empty()) return;
+  if (matched) {
+    readers_[participant].insert(reader_guid);
+  } else {
+    auto it = readers_.find(participant);
+    if (it == readers_.end()) return;
+    it->second.erase(reader_guid);
+    if (it->second.empty()) readers_.erase(it);
+  }
+  for (auto& [name, t] : tasks_)
+    if (t.participant == participant) Update(name, t, now_s);
+}
+
+bool GrantReaderGate::Reachable(const std::string& task) const {
+  const auto it = tasks_.find(task);
+  return it != tasks_.end() && it->second.reachable;
+}
+
+std::vector<std::string> GrantReaderGate::TakeChanged() {
+  std::vector<std::string> out(changed_.begin(), changed_.end());
+  changed_.clear();
+  return out;
+}
+
+std::vector<GrantReaderGate::Overdue> GrantReaderGate::TakeOverdue(double now_s) {
+  std::vector<Overdue> out;
+  for (auto& [name, t] : tasks_) {
+    if (t.reachable || t.reported || now_s - t.waiting_since_s < report_after_s_) continue;
+    t.reported = true;
+    out.push_back({name, now_s - t.waiting_since_s});
+  }
+  return out;
+}
+
+std::optional<double> GrantReaderGate::next_report_s() const {
+  std::optional<double> next;
+  for (const auto& [name, t] : tasks_) {
+    if (t.reachable || t.reported) continue;
+    const double due = t.waiting_since_s + report_after_s_;
+    if (!next || due < *next) next = due;
+  }
+  return next;
+}
+
+}  // namespace verge::sched

@@ -1,0 +1,84 @@
+// GrantReaderGate: which tasks the scheduler's grant writer can reach (issue 9).
+//
+// The grant topic is volatile: a grant written before the grant writer has
+// matched a task's grant reader never reaches that reader. A task announces
+// itself with its profile, typically a few milliseconds after creating its
+// grant reader, and Fast DDS discovers the two endpoints in no fixed order,
+// so a grant planned on the first profile could miss the reader (seen once in
+// 8 runs of the fault tests: docs/RELIABILITY.md, "Faults: processes").
+//
+// The gate joins the two topics by DDS participant. An endpoint GUID is 32
+// hex digits (HandleToString of dds/endpoint.h); its first 24 are the GUID
+// prefix of its participant. A task is *reachable* while the grant writer has
+// matched at least one grant reader of the participant that wrote the task's
+// latest accepted profile. The scheduler grants reachable tasks only
+// (SchedulerCore::SetGrantReader). A task whose reader goes away (its process
+// died, or it deleted the reader) is not granted again until a reader of its
+// participant matches; a task whose profiles now come from another
+// participant (a process restarted faster than the old one's lease) waits
+// for a reader of the new one, not the old one's (lost, not yet unmatched).
+// Only profiles move a task: they make it a task for the core, and an
+// accepted request or outcome naming a task may come from anyone.
+//
+// Bound: waiting for a reader is never silent. An unreachable task that has
+// waited `report_after_s` is returned once by TakeOverdue() (the scheduler
+// logs a warning and counts it); it still gets no grant until a reader
+// matches, since a grant it cannot receive would be a lost outcome. A wait
+// starts when the task's first profile arrives, when it loses its last
+// reader, and when its profiles start coming from another participant.
+//
+// Pure bookkeeping: no DDS, one thread, times on the caller's clock.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace verge::sched {
+
+class GrantReaderGate {
+ public:
+  // `report_after_s` >= 0, on the clock of the times passed below.
+  explicit GrantReaderGate(double report_after_s);
+
+  // The participant part (GUID prefix, 24 hex digits) of an endpoint GUID of
+  // 32 hex digits; "" for anything else.
+  static std::string ParticipantOf(const std::string& endpoint_guid);
+
+  // An accepted profile of `task` came from the writer `writer_guid`.
+  void OnProfileWriter(const std::string& task, const std::string& writer_guid, double now_s);
+  // The grant writer matched (`matched`) or lost the reader `reader_guid`.
+  void OnGrantReader(const std::string& reader_guid, bool matched, double now_s);
+
+  bool Reachable(const std::string& task) const;
+  // Tasks whose reachability changed since the last call, each once, in name order.
+  std::vector<std::string> TakeChanged();
+
+  struct Overdue {
+    std::string task;
+    double waited_s = 0;
+  };
+  // Unreachable tasks whose current wait reached `report_after_s` and was
+  // not reported yet; each wait is reported once.
+  std::vector<Overdue> TakeOverdue(double now_s);
+  // When the next unreported wait becomes overdue; nullopt if none.
+  std::optional<double> next_report_s() const;
+
+ private:
+  struct Task {
+    std::string participant;  // of its latest accepted profile
+    bool reachable = false;
+    double waiting_since_s = 0;
+    bool reported = false;
+  };
+  void Update(const std::string& name, Task& task, double now_s);
+
+  double report_after_s_;
+  std::map<std::string, Task> tasks_;
+  std::map<std::string, std::set<std::string>> readers_;  // participant -> its matched grant readers
+  std::set<std::string> changed_;
+};
+
+}  // namespace verge::sched

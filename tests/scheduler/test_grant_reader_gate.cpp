@@ -1,0 +1,141 @@
+// GrantReaderGate (no DDS): a task is reachable only while the grant writer
+// has matched a grant reader of its latest profile's participant. The core's
+// side (SchedulerConfig::require_grant_reader) is in test_scheduler_core.cpp.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "scheduler/grant_reader_gate.h"
+
+namespace verge::sched {
+namespace {
+
+// Endpoint GUIDs as HandleToString prints them: 24 hex digits of participant
+// prefix, then 8 of entity id.
+const std::string kComponent = "010f3a2b11220000aabbccdd";
+const std::string kRestarted = "010f3a2b11220000aabbccee";
+const std::string kObserver = "010f3a2b1122000011111111";
+std::string Endpoint(const std::string& participant, const std::string& entity) { return participant + entity; }
+const std::string kProfileWriter = Endpoint(kComponent, "00000102");
+const std::string kGrantReader = Endpoint(kComponent, "00000207");
+
+TEST(SchedulerGrantReaderGate, ParticipantIsTheGuidPrefixOfAnEndpoint) {
+  EXPECT_EQ(GrantReaderGate::ParticipantOf(kProfileWriter), kComponent);
+  EXPECT_EQ(GrantReaderGate::ParticipantOf(kGrantReader), kComponent);
+  EXPECT_EQ(GrantReaderGate::ParticipantOf(""), "");
+  EXPECT_EQ(GrantReaderGate::ParticipantOf(kComponent), "");  // too short
+  EXPECT_EQ(GrantReaderGate::ParticipantOf(kProfileWriter + "00"), "");
+  EXPECT_EQ(GrantReaderGate::ParticipantOf(Endpoint(kComponent, "0000010g")), "");
+}
+
+// The race of docs/RELIABILITY.md: the profile arrives before the grant
+// writer matched the reader created just before it. Reachable only once both are known.
+TEST(SchedulerGrantReaderGate, ProfileBeforeItsReaderMatchedIsNotReachableUntilTheMatch) {
+  GrantReaderGate gate(2.0);
+  gate.OnProfileWriter("vergence", kProfileWriter, 0.0);
+  EXPECT_FALSE(gate.Reachable("vergence"));
+  EXPECT_TRUE(gate.TakeChanged().empty());  // unknown -> unreachable is no change
+  gate.OnGrantReader(Endpoint(kObserver, "00000207"), true, 0.01);  // someone else's reader
+  EXPECT_FALSE(gate.Reachable("vergence"));
+  gate.OnGrantReader(kGrantReader, true, 0.02);
+  EXPECT_TRUE(gate.Reachable("vergence"));
+  EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
+  EXPECT_TRUE(gate.TakeChanged().empty());
+  EXPECT_FALSE(gate.Reachable("other"));
+}
+
+TEST(SchedulerGrantReaderGate, ReaderMatchedBeforeTheProfileIsReachableAtOnce) {
+  GrantReaderGate gate(2.0);
+  gate.OnGrantReader(kGrantReader, true, 0.0);
+  gate.OnProfileWriter("vergence", kProfileWriter, 0.1);
+  EXPECT_TRUE(gate.Reachable("vergence"));
+  EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
+  EXPECT_FALSE(gate.next_report_s().has_value());
+  // More profiles from the same participant change nothing.
+  gate.OnProfileWriter("vergence", Endpoint(kComponent, "00000302"), 0.2);
+  EXPECT_TRUE(gate.Reachable("vergence"));
+  EXPECT_TRUE(gate.TakeChanged().empty());
+}
+
+TEST(SchedulerGrantReaderGate, UnmatchedReaderMakesTheTaskUnreachableUntilAReaderMatchesAgain) {
+  GrantReaderGate gate(2.0);
+  gate.OnGrantReader(kGrantReader, true, 0.0);
+  const std::string second_reader = Endpoint(kComponent, "00000407");
+  gate.OnGrantReader(second_reader, true, 0.0);
+  gate.OnProfileWriter("vergence", kProfileWriter, 0.0);
+  gate.TakeChanged();
+  gate.OnGrantReader(kGrantReader, false, 1.0);  // one of two readers left
+  EXPECT_TRUE(gate.Reachable("vergence"));
+  gate.OnGrantReader(second_reader, false, 1.5);  // the last one: the component died
+  EXPECT_FALSE(gate.Reachable("vergence"));
+  EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
+  gate.OnGrantReader(second_reader, false, 1.6);  // a repeated loss is nothing
+  EXPECT_TRUE(gate.TakeChanged().empty());
+  gate.OnGrantReader(kGrantReader, true, 3.0);
+  EXPECT_TRUE(gate.Reachable("vergence"));
+  EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
+}
+
+// A component restarted faster than the old one's lease: its new profiles
+// come from a new participant whose reader has not matched yet, while the old
+// (dead) participant's reader is still matched. The task waits for the new one.
+TEST(SchedulerGrantReaderGate, ProfilesFromANewParticipantWaitForItsReaderNotTheOldOne) {
+  GrantReaderGate gate(2.0);
+  gate.OnGrantReader(kGrantReader, true, 0.0);
+  gate.OnProfileWriter("vergence", kProfileWriter, 0.0);
+  ASSERT_TRUE(gate.Reachable("vergence"));
+  gate.TakeChanged();
+  gate.OnProfileWriter("vergence", Endpoint(kRestarted, "00000102"), 5.0);
+  EXPECT_FALSE(gate.Reachable("vergence"));
+  EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
+  ASSERT_TRUE(gate.next_report_s().has_value());
+  EXPECT_DOUBLE_EQ(*gate.next_report_s(), 7.0);  // the wait starts at the new profile
+  gate.OnGrantReader(Endpoint(kRestarted, "00000207"), true, 5.1);
+  EXPECT_TRUE(gate.Reachable("vergence"));
+  gate.OnGrantReader(kGrantReader, false, 6.0);  // the old lease expires: no matter
+  EXPECT_TRUE(gate.Reachable("vergence"));
+  EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
+}
+
+// Bounded: a wait is reported once after report_after_s, the task still unreachable.
+TEST(SchedulerGrantReaderGate, AWaitLongerThanTheBoundIsReportedOncePerWait) {
+  GrantReaderGate gate(2.0);
+  gate.OnProfileWriter("lonely", kProfileWriter, 10.0);
+  gate.OnProfileWriter("other", Endpoint(kObserver, "00000102"), 11.0);
+  ASSERT_TRUE(gate.next_report_s().has_value());
+  EXPECT_DOUBLE_EQ(*gate.next_report_s(), 12.0);
+  EXPECT_TRUE(gate.TakeOverdue(11.9).empty());
+  auto overdue = gate.TakeOverdue(12.5);
+  ASSERT_EQ(overdue.size(), 1u);
+  EXPECT_EQ(overdue[0].task, "lonely");
+  EXPECT_DOUBLE_EQ(overdue[0].waited_s, 2.5);
+  EXPECT_FALSE(gate.Reachable("lonely"));
+  EXPECT_DOUBLE_EQ(*gate.next_report_s(), 13.0);  // "other" next
+  overdue = gate.TakeOverdue(20.0);
+  ASSERT_EQ(overdue.size(), 1u);
+  EXPECT_EQ(overdue[0].task, "other");
+  EXPECT_TRUE(gate.TakeOverdue(30.0).empty());  // each wait once
+  EXPECT_FALSE(gate.next_report_s().has_value());
+  // Matched, then lost: a new wait, reported again.
+  gate.OnGrantReader(kGrantReader, true, 31.0);
+  EXPECT_TRUE(gate.Reachable("lonely"));
+  EXPECT_TRUE(gate.TakeOverdue(40.0).empty());
+  gate.OnGrantReader(kGrantReader, false, 41.0);
+  EXPECT_TRUE(gate.TakeOverdue(42.9).empty());
+  overdue = gate.TakeOverdue(43.0);
+  ASSERT_EQ(overdue.size(), 1u);
+  EXPECT_EQ(overdue[0].task, "lonely");
+}
+
+TEST(SchedulerGrantReaderGate, NonGuidsAreIgnored) {
+  GrantReaderGate gate(1.0);
+  gate.OnProfileWriter("t", "not-a-guid", 0);
+  gate.OnGrantReader("also-not", true, 0);
+  EXPECT_FALSE(gate.Reachable("t"));
+  EXPECT_FALSE(gate.next_report_s().has_value());
+  EXPECT_THROW(GrantReaderGate(-1.0), std::exception);
+}
+
+}  // namespace
+}  // namespace verge::sched
