@@ -44,7 +44,14 @@ struct FoveaConfig {
   // Added by the vision part of issue 2 (defaults documented in docs/VISION.md):
   double sigma_cells = 0.5;       // filter sigma as a fraction of a cell side (4 level px here)
   double min_feature_rms = 0.05;  // a column vector whose RMS (mean removed) is below this is flat
-  int column_samples = 2;  // grid offsets scored per column (evenly spaced inside it); 1 = its centre only
+  // Added by issue 5 (docs/VISION.md "Columns counted from the peak"): true
+  // scores every integer offset and counts the columns from the best one (p'
+  // is the best window one, two, ... columns away from the peak), so whether
+  // p and p' are adjacent does not depend on where the peak falls inside its
+  // column. false: the fixed column grid, each column scored at
+  // `column_samples` offsets (the behaviour before issue 5).
+  bool peak_aligned_columns = true;
+  int column_samples = 2;  // fixed grid only: offsets scored per column (evenly spaced inside it); 1 = its centre only
   // Weight of level l's features in a column vector: level_gain^l. Above 1
   // the coarse levels, whose responses vary slowly with the offset, count
   // more: the score curve becomes smoother around the best column, so p' is

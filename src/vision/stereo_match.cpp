@@ -43,6 +43,94 @@ void CheckImage(const cv::Mat& m, const std::string& name) {
   if (m.type() != CV_8UC1) throw InputError(name, "expected an 8-bit single-channel (gray) image");
 }
 
+// Columns counted from the peak (FoveaConfig::peak_aligned_columns). Every
+// integer offset c in [-R - 1, R + 1], R = K cell + cell / 2 - 1, is scored;
+// the peak c* is the best offset in [-R, R]. Window j != 0 holds the offsets
+// whose distance from the peak rounds (half away from zero) to j columns,
+// c - c* in [j cell - cell / 2, j cell + cell / 2 - 1] for j > 0 and its
+// mirror image for j < 0, inside [-R, R]; its score is its best offset's.
+// p_col is the fixed column nearest to the peak (lround(c* / cell)), p2_col =
+// p_col + j2 with j2 the best window, reliable when |j2| == 1: whatever the
+// peak's phase inside its column, p' competes against the peak's own shoulder
+// cell / 2 .. 3 cell / 2 - 1 px away.
+template <typename ScoreAt>
+MatchResult MatchPeakAligned(const FoveaLayout& lay, ScoreAt& score_at, MatchTrace* trace) {
+  const FoveaConfig& cfg = lay.config();
+  const int cell = cfg.cell_px;
+  const int k_max = cfg.search_px / cell;
+  const int reach = k_max * cell + cell / 2 - 1;  // R
+  const int lo = std::max(-lay.max_offset_px(), -reach - 1), hi = std::min(lay.max_offset_px(), reach + 1);
+  std::vector<double> dense(hi - lo + 1);
+  for (int c = lo; c <= hi; ++c) dense[c - lo] = score_at(c);
+  auto at = [&](int c) { return dense[c - lo]; };
+
+  MatchResult r;
+  r.column_px = cell;
+  int peak = 0;
+  double top = kNaN;
+  for (int c = -reach; c <= reach; ++c) {
+    const double v = at(c);
+    if (!std::isnan(v) && (std::isnan(top) || v > top)) top = v, peak = c;
+  }
+  // Distance from the peak in columns, rounded half away from zero (mirror-symmetric windows).
+  auto window_of = [&](int c) {
+    const int d = c - peak;
+    return d >= 0 ? (d + cell / 2) / cell : -((-d + cell / 2) / cell);
+  };
+  const int j_lo = window_of(-reach), j_hi = window_of(reach);
+  std::vector<double> windows(j_hi - j_lo + 1, kNaN);
+  for (int c = -reach; c <= reach; ++c) {
+    const double v = at(c);
+    double& w = windows[window_of(c) - j_lo];
+    if (!std::isnan(v) && (std::isnan(w) || v > w)) w = v;
+  }
+  int j2 = 0;
+  double s2 = kNaN;
+  for (int j = j_lo; j <= j_hi; ++j) {
+    const double w = windows[j - j_lo];
+    if (j != 0 && !std::isnan(w) && (std::isnan(s2) || w > s2)) s2 = w, j2 = j;
+  }
+  const int p_col = static_cast<int>(std::lround(double(peak) / cell));
+  if (trace) {
+    trace->columns.clear();
+    trace->scores.clear();
+    trace->sample_offsets_px.clear();
+    trace->sample_scores.clear();
+    trace->fine_offsets_px.clear();
+    trace->fine_scores.clear();
+    for (int k = -k_max; k <= k_max; ++k) {
+      trace->columns.push_back(k);
+      const int j = k - p_col;  // the window j columns from the peak, drawn at column k
+      trace->scores.push_back(!std::isnan(top) && j >= j_lo && j <= j_hi ? windows[j - j_lo] : kNaN);
+    }
+    for (int c = lo; c <= hi; ++c) {
+      trace->sample_offsets_px.push_back(c);
+      trace->sample_scores.push_back(at(c));
+    }
+    for (int c = std::max(lo, peak - (cell - 1)); c <= std::min(hi, peak + (cell - 1)); ++c) {
+      trace->fine_offsets_px.push_back(c);
+      trace->fine_scores.push_back(at(c));
+    }
+  }
+  if (std::isnan(top) || std::isnan(s2)) return r;  // fewer than two defined columns: no texture
+
+  r.textured = true;
+  r.p_col = p_col;
+  r.p2_col = p_col + j2;
+  r.score = top;
+  r.score2 = s2;
+  r.reliable = std::abs(j2) == 1;
+  // Refinement: a parabola through the peak and its two neighbours.
+  double delta = 0;
+  if (peak > lo && peak < hi) {
+    const double sm = at(peak - 1), sp = at(peak + 1);
+    const double denom = sm - 2 * top + sp;
+    if (!std::isnan(sm) && !std::isnan(sp) && denom < 0) delta = std::clamp(0.5 * (sm - sp) / denom, -0.5, 0.5);
+  }
+  r.p_px = peak + delta;
+  return r;
+}
+
 }  // namespace
 
 FovealMatcher::FovealMatcher(const FoveaConfig& config) : config_(config) { ValidateFoveaConfig(config_); }
@@ -93,12 +181,13 @@ MatchResult FovealMatcher::Match(const FovealImage& left, const FovealImage& rig
 
   MatchResult r;
   r.column_px = cell;
+  if (cfg.peak_aligned_columns) return MatchPeakAligned(lay, score_at, trace);
   // A column's score is the best NCC over its sample offsets, evenly spaced
   // inside the column (k * cell + d, |d| < cell / 2; d = 0 for one sample).
   const int samples = cfg.column_samples;
   std::vector<int> sample_d(samples);
   for (int j = 0; j < samples; ++j)
-    sample_d[j] = static_cast<int>(std::lround((j + 0.5) * cell / samples - cell / 2.0));
+    sample_d[j] = static_cast<int>(std::floor((j + 0.5) * cell / samples)) - cell / 2;
   std::vector<double> scores(2 * k_max + 1);
   std::vector<int> best_offset(2 * k_max + 1, 0);
   if (trace) {

@@ -19,19 +19,31 @@
 // world point imaged at x = cx + s in the left image and x = cx - s in the
 // right image has true offset s (disparity x_left - x_right = 2 s).
 //
-// The match, step by step:
-//  1. Coarse: for every column k in [-K, K], K = search_px / cell_px, score the
-//     column pair by the normalised cross-correlation (NCC) of the two
-//     concatenated column vectors (fovea.h) at `column_samples` offsets evenly
-//     spaced inside the column (default 2: c = k * cell_px -+ cell_px / 4; 1:
-//     the column centre only, as in the paper); the column's score is the best
-//     of them. p_col is the best column, p2_col the second best (any other).
-//  2. reliable (the paper's success bit, section 3 and 5.1): |p_col - p2_col| == 1
-//     and the image has texture (`textured`). Whether |p_col| <= 1 (the outcome
-//     the bit predicts) is a separate question the caller asks of p_col.
-//  3. Fine (refinement): NCC at every integer c within cell_px - 1 pixels of
-//     the best sample offset of column p_col, then a parabola through the best integer offset and its
-//     two neighbours gives p_px (sub-pixel; |p_px| <= search_px + cell_px - 1).
+// The match, step by step (FoveaConfig::peak_aligned_columns = true, the
+// default since issue 5):
+//  1. Coarse: score the symmetric pair by the normalised cross-correlation
+//     (NCC) of the two concatenated column vectors (fovea.h) at every integer
+//     offset c in [-R - 1, R + 1], R = K * cell_px + cell_px / 2 - 1,
+//     K = search_px / cell_px (-68..68 by default). The peak c* is the best
+//     offset in [-R, R]; p_col = lround(c* / cell_px), the column nearest to it.
+//  2. Columns are counted from the peak: window j holds the offsets whose
+//     distance from c* rounds (half away from zero) to j columns; p2_col =
+//     p_col + j2, where window j2 != 0 has the best score (its best offset's).
+//     reliable (the paper's success bit, section 3 and 5.1): |j2| == 1, i.e.
+//     |p_col - p2_col| == 1, and the image has texture (`textured`). Whatever
+//     the peak's phase inside its column, p' competes against the peak's own
+//     shoulder cell_px / 2 .. 3 cell_px / 2 - 1 px away (with a fixed grid a
+//     centred peak's neighbours were scored 6 px from it and lost to distant
+//     columns more often: converging made the bit worse). Whether |p_col| <= 1
+//     (the outcome the bit predicts) is a separate question the caller asks.
+//  3. Refinement: a parabola through c* and its two neighbours gives p_px
+//     (sub-pixel; |p_px| <= R + 0.5).
+// With peak_aligned_columns = false (the fixed grid of issue 2): each column
+// k in [-K, K] is scored at `column_samples` offsets evenly spaced inside it
+// (default 2: c = k * cell_px -+ cell_px / 4; 1: the column centre only, as in
+// the paper), p_col is the best column, p2_col the second best, reliable when
+// they are adjacent; the fine search scores every integer c within
+// cell_px - 1 of the best sample offset of column p_col and fits the parabola.
 //
 // A column vector whose RMS (mean removed) is below min_feature_rms (grey
 // levels, scale-normalised derivative units) is flat: its NCC is undefined and

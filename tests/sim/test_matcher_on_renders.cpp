@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
 #include <random>
 
 #include "sim/renderer.h"
@@ -118,4 +121,74 @@ TEST(MatcherOnRenders, NaturalScenesMeetTheAccuracyFiguresAndPeriodicAndLowContr
 }
 
 }  // namespace
+// Issue 5: the reliability bit against where the true offset falls, on
+// rendered photographs (the textured scenario's eight) and natural textures,
+// the gaze up to 6 deg off the target's centre, |offset| uniform in 0..8 px.
+// With columns counted from the peak (the default) a centred target
+// (|offset| < 1 px) is as often reliable as one 2-5 px off; the fixed grid of
+// issue 2 is printed beside it (0.91 against 0.99-1.00 on the photographs).
+TEST(MatcherOnRenders, ReliabilityDoesNotDropWhenThePhotographIsCentred) {
+  const std::vector<std::string> photos = {"baboon.jpg", "fruits.jpg",  "building.jpg", "home.jpg",
+                                           "messi5.jpg", "starry_night.jpg", "board.jpg", "pic1.png"};
+  const std::string dir = DefaultTextureDir();
+  for (const auto& p : photos)
+    if (!std::filesystem::exists(std::filesystem::path(dir) / p)) GTEST_SKIP() << "no photographs in " << dir;
+  FoveaConfig fixed_config;
+  fixed_config.peak_aligned_columns = false;
+  const FovealMatcher matcher, fixed(fixed_config);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> uni(0, 1);
+  std::vector<Scene> scenes;
+  for (const auto& p : photos) {
+    SceneSpec s = DefaultSceneSpec(NoiseClass::kNatural);
+    s.target.texture.kind = TextureSpec::Kind::kPhoto;
+    s.target.texture.file = p;
+    s.texture_dir = dir;
+    scenes.push_back(Instantiate(s, rng, 1.0));
+  }
+  for (int i = 0; i < 8; ++i) scenes.push_back(Instantiate(DefaultSceneSpec(NoiseClass::kNatural), rng, 1.0));
+  const StereoHead head(scenes[0].head);
+  StereoRenderer renderer(head, 9);
+  constexpr int kBins = 8;  // |true offset| in [b, b + 1) px
+  int count[2][kBins] = {}, rel[2][kBins] = {}, rel_fixed[2][kBins] = {};
+  cv::Mat left, right;
+  for (int i = 0; i < 4000; ++i) {
+    const int si = i % 16, kind = si < 8 ? 0 : 1;  // 0 photo, 1 natural
+    Scene s = scenes[static_cast<size_t>(si)];
+    Plane& t = s.planes[static_cast<size_t>(s.target_index)];
+    const double d = 0.3 + 5.7 * uni(rng);
+    const double ax = 12 * (uni(rng) - 0.5), ay = 12 * (uni(rng) - 0.5);
+    t.centre_m *= d;
+    t.width_m *= d;
+    t.height_m *= d;
+    t.centre_m -= t.rotation.col(0) * (d * std::tan(DegToRad(ax))) + t.rotation.col(1) * (d * std::tan(DegToRad(ay)));
+    const double o = 8 * (2 * uni(rng) - 1);
+    const HeadPose pose{0, 0, head.VergenceForDistance(d) - head.VergenceErrorForOffsetPx(o)};
+    renderer.Render(s, pose, 0, &left, &right);
+    const auto truth = s.Truth(head, pose);
+    if (!truth) continue;
+    const int b = std::min(kBins - 1, static_cast<int>(std::abs(truth->offset_px)));
+    ++count[kind][b];
+    rel[kind][b] += matcher.Match(left, right).reliable;
+    rel_fixed[kind][b] += fixed.Match(left, right).reliable;
+  }
+  auto rate = [&](int (&r)[2][kBins], int kind, int b0, int b1) {
+    int n = 0, k = 0;
+    for (int b = b0; b < b1; ++b) n += count[kind][b], k += r[kind][b];
+    return n ? double(k) / n : 0.0;
+  };
+  for (int kind = 0; kind < 2; ++kind) {
+    std::printf("[reliability vs |offset|] %-8s", kind == 0 ? "photo" : "natural");
+    for (int b = 0; b < kBins; ++b)
+      std::printf("  %d-%d px (n=%d): %.3f (fixed grid %.3f)", b, b + 1, count[kind][b], rate(rel, kind, b, b + 1),
+                  rate(rel_fixed, kind, b, b + 1));
+    std::printf("\n");
+  }
+  for (int kind = 0; kind < 2; ++kind) {
+    EXPECT_GE(count[kind][0], 150);
+    EXPECT_GE(rate(rel, kind, 0, 1), rate(rel, kind, 2, 6) - 0.03) << kind;
+    EXPECT_GE(rate(rel, kind, 0, 1), 0.95) << kind;
+  }
+}
+
 }  // namespace verge

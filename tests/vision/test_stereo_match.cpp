@@ -59,7 +59,7 @@ TEST(FovealMatcher, PositiveOffsetMeansConverge) {
   auto [l, r] = test::SymmetricPair(Texture(5), kFrame, 20.0);
   const MatchResult near = matcher.Match(l, r);
   EXPECT_NEAR(near.p_px, 20.0, 1.0);
-  EXPECT_EQ(near.p_col, 2);
+  EXPECT_NEAR(near.p_col, 2.5, 0.5);  // 20 px = 2.5 columns: the boundary of columns 2 and 3
   EXPECT_DOUBLE_EQ(near.column_px, 8.0);
   auto [l2, r2] = test::SymmetricPair(Texture(5), kFrame, -33.5);
   const MatchResult far = matcher.Match(l2, r2);
@@ -119,8 +119,9 @@ TEST(FovealMatcher, PeriodicTextureShowsItsAmbiguity) {
     far += std::abs(m.p_col - m.p2_col) >= 2;
     tied += std::abs(m.score - m.score2) < 0.02;
     reliable += m.reliable;
-    // The curve itself shows the period: columns two apart score alike.
-    for (size_t k = 0; k + 2 < trace.scores.size(); ++k) EXPECT_NEAR(trace.scores[k], trace.scores[k + 2], 0.1);
+    // The curve itself shows the period: offsets 16 px (two columns) apart score alike.
+    for (size_t k = 0; k + 16 < trace.sample_scores.size(); ++k)
+      EXPECT_NEAR(trace.sample_scores[k], trace.sample_scores[k + 16], 0.1);
   }
   EXPECT_GE(far, 0.9 * n);
   EXPECT_GE(tied, 0.9 * n);
@@ -175,7 +176,32 @@ TEST(FovealMatcher, BadImagesAreInputErrorsNamingTheImage) {
 }
 
 TEST(FovealMatcher, TraceHoldsTheScoreCurves) {
-  const FovealMatcher matcher;
+  const FovealMatcher matcher;  // columns counted from the peak (the default)
+  auto [l, r] = test::SymmetricPair(Texture(23), kFrame, 12.4);
+  MatchTrace t;
+  const MatchResult m = matcher.Match(l, r, &t);
+  ASSERT_EQ(t.columns.size(), 17u);
+  EXPECT_EQ(t.columns.front(), -8);
+  EXPECT_DOUBLE_EQ(t.scores[m.p_col + 8], m.score);
+  EXPECT_DOUBLE_EQ(t.scores[m.p2_col + 8], m.score2);
+  ASSERT_EQ(t.sample_offsets_px.size(), 2u * 68u + 1u);  // every integer offset, -68..68
+  EXPECT_EQ(t.sample_offsets_px.front(), -68);
+  EXPECT_EQ(t.sample_offsets_px.back(), 68);
+  int peak = -67;  // the best offset in -67..67 is the peak
+  for (int c = -67; c <= 67; ++c)
+    if (t.sample_scores[c + 68] > t.sample_scores[peak + 68]) peak = c;
+  EXPECT_DOUBLE_EQ(t.sample_scores[peak + 68], m.score);
+  EXPECT_LE(std::abs(m.p_px - peak), 0.5);
+  EXPECT_EQ(m.p_col, static_cast<int>(std::lround(peak / 8.0)));
+  ASSERT_EQ(t.fine_offsets_px.size(), 15u);
+  EXPECT_EQ(t.fine_offsets_px.front(), peak - 7);
+  for (double s : t.sample_scores) EXPECT_LE(s, 1.0 + 1e-9);
+}
+
+TEST(FovealMatcher, FixedGridTraceHoldsTheScoreCurves) {
+  FoveaConfig fixed;
+  fixed.peak_aligned_columns = false;  // the behaviour before issue 5
+  const FovealMatcher matcher(fixed);
   auto [l, r] = test::SymmetricPair(Texture(23), kFrame, 12.4);
   MatchTrace t;
   const MatchResult m = matcher.Match(l, r, &t);
@@ -192,6 +218,42 @@ TEST(FovealMatcher, TraceHoldsTheScoreCurves) {
                         : t.sample_offsets_px[2 * (m.p_col + 8) + 1];
   EXPECT_EQ(t.fine_offsets_px.front(), start - 7);
   for (double s : t.fine_scores) EXPECT_LE(s, 1.0 + 1e-9);
+}
+
+// Issue 5: whether p and p' are adjacent must not depend on where the true
+// offset falls inside its column. On fine-grained (1/f, beta = 1) textures the
+// fixed grid scored a centred peak's neighbour columns 6 px from it, so a
+// converged verge (|p| < 1 px) was less often reliable than one 3 px off
+// (the learned policies were penalised for converging). Counted from the
+// peak, p' always competes against the peak's own shoulder at 4..11 px.
+TEST(FovealMatcher, ReliabilityOfACentredTargetIsAsHighAsOfAnOffCentreOne) {
+  FoveaConfig fixed_config;
+  fixed_config.peak_aligned_columns = false;
+  const FovealMatcher matcher, fixed(fixed_config);
+  const double centred[] = {-0.5, -0.25, 0.0, 0.25, 0.5}, off_centre[] = {-3.5, -3.0, 3.0, 3.5};
+  int n_centred = 0, n_off = 0, rel_centred = 0, rel_off = 0, fixed_centred = 0, fixed_off = 0;
+  for (int i = 0; i < 30; ++i) {
+    const cv::Mat tex = MakeNaturalTexture({kFrame.width + 160, kFrame.height + 16}, 100 + i, 1.0);
+    for (double s : centred) {
+      auto [l, r] = test::SymmetricPair(tex, kFrame, s);
+      rel_centred += matcher.Match(l, r).reliable;
+      fixed_centred += fixed.Match(l, r).reliable;
+      ++n_centred;
+    }
+    for (double s : off_centre) {
+      auto [l, r] = test::SymmetricPair(tex, kFrame, s);
+      rel_off += matcher.Match(l, r).reliable;
+      fixed_off += fixed.Match(l, r).reliable;
+      ++n_off;
+    }
+  }
+  const double c = double(rel_centred) / n_centred, o = double(rel_off) / n_off;
+  const double fc = double(fixed_centred) / n_centred, fo = double(fixed_off) / n_off;
+  std::printf("  reliable, |p| <= 0.5 px / 3..3.5 px: counted from the peak %.3f / %.3f, fixed grid %.3f / %.3f\n", c, o,
+              fc, fo);
+  EXPECT_GE(c, o - 0.05);       // the fix: no drop when centred
+  EXPECT_GE(c, 0.85);
+  EXPECT_LT(fc, fo - 0.10);     // the textures do show the fixed grid's drop (0.77 against 0.97)
 }
 
 }  // namespace
