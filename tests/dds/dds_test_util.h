@@ -1,15 +1,26 @@
 // Helpers of the DDS tests: a domain id of this test process, sample makers,
-// and bounded waits.
+// bounded waits, and a raw Fast DDS participant for garbage writers.
 #pragma once
 
 #include <unistd.h>
 
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
 #include <chrono>
+#include <cstring>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "common/clock.h"
+#include "dds/participant.h"
 #include "dds/topics.h"
 
 namespace verge::dds::testing {
@@ -32,6 +43,81 @@ inline bool WaitUntil(const std::function<bool()>& done, double timeout_s) {
   }
   return done();
 }
+
+// A participant with raw Fast DDS writers (none of verge_dds's writers), for
+// writing garbage on the project's topics. It uses the "loopback" profile of
+// the project's XML, which must be loaded already: create a dds::Participant
+// first (it loads the XML; tests run with SKIP_DEFAULT_XML_FILE=1).
+class RawParticipant {
+ public:
+  explicit RawParticipant(int domain = TestDomain()) {
+    participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant_with_profile(domain, "loopback");
+    if (!participant_) throw std::runtime_error("raw participant");
+    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  }
+  ~RawParticipant() {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+  RawParticipant(const RawParticipant&) = delete;
+  RawParticipant& operator=(const RawParticipant&) = delete;
+
+  // A writer of `type` on `topic` with the data_writer `profile` of the XML;
+  // nullptr when Fast DDS refuses it.
+  fdds::DataWriter* Writer(fdds::TypeSupport type, const std::string& topic, const std::string& profile) {
+    type.register_type(participant_);
+    auto* t = participant_->create_topic(topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    if (!t) return nullptr;
+    return publisher_->create_datawriter_with_profile(t, profile);
+  }
+  static int Matched(fdds::DataWriter* writer) {
+    fdds::PublicationMatchedStatus status;
+    writer->get_publication_matched_status(status);
+    return status.current_count;
+  }
+  // Volatile topics: samples written before the writer matched are not sent.
+  static bool WaitMatched(fdds::DataWriter* writer, double timeout_s) {
+    return WaitUntil([&] { return Matched(writer) >= 1; }, timeout_s);
+  }
+
+ private:
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+};
+
+// Random bytes under another type's name (and key kind), for the decoders:
+// write a Sample with a RawParticipant writer of this type.
+class RandomBytesType : public fdds::TopicDataType {
+ public:
+  struct Sample {
+    std::vector<uint8_t> bytes;
+  };
+  RandomBytesType(const std::string& name, uint32_t size, bool keyed) {
+    setName(name.c_str());
+    m_typeSize = size;
+    m_isGetKeyDefined = keyed;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    auto* sample = static_cast<Sample*>(data);
+    if (sample->bytes.size() > payload->max_size) return false;
+    std::memcpy(payload->data, sample->bytes.data(), sample->bytes.size());
+    payload->length = static_cast<uint32_t>(sample->bytes.size());
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
+  std::function<uint32_t()> getSerializedSizeProvider(void*) override {
+    return [this] { return m_typeSize; };
+  }
+  void* createData() override { return new Sample(); }
+  void deleteData(void* data) override { delete static_cast<Sample*>(data); }
+  bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool) override {
+    if (!m_isGetKeyDefined) return false;
+    const auto& b = static_cast<Sample*>(data)->bytes;
+    for (size_t i = 0; i < 16; ++i) handle->value[i] = i < b.size() ? b[i] : 0;
+    handle->value[15] ^= static_cast<uint8_t>(b.size());
+    return true;
+  }
+};
 
 inline msg::PerformanceProfile MakeProfile(const std::string& task, const std::string& policy,
                                            const std::string& condition, int k_max) {

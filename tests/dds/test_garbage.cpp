@@ -18,40 +18,11 @@ namespace verge::dds {
 namespace {
 
 using testing::MakeGrant;
+using testing::RandomBytesType;
+using testing::RawParticipant;
 using testing::TestDomain;
 using testing::TestTask;
 using testing::WaitUntil;
-
-// A participant with raw writers, from the same loopback profile.
-class RawParticipant {
- public:
-  RawParticipant() {
-    auto* factory = fdds::DomainParticipantFactory::get_instance();
-    participant_ = factory->create_participant_with_profile(TestDomain(), "loopback");
-    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  }
-  ~RawParticipant() {
-    participant_->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  }
-  fdds::DataWriter* Writer(fdds::TypeSupport type, const std::string& topic, const std::string& profile) {
-    type.register_type(participant_);
-    auto* t = participant_->create_topic(topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    return publisher_->create_datawriter_with_profile(t, profile);
-  }
-  // Volatile topics: samples written before the writer matched are not sent.
-  static bool WaitMatched(fdds::DataWriter* writer, double timeout_s) {
-    return WaitUntil([&] {
-      fdds::PublicationMatchedStatus status;
-      writer->get_publication_matched_status(status);
-      return status.current_count >= 1;
-    }, timeout_s);
-  }
-
- private:
-  fdds::DomainParticipant* participant_ = nullptr;
-  fdds::Publisher* publisher_ = nullptr;
-};
 
 class Garbage {
  public:
@@ -207,32 +178,6 @@ TEST(DdsGarbage, GarbageValuedSamplesAreRejectedAndCounted) {
 
 // Random bytes under the type name of CycleGrant: the decoder must not crash
 // the reader, whatever the bytes say.
-class RandomBytesType : public fdds::TopicDataType {
- public:
-  struct Sample {
-    std::vector<uint8_t> bytes;
-  };
-  RandomBytesType() {
-    setName(msg::CycleGrantPubSubType().getName());
-    m_typeSize = msg::CycleGrantPubSubType().m_typeSize;
-    m_isGetKeyDefined = false;
-  }
-  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
-    auto* sample = static_cast<Sample*>(data);
-    if (sample->bytes.size() > payload->max_size) return false;
-    std::memcpy(payload->data, sample->bytes.data(), sample->bytes.size());
-    payload->length = static_cast<uint32_t>(sample->bytes.size());
-    return true;
-  }
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
-  std::function<uint32_t()> getSerializedSizeProvider(void*) override {
-    return [this] { return m_typeSize; };
-  }
-  void* createData() override { return new Sample(); }
-  void deleteData(void* data) override { delete static_cast<Sample*>(data); }
-  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
-};
-
 TEST(DdsGarbage, RandomPayloadsAreDroppedWithoutCrashing) {
   ParticipantOptions options;
   options.domain_id = TestDomain();
@@ -244,8 +189,9 @@ TEST(DdsGarbage, RandomPayloadsAreDroppedWithoutCrashing) {
     (s.task().to_string() == task ? good : other)++;
   }});
   RawParticipant raw;
-  auto* writer = raw.Writer(fdds::TypeSupport(new RandomBytesType()), TopicTraits<msg::CycleGrant>::kTopic,
-                            "cycle_grant.writer");
+  auto* writer = raw.Writer(fdds::TypeSupport(new RandomBytesType(msg::CycleGrantPubSubType().getName(),
+                                                                    msg::CycleGrantPubSubType().m_typeSize, false)),
+                            TopicTraits<msg::CycleGrant>::kTopic, "cycle_grant.writer");
   ASSERT_NE(writer, nullptr);
   ASSERT_TRUE(RawParticipant::WaitMatched(writer, 10.0));
   const uint64_t undecodable_before = UndecodableSamples<msg::CycleGrant>();

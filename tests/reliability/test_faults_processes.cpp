@@ -60,6 +60,7 @@
 #include "can/udp_bus.h"
 #include "common/clock.h"
 #include "components/component_test_util.h"
+#include "dds/dds_test_util.h"
 #include "dds/endpoint.h"
 #include "dds/grant_tracker.h"
 #include "scheduler/frame_log.h"
@@ -764,68 +765,11 @@ TEST(FaultsProcesses, CanLinkCutBrieflyTheComponentMovesTheHeadAgain) {
 
 // ---------------------------------------------------------------- 3
 
-// A participant with raw Fast DDS writers (none of verge_dds's), from the
-// same loopback profile (loaded by the Observer's participant).
-class RawParticipant {
- public:
-  explicit RawParticipant(int domain) {
-    participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant_with_profile(domain, "loopback");
-    if (!participant_) throw std::runtime_error("raw participant");
-    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  }
-  ~RawParticipant() {
-    participant_->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  }
-  fdds::DataWriter* Writer(fdds::TypeSupport type, const std::string& topic, const std::string& profile) {
-    type.register_type(participant_);
-    auto* t = participant_->create_topic(topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    if (!t) return nullptr;
-    return publisher_->create_datawriter_with_profile(t, profile);
-  }
-  static int Matched(fdds::DataWriter* w) {
-    fdds::PublicationMatchedStatus status;
-    w->get_publication_matched_status(status);
-    return status.current_count;
-  }
-
- private:
-  fdds::DomainParticipant* participant_ = nullptr;
-  fdds::Publisher* publisher_ = nullptr;
-};
-
-// Random bytes under another type's name (and key kind), for the decoders.
-class RandomBytesType : public fdds::TopicDataType {
- public:
-  struct Sample {
-    std::vector<uint8_t> bytes;
-  };
-  RandomBytesType(const std::string& name, uint32_t size, bool keyed) {
-    setName(name.c_str());
-    m_typeSize = size;
-    m_isGetKeyDefined = keyed;
-  }
-  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
-    auto* sample = static_cast<Sample*>(data);
-    if (sample->bytes.size() > payload->max_size) return false;
-    std::memcpy(payload->data, sample->bytes.data(), sample->bytes.size());
-    payload->length = static_cast<uint32_t>(sample->bytes.size());
-    return true;
-  }
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
-  std::function<uint32_t()> getSerializedSizeProvider(void*) override {
-    return [this] { return m_typeSize; };
-  }
-  void* createData() override { return new Sample(); }
-  void deleteData(void* data) override { delete static_cast<Sample*>(data); }
-  bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool) override {
-    if (!m_isGetKeyDefined) return false;
-    const auto& b = static_cast<Sample*>(data)->bytes;
-    for (size_t i = 0; i < 16; ++i) handle->value[i] = i < b.size() ? b[i] : 0;
-    handle->value[15] ^= static_cast<uint8_t>(b.size());
-    return true;
-  }
-};
+// Raw Fast DDS participants (none of verge_dds's writers) and random-bytes
+// types: tests/dds/dds_test_util.h. The loopback profile they use is loaded by
+// the Observer's participant.
+using dds::testing::RandomBytesType;
+using dds::testing::RawParticipant;
 
 template <class T>
 int WriteRandomPayloads(fdds::DataWriter* w, std::mt19937& rng, int n) {
