@@ -3,6 +3,16 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 
+# The end-to-end tests whose whole run has a wall-clock budget (tools/demo.sh
+# in test_demo_short) multiply it by this: a sanitizer tree (VERGE_SANITIZE,
+# VERGE_FUZZ) runs the same work about 3 times slower (docs/RELIABILITY.md,
+# "Sanitizers"). Bounds inside the tests stay what they are.
+if(VERGE_SANITIZE OR VERGE_FUZZ)
+  set(VERGE_TEST_TIME_FACTOR 3)
+else()
+  set(VERGE_TEST_TIME_FACTOR 1)
+endif()
+
 # verge_add_test(NAME SOURCES... LIBS ... [LABELS ...] [TIMEOUT s])
 function(verge_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})

@@ -14,6 +14,7 @@ frames: 0                    # 0: serve until SIGINT/SIGTERM
 duration_s: 0                # wall seconds; 0: no limit
 first_frame_s: 1.0           # clock time of frame 0 (discovery)
 request_grace_s: 2.0         # wall seconds a request waits for its task's first profile
+grant_reader_report_s: 2.0   # wall seconds a task may wait for its grant reader to match before it is logged (docs/SCHEDULER.md)
 csv: ""                      # frame log, one row per frame ("" none)
 qos_profile: loopback        # deploy/qos/<profile>.xml
 clock_skew_tolerance_s: 0.02 # warn when a task's profile/request/outcome stamps show its clock off by more (0: off)

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# tools/demo.sh in a short form; see CMakeLists.txt. Args: SOURCE_DIR BINARY_DIR.
+# tools/demo.sh in a short form; see CMakeLists.txt. Args: SOURCE_DIR BINARY_DIR
+# [BUDGET_S: the whole demo's bound, default 110; 330 in sanitizer trees].
 set -euo pipefail
-src=$1 bin=$2
+src=$1 bin=$2 budget=${3:-110}
 port=$((34000 + 3 * ($$ % 10000)))  # head, component, CAN monitor
 work=$(mktemp -d /tmp/verge_demo_test.XXXXXX)
 fail() { echo "FAIL: $*"; echo "---- launch.log (tail) ----"; tail -40 "$work/out/demo/launch.log" 2>/dev/null || true; exit 1; }
 start=$(date +%s)
 DEMO_SKIP_SETUP=1 BUILD_DIR=$bin DEMO_OUT=$work/out DEMO_FRAMES=6 DEMO_TIME_SCALE=10 \
   DEMO_TRAIN_TRIALS=200 DEMO_EVAL_TRIALS=60 DEMO_LIVE=line DEMO_DOMAIN=$((1 + $$ % 230)) DEMO_CAN_PORT=$port \
-  timeout 110 "$src/tools/demo.sh" || fail "tools/demo.sh exited with $?"
+  timeout "$budget" "$src/tools/demo.sh" || fail "tools/demo.sh exited with $?"
 run=$work/out/demo
 echo "demo took $(( $(date +%s) - start )) s"
 
