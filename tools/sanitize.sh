@@ -23,7 +23,10 @@ if [ "$mode" = thread ]; then
   SAN=thread
   # The multi-threaded parts of the project; Fast DDS itself is not instrumented.
   TSAN_REGEX=${TSAN_REGEX:-EventLoop|Evaluat|Parallel|Thread|Listener|Endpoint|GrantTracker|Dds|Scheduler|Components\.}
-  TSAN_TARGETS=${TSAN_TARGETS:-test_common test_rig test_dds test_scheduler test_scheduler_process test_components sim_head vergence_component scheduler anytime_task}
+  # Left out: wall-clock bounds that TSan's slowdown breaks, not races
+  # (docs/RELIABILITY.md, "ThreadSanitizer").
+  TSAN_EXCLUDE=${TSAN_EXCLUDE-StereoFrameRoundTripAt30Hz|Components.GrantOfKCycles|Components.ThousandGrants}
+  TSAN_TARGETS=${TSAN_TARGETS:-test_common test_rig test_dds test_clock_skew test_scheduler test_scheduler_process test_components sim_head vergence_component scheduler anytime_task}
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DVERGE_SANITIZE="$SAN" -DVERGE_BUILD_BENCH=OFF ${VERGE_CMAKE_ARGS:-} >/dev/null
   # shellcheck disable=SC2086
@@ -51,7 +54,13 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # backend, which probes USB cameras and leaks in libgphoto2, is switched off.
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tools/lsan.supp}
 export OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0
-export TSAN_OPTIONS=${TSAN_OPTIONS:-suppressions=$root/tools/tsan.supp:halt_on_error=1:second_deadlock_stack=1}
+# TSan: every process writes its reports to $BUILD_DIR/tsan-reports/ (the
+# children of the multi-process tests too, whose stderr goes to log files no
+# test reads; most tests do not check a child's exit status, 66 after a
+# report): any report there fails the run (below). No halt_on_error: a run
+# shows every race, a process that reported still exits 66.
+tsan_reports=$root/$BUILD_DIR/tsan-reports
+export TSAN_OPTIONS=${TSAN_OPTIONS:-suppressions=$root/tools/tsan.supp:second_deadlock_stack=1:log_path=$tsan_reports/tsan}
 # Labels left out of the ASan run, each for a reason in docs/RELIABILITY.md
 # ("Sanitizers"): demo (test_demo_short's fixed 110 s budget) and components
 # (the Components.* multi-process tests' wall-clock timeouts). Set it empty to
@@ -65,8 +74,21 @@ repeat=()
 [[ "${CI:-}" == "true" ]] && repeat=(--repeat "until-pass:${TEST_ATTEMPTS:-2}")
 rc=0
 if [ "$mode" = thread ]; then
+  rm -rf "$tsan_reports" && mkdir -p "$tsan_reports"
+  # pthread_mutex_clocklock, which this libtsan does not intercept, done
+  # through pthread_mutex_timedlock (tools/tsan_clocklock.c): preloaded into
+  # every test process and the processes they start.
+  cc -O2 -shared -fPIC tools/tsan_clocklock.c -o "$BUILD_DIR/libtsan_clocklock.so"
   # shellcheck disable=SC2086
-  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" -R "$TSAN_REGEX" "${repeat[@]}" ${CTEST_ARGS:-} || rc=$?
+  LD_PRELOAD=$root/$BUILD_DIR/libtsan_clocklock.so \
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" -R "$TSAN_REGEX" ${TSAN_EXCLUDE:+-E "$TSAN_EXCLUDE"} "${repeat[@]}" ${CTEST_ARGS:-} || rc=$?
+  reported=$(grep -lE "(WARNING|ERROR|FATAL): ThreadSanitizer" "$tsan_reports"/* 2>/dev/null || true)
+  if [ -n "$reported" ]; then
+    # shellcheck disable=SC2086
+    cat $reported
+    echo "[sanitize] ThreadSanitizer reports in: $reported"
+    rc=1
+  fi
 else
   # shellcheck disable=SC2086
   ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" "${exclude[@]}" "${repeat[@]}" ${CTEST_ARGS:-} || rc=$?

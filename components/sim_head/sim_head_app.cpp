@@ -211,7 +211,10 @@ void SimHeadApp::CameraThread() {
     // model); a render slower than that publishes as soon as it is done.
     const int64_t frame = job.frame;
     const double mid_s = job.mid_s;
-    loop_->Post([this, frame, mid_s, left, right] {
+    // Moved, not copied: the pair then lives on the loop thread only (its
+    // buffers were freed by this thread's last reference after the loop had
+    // read them, ordered only by OpenCV's refcount atomics; docs/RELIABILITY.md).
+    loop_->Post([this, frame, mid_s, left = std::move(left), right = std::move(right)] {
       loop_->CallAt(timing_.ReadyS(frame), [this, frame, mid_s, left, right] { PublishFrame(frame, mid_s, left, right); });
     });
     std::lock_guard lock(camera_mutex_);
