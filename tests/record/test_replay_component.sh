@@ -34,7 +34,8 @@ if [ ! -f "$learned/qtable.yaml" ] || [ ! -f "$learned/profiles.yaml" ]; then
 fi
 
 # 1. Record 60 of sim_head's frames (2 s: 15 per clock second at scale 2, 30 Hz;
-#    up to 8 s for a slow start of verge record, ~3.5 s under ASan)
+#    up to 30 s: verge record starts ~3.5 s late and sim_head renders ~8 of
+#    its 30 frames a second under ASan on a busy host)
 #    and the CAN traffic of its drives with nobody driving them (heartbeats).
 #    The recording starts once sim_head is up (its start-up, seconds under
 #    ASan on a busy host, must not eat into the recording).
@@ -45,8 +46,17 @@ for _ in $(seq 300); do grep -q "msg=\"up " "$work/sim_head_rec.log" && break; s
 grep -q "msg=\"up " "$work/sim_head_rec.log" || fail "sim_head did not come up within 30 s"
 start "$bin/verge" can dump --bus "udp-monitor:127.0.0.1:$((port + 2))" --log "$work/rec/can.log" --ifname can0 --quiet \
   --duration 4
-timeout 30 "$bin/verge" record --out "$work/rec" --frames --max-frames 60 --duration 8 2>"$work/record1.log" \
-  || fail "verge record"
+"$bin/verge" record --out "$work/rec" --frames --max-frames 60 --duration 30 --flush-every 0.2 \
+  2>"$work/record1.log" &
+rec1_pid=$!
+pids+=("$rec1_pid")
+for _ in $(seq 300); do
+  [ -f "$work/rec/frames.csv" ] && [ "$(wc -l <"$work/rec/frames.csv")" -gt 60 ] && break
+  kill -0 "$rec1_pid" 2>/dev/null || break
+  sleep 0.1
+done
+kill -INT "$rec1_pid" 2>/dev/null || true
+wait "$rec1_pid" || fail "verge record"
 kill "$head_pid"; wait "$head_pid" 2>/dev/null || true
 n=$(($(wc -l <"$work/rec/frames.csv") - 1))
 [ "$n" -ge 30 ] || fail "only $n frames recorded"
