@@ -105,8 +105,11 @@ succeeded=$(awk -F, 'NR > 1 && $9 == 1' "$work/run/outcomes.csv" | wc -l)
 echo "recorded $n frames; component: $outcomes outcomes ($succeeded successes), $executed cycles on $(wc -l <"$work/used_seqs") distinct replayed frames"
 grep -E "clock stream=camera" "$work/vergence.log" | sed 's/.*msg="//; s/"$//' || true
 warning=$(grep -m1 "peer clock offset beyond tolerance" "$work/vergence.log") || fail "no warning with grants stamped 1 s ahead"
-grep -q "peer=scheduler topic=verge/cycle_grant field=issued_at_unix_s offset_ms=-99" <<<"$warning" \
-  || fail "unexpected warning: $warning"
+# About 1 s ahead: the offset is the window's estimate (arrival - stamp, so the
+# delivery time of a loaded host, ~80 ms seen, is in it).
+offset=$(grep -oE "peer=scheduler topic=verge/cycle_grant field=issued_at_unix_s offset_ms=-?[0-9.]+" <<<"$warning" \
+  | sed 's/.*offset_ms=//') || fail "unexpected warning: $warning"
+awk -v o="$offset" 'BEGIN { exit (o <= -700 && o >= -1100) ? 0 : 1 }' || fail "unexpected offset in: $warning"
 echo "$warning" | sed 's/.*msg="//; s/"$//'
 # The CAN log of the recording pass parses.
 "$bin/verge" can replay --log "$work/rec/can.log" --check | head -3 || fail "can.log does not parse"
