@@ -3,8 +3,8 @@
 #
 #   tools/sanitize.sh            AddressSanitizer + UBSan: the clang-14 tree of
 #                                tools/clang_tree.sh (build-fuzz/, shared with
-#                                tools/fuzz.sh), the whole ctest suite but the
-#                                labels in SAN_EXCLUDE_LABELS (default: demo|components; docs/RELIABILITY.md)
+#                                tools/fuzz.sh), the whole ctest suite (labels in
+#                                SAN_EXCLUDE_LABELS left out; none by default)
 #   tools/sanitize.sh thread     ThreadSanitizer (GCC): build-tsan/, the project's own
 #                                multi-threaded tests (EventLoop, evaluator threads,
 #                                DDS listener -> loop hand-off), suppressions tools/tsan.supp
@@ -61,11 +61,10 @@ export OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0
 # shows every race, a process that reported still exits 66.
 tsan_reports=$root/$BUILD_DIR/tsan-reports
 export TSAN_OPTIONS=${TSAN_OPTIONS:-suppressions=$root/tools/tsan.supp:second_deadlock_stack=1:log_path=$tsan_reports/tsan}
-# Labels left out of the ASan run, each for a reason in docs/RELIABILITY.md
-# ("Sanitizers"): demo (test_demo_short's fixed 110 s budget) and components
-# (the Components.* multi-process tests' wall-clock timeouts). Set it empty to
-# run everything.
-SAN_EXCLUDE_LABELS=${SAN_EXCLUDE_LABELS-demo|components}
+# Labels to leave out of the ASan run: none by default, every test runs (the
+# demo's whole-run budget is scaled in sanitizer trees: VERGE_TEST_TIME_FACTOR,
+# tests/CMakeLists.txt). E.g. SAN_EXCLUDE_LABELS="demo|components".
+SAN_EXCLUDE_LABELS=${SAN_EXCLUDE_LABELS-}
 exclude=()
 [ -z "$SAN_EXCLUDE_LABELS" ] || exclude=(-LE "$SAN_EXCLUDE_LABELS")
 # Under CI=true a failed test gets one more attempt, as in tools/test.sh (host
