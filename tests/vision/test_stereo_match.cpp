@@ -175,15 +175,22 @@ TEST(FovealMatcher, BadImagesAreInputErrorsNamingTheImage) {
   expect(cv::Mat(1, 1, CV_8U, cv::Scalar(1)), cv::Mat(1, 1, CV_8U, cv::Scalar(1)), "left image", "too small");
 }
 
+// The trace of a match 12.4 px off on texture 23, with its 17 column scores
+// checked against the result (p and p' are read from them).
+MatchResult TracedMatch(const FovealMatcher& matcher, MatchTrace* t) {
+  auto [l, r] = test::SymmetricPair(Texture(23), kFrame, 12.4);
+  const MatchResult m = matcher.Match(l, r, t);
+  EXPECT_EQ(t->columns.size(), 17u);
+  EXPECT_EQ(t->columns.front(), -8);
+  EXPECT_DOUBLE_EQ(t->scores.at(m.p_col + 8), m.score);
+  EXPECT_DOUBLE_EQ(t->scores.at(m.p2_col + 8), m.score2);
+  return m;
+}
+
 TEST(FovealMatcher, TraceHoldsTheScoreCurves) {
   const FovealMatcher matcher;  // columns counted from the peak (the default)
-  auto [l, r] = test::SymmetricPair(Texture(23), kFrame, 12.4);
   MatchTrace t;
-  const MatchResult m = matcher.Match(l, r, &t);
-  ASSERT_EQ(t.columns.size(), 17u);
-  EXPECT_EQ(t.columns.front(), -8);
-  EXPECT_DOUBLE_EQ(t.scores[m.p_col + 8], m.score);
-  EXPECT_DOUBLE_EQ(t.scores[m.p2_col + 8], m.score2);
+  const MatchResult m = TracedMatch(matcher, &t);
   ASSERT_EQ(t.sample_offsets_px.size(), 2u * 68u + 1u);  // every integer offset, -68..68
   EXPECT_EQ(t.sample_offsets_px.front(), -68);
   EXPECT_EQ(t.sample_offsets_px.back(), 68);
@@ -202,13 +209,8 @@ TEST(FovealMatcher, FixedGridTraceHoldsTheScoreCurves) {
   FoveaConfig fixed;
   fixed.peak_aligned_columns = false;  // the behaviour before issue 5
   const FovealMatcher matcher(fixed);
-  auto [l, r] = test::SymmetricPair(Texture(23), kFrame, 12.4);
   MatchTrace t;
-  const MatchResult m = matcher.Match(l, r, &t);
-  ASSERT_EQ(t.columns.size(), 17u);
-  EXPECT_EQ(t.columns.front(), -8);
-  EXPECT_DOUBLE_EQ(t.scores[m.p_col + 8], m.score);
-  EXPECT_DOUBLE_EQ(t.scores[m.p2_col + 8], m.score2);
+  const MatchResult m = TracedMatch(matcher, &t);
   ASSERT_EQ(t.sample_offsets_px.size(), 2u * 17u);  // two samples per column: k * 8 -+ 2
   EXPECT_EQ(t.sample_offsets_px[0], -66);
   EXPECT_EQ(t.sample_offsets_px[1], -62);
