@@ -316,7 +316,11 @@ TEST_F(Components, OnlineLearningLearnsCheckpointsAndRepublishes) {
   }();
 
   constexpr int kGrants = 12;  // of 2 cycles
-  int executed_grants = 0, executed_cycles = 0;
+  // Q updates the learning rule must have made: one per executed cycle but
+  // the last, whose update waits for the trial's reward, and that one when the
+  // final match was valid (a success implies it; a trial whose final frame
+  // timed out has no reward and no terminal update).
+  int executed_grants = 0, min_updates = 0;
   for (int i = 0; i < kGrants; ++i) {
     const uint64_t seq = 500 + i;
     ASSERT_TRUE(peer.grants().Write(SchedulerPeer::MakeGrant(task_, seq, 2)));
@@ -324,7 +328,7 @@ TEST_F(Components, OnlineLearningLearnsCheckpointsAndRepublishes) {
     ASSERT_EQ(outs.size(), 1u) << "grant " << seq;
     EXPECT_EQ(outs[0].cycles_executed() + outs[0].cycles_dropped(), 2) << outs[0].failure().to_string();
     executed_grants += outs[0].cycles_executed() > 0 ? 1 : 0;
-    executed_cycles += outs[0].cycles_executed();
+    if (outs[0].cycles_executed() > 0) min_updates += outs[0].cycles_executed() - 1 + (outs[0].success() ? 1 : 0);
   }
   // More than K with online learning on: the extra cycles are spent exploring, none returned.
   const uint64_t big = 600;
@@ -368,7 +372,8 @@ TEST_F(Components, OnlineLearningLearnsCheckpointsAndRepublishes) {
   uint64_t visits_before = 0, visits_after = 0;
   for (uint32_t v : before.table.raw_visits_sa()) visits_before += v;
   for (uint32_t v : after.table.raw_visits_sa()) visits_after += v;
-  EXPECT_GE(visits_after, visits_before + static_cast<uint64_t>(executed_cycles));
+  EXPECT_GE(visits_after, visits_before + static_cast<uint64_t>(min_updates));
+  EXPECT_GT(min_updates, 0);
   EXPECT_NE(after.table.raw_q(), before.table.raw_q()) << "the Q values did not change";
   EXPECT_DOUBLE_EQ(after.table.config().min_alpha, 0.05);
   // The file the component was started with is untouched.
