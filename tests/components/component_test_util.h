@@ -103,6 +103,23 @@ class Child {
   int status_ = -1;
 };
 
+// The Q-table and profiles the multi-process tests serve: in ctest the fixture
+// `components_learn` trains them once (tests/components/CMakeLists.txt, the
+// same command); a run outside ctest trains them here into `learned_dir`,
+// bounded by `timeout_s`, with the log in `log_file`. True when both files are
+// there afterwards.
+inline bool EnsureLearnedFiles(const std::string& learned_dir, const std::string& log_file,
+                               double timeout_s = 600.0) {
+  namespace fs = std::filesystem;
+  auto present = [&] { return fs::exists(learned_dir + "/profiles.yaml") && fs::exists(learned_dir + "/qtable.yaml"); };
+  if (present()) return true;
+  Child train({Bin("vergence_component"), "--train-only", "--train-trials", "400", "--eval-trials", "40",
+               "--train-out", learned_dir, "--task", "vergence"},
+              log_file);
+  WaitUntil([&] { return !train.Running(); }, timeout_s);
+  return present();
+}
+
 // The scheduler's side: grants out; profiles, outcomes and telemetry in.
 class SchedulerPeer {
  public:

@@ -66,10 +66,9 @@ int main(int argc, char** argv) {
   const int port = TestCanPort();
   const std::string dir = "/tmp/verge_latency_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
-  if (!std::filesystem::exists(learned + "/profiles.yaml")) {
-    Child train({Bin("vergence_component"), "--train-only", "--train-trials", "400", "--eval-trials", "40",
-                 "--train-out", learned}, dir + "/train.log");
-    WaitUntil([&] { return !train.Running(); }, 600.0);
+  if (!EnsureLearnedFiles(learned, dir + "/train.log")) {
+    std::cerr << "training failed; see " << dir << "/train.log\n";
+    return 1;
   }
   const std::string s = std::to_string(scale);
   const std::string task = "bench_" + std::to_string(::getpid());

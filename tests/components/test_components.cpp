@@ -30,14 +30,7 @@ class Components : public ::testing::Test {
     comp_bus_ = "udp:127.0.0.1:" + std::to_string(port + 1) + ":" + std::to_string(port);
     ::setenv("VERGE_DDS_DOMAIN", std::to_string(domain_).c_str(), 1);
     learned_ = COMPONENTS_LEARNED_DIR;
-    if (!fs::exists(learned_ / "profiles.yaml")) {
-      // Outside ctest (no fixture): train here, bounded.
-      Child train({Bin("vergence_component"), "--train-only", "--train-trials", "400", "--eval-trials", "40",
-                   "--train-out", learned_.string()},
-                  (dir_ / "train.log").string());
-      ASSERT_TRUE(WaitUntil([&] { return !train.Running(); }, 600.0)) << "training did not finish";
-      ASSERT_TRUE(fs::exists(learned_ / "profiles.yaml"));
-    }
+    ASSERT_TRUE(EnsureLearnedFiles(learned_.string(), (dir_ / "train.log").string())) << "training did not finish";
   }
   void TearDown() override {
     component_.reset();

@@ -116,14 +116,10 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(dir);
   if (!std::filesystem::exists(learned + "/profiles.yaml")) {
     std::cerr << "[soak] training the component's Q-table and profiles into " << learned << "\n";
-    Child train({Bin("vergence_component"), "--train-only", "--train-trials", "400", "--eval-trials", "40",
-                 "--train-out", learned},
-                dir + "/train.log");
-    WaitUntil([&] { return !train.Running(); }, 900.0);
-    if (!std::filesystem::exists(learned + "/profiles.yaml")) {
-      std::cerr << "[soak] training failed; see " << dir << "/train.log\n";
-      return 1;
-    }
+  }
+  if (!EnsureLearnedFiles(learned, dir + "/train.log", 900.0)) {
+    std::cerr << "[soak] training failed; see " << dir << "/train.log\n";
+    return 1;
   }
   const std::string s = std::to_string(scale);
   const std::string suffix = std::to_string(::getpid());

@@ -79,12 +79,7 @@ struct FullDeployment {
 
   // Outside ctest (no fixture) the learned files are trained here, bounded.
   void EnsureLearned() {
-    if (fs::exists(learned / "profiles.yaml") && fs::exists(learned / "qtable.yaml")) return;
-    ChildProcess train({Bin("vergence_component"), "--train-only", "--train-trials", "400", "--eval-trials", "40",
-                        "--train-out", learned.string(), "--task", "vergence"},
-                       (dir / "train.log").string(), {"SKIP_DEFAULT_XML_FILE=1"});
-    ASSERT_TRUE(train.Wait(600.0).has_value()) << "training did not finish";
-    ASSERT_TRUE(fs::exists(learned / "profiles.yaml"));
+    ASSERT_TRUE(verge::testing::EnsureLearnedFiles(learned.string(), (dir / "train.log").string())) << "training did not finish";
   }
 
   void Start() {
