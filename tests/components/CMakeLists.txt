@@ -13,7 +13,7 @@ target_include_directories(test_components PRIVATE ${PROJECT_SOURCE_DIR}/src ${P
 target_compile_definitions(test_components PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
                                                    COMPONENTS_LEARNED_DIR="${_learned}")
-add_dependencies(test_components sim_head vergence_component)
+add_dependencies(test_components sim_head vergence_component scheduler anytime_task)
 add_test(NAME components_learn
          COMMAND vergence_component --train-only --train-trials 400 --eval-trials 40 --train-out ${_learned}
                  --task vergence)

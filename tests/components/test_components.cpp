@@ -468,6 +468,9 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
   };
   std::ofstream(dir / "bad.yaml") << "time_scale: 1\nframe_rate_hz: 30\nbogus_key: 1\n";
   std::ofstream(dir / "bad_rt.yaml") << "realtime: {priority: 10, lock_memroy: true}\n";
+  std::ofstream(dir / "bad_axes.yaml") << "axes: pan.yaml\nscene: natural.yaml\n";
+  std::ofstream(dir / "bad_dynamics.yaml") << "vergence_dynamics: fast\n";
+  std::ofstream(dir / "bad_sched.yaml") << "grant_reader_report_s: -1\n";
   const std::vector<Case> cases = {
       {{Bin("sim_head"), "--time-scale", "0"}, "time_scale"},
       {{Bin("sim_head"), "--config", (dir / "bad.yaml").string()}, "bogus_key"},
@@ -478,6 +481,13 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
       {{Bin("vergence_component"), "--camera", "webcam"}, "camera.source"},
       {{Bin("vergence_component"), "--realtime-priority", "120"}, "realtime.priority"},
       {{Bin("vergence_component"), "--config", (dir / "bad_rt.yaml").string()}, "realtime"},
+      // Every process main (RunMain) and the shared head keys.
+      {{Bin("sim_head"), "--config", (dir / "bad_axes.yaml").string()}, "'axes' must be a list of files"},
+      {{Bin("vergence_component"), "--config", (dir / "bad_dynamics.yaml").string()},
+       "vergence_dynamics must be 'simulator' or 'file'"},
+      {{Bin("scheduler"), "--config", (dir / "bad_sched.yaml").string()}, "grant_reader_report_s"},
+      {{Bin("scheduler"), "--no-such-flag"}, "--no-such-flag"},
+      {{Bin("anytime_task"), "--time-scale", "-1"}, "--time-scale"},
   };
   for (const auto& c : cases) {
     const std::string log = (dir / "out.log").string();
