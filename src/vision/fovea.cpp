@@ -153,6 +153,12 @@ struct FoveaLayout::Level {
 
 FoveaLayout::~FoveaLayout() = default;
 
+int FoveaLayout::ColumnStart(int offset_px) const {
+  const int o = std::abs(offset_px);
+  if (o > max_offset_px_) throw std::out_of_range("FoveaLayout::ColumnStart: offset outside the search strip");
+  return column_start_[size_t(o)];
+}
+
 const char* FeatureName(int feature) {
   static const char* kNames[kFeaturesPerCell] = {"G1_0", "G1_90", "G2_0", "G2_60", "G2_120", "G3_0"};
   return feature >= 0 && feature < kFeaturesPerCell ? kNames[feature] : "?";
@@ -254,6 +260,21 @@ std::shared_ptr<const FoveaLayout> FoveaLayout::Create(const FoveaConfig& config
     lay->levels_.push_back(std::move(lv));
   }
   lay->column_dims_ = dims;
+  // Where each offset's part of the column vector starts (image_centred_levels).
+  lay->column_start_.assign(size_t(max_off) + 1, 0);
+  if (config.image_centred_levels) {
+    for (int o = 0; o <= max_off; ++o) {
+      int start = 0;
+      for (size_t l = 0; l + 1 < geom.size(); ++l) {
+        const auto& g = geom[l];
+        const double cell = double(config.cell_px) * g.scale;
+        const double reach = std::max(std::abs(g.cell_dx.front()), std::abs(g.cell_dx.back())) + cell / 2;
+        if (o + reach <= config.block * cell / 2 + kEps) break;
+        start += config.block * static_cast<int>(g.cell_dx.size()) * kFeaturesPerCell;
+      }
+      lay->column_start_[size_t(o)] = start;
+    }
+  }
 
   int per_offset = 0;
   for (const auto& g : geom) per_offset += static_cast<int>(g.cell_dx.size());

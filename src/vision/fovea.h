@@ -58,6 +58,15 @@ struct FoveaConfig {
   // the neighbour when the match is right (the paper's reliability argument,
   // section 4), while the fine levels still place p.
   double level_gain = 1.5;
+  // Added by issue 5 (docs/REPRODUCTION.md "Three more attempts"): false (the
+  // default) slides every level's block with the candidate offset, so a match
+  // at 60 px uses the finest level as a match at 0 px does. true: level l
+  // contributes to the column pair at offset c only while both of its cells
+  // lie inside that level's block centred on the image (|c| <= (B - cells in
+  // the column) * cell_px * 2^l / 2, i.e. 8, 16, 32, 64 px by default; the
+  // coarsest level always): the resolution available to a candidate falls
+  // with its distance from the image centre, as in the paper's Figure 4.
+  bool image_centred_levels = false;
 };
 
 // Throws InputError("fovea configuration", ...) naming the bad field.
@@ -98,6 +107,10 @@ class FoveaLayout {
   // Length of one column vector: sum over levels of B rows x (cells overlapping
   // the column) x 6 features; 4 x 4 x 2 x 6 = 192 by default.
   int column_dims() const { return column_dims_; }
+  // The first element of the column vector that the match at offset_px uses:
+  // 0, or with image_centred_levels the start of the finest level whose
+  // image-centred block holds both cells of the pair at that offset.
+  int ColumnStart(int offset_px) const;
   // Full-resolution region of the image the pyramid is built over.
   cv::Rect pyramid_region() const { return region_; }
 
@@ -119,6 +132,7 @@ class FoveaLayout {
   cv::Point2d centre_;
   int max_offset_px_ = 0;
   int column_dims_ = 0;
+  std::vector<int> column_start_;  // ColumnStart(o) for o = 0..max_offset_px_
   cv::Rect region_;
   std::vector<Level> levels_;
   // For each grid offset o in [-max, max] and each (level, cell in column):

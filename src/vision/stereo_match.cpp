@@ -172,11 +172,14 @@ MatchResult FovealMatcher::Match(const FovealImage& left, const FovealImage& rig
   std::vector<float> a(dims), b(dims);
 
   // NCC of the symmetric pair at offset c: left block at +c, right block at -c.
+  // With image_centred_levels only the levels whose image-centred block holds
+  // the pair take part (the vector's tail from ColumnStart(c)).
   auto score_at = [&](int c) {
     left.Column(c, a.data());
     right.Column(-c, b.data());
-    if (!Normalise(a.data(), dims, min_rms) || !Normalise(b.data(), dims, min_rms)) return kNaN;
-    return static_cast<double>(Dot(a.data(), b.data(), dims));
+    const int n0 = lay.ColumnStart(c), n = dims - n0;
+    if (!Normalise(a.data() + n0, n, min_rms) || !Normalise(b.data() + n0, n, min_rms)) return kNaN;
+    return static_cast<double>(Dot(a.data() + n0, b.data() + n0, n));
   };
 
   MatchResult r;

@@ -15,6 +15,7 @@
 #include "sim/renderer.h"
 #include "sim/scene.h"
 #include "vision/stereo_match.h"
+#include "photo_pose_set.h"
 
 namespace verge {
 namespace {
@@ -128,44 +129,19 @@ TEST(MatcherOnRenders, NaturalScenesMeetTheAccuracyFiguresAndPeriodicAndLowContr
 // (|offset| < 1 px) is as often reliable as one 2-5 px off; the fixed grid of
 // issue 2 is printed beside it (0.91 against 0.99-1.00 on the photographs).
 TEST(MatcherOnRenders, ReliabilityDoesNotDropWhenThePhotographIsCentred) {
-  const std::vector<std::string> photos = {"baboon.jpg", "fruits.jpg",  "building.jpg", "home.jpg",
-                                           "messi5.jpg", "starry_night.jpg", "board.jpg", "pic1.png"};
   const std::string dir = DefaultTextureDir();
-  for (const auto& p : photos)
-    if (!std::filesystem::exists(std::filesystem::path(dir) / p)) GTEST_SKIP() << "no photographs in " << dir;
+  if (const std::string missing = PhotoPoseSet::MissingPhoto(dir); !missing.empty())
+    GTEST_SKIP() << "no " << missing << " in " << dir;
   FoveaConfig fixed_config;
   fixed_config.peak_aligned_columns = false;
   const FovealMatcher matcher, fixed(fixed_config);
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> uni(0, 1);
-  std::vector<Scene> scenes;
-  for (const auto& p : photos) {
-    SceneSpec s = DefaultSceneSpec(NoiseClass::kNatural);
-    s.target.texture.kind = TextureSpec::Kind::kPhoto;
-    s.target.texture.file = p;
-    s.texture_dir = dir;
-    scenes.push_back(Instantiate(s, rng, 1.0));
-  }
-  for (int i = 0; i < 8; ++i) scenes.push_back(Instantiate(DefaultSceneSpec(NoiseClass::kNatural), rng, 1.0));
-  const StereoHead head(scenes[0].head);
-  StereoRenderer renderer(head, 9);
+  PhotoPoseSet set(dir, 5, 9);
   constexpr int kBins = 8;  // |true offset| in [b, b + 1) px
   int count[2][kBins] = {}, rel[2][kBins] = {}, rel_fixed[2][kBins] = {};
   cv::Mat left, right;
   for (int i = 0; i < 4000; ++i) {
-    const int si = i % 16, kind = si < 8 ? 0 : 1;  // 0 photo, 1 natural
-    Scene s = scenes[static_cast<size_t>(si)];
-    Plane& t = s.planes[static_cast<size_t>(s.target_index)];
-    const double d = 0.3 + 5.7 * uni(rng);
-    const double ax = 12 * (uni(rng) - 0.5), ay = 12 * (uni(rng) - 0.5);
-    t.centre_m *= d;
-    t.width_m *= d;
-    t.height_m *= d;
-    t.centre_m -= t.rotation.col(0) * (d * std::tan(DegToRad(ax))) + t.rotation.col(1) * (d * std::tan(DegToRad(ay)));
-    const double o = 8 * (2 * uni(rng) - 1);
-    const HeadPose pose{0, 0, head.VergenceForDistance(d) - head.VergenceErrorForOffsetPx(o)};
-    renderer.Render(s, pose, 0, &left, &right);
-    const auto truth = s.Truth(head, pose);
+    const int si = i % PhotoPoseSet::kScenes, kind = PhotoPoseSet::IsPhoto(si) ? 0 : 1;  // 0 photo, 1 natural
+    const auto truth = set.Render(si, 8, &left, &right);
     if (!truth) continue;
     const int b = std::min(kBins - 1, static_cast<int>(std::abs(truth->offset_px)));
     ++count[kind][b];

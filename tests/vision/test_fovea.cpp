@@ -85,6 +85,25 @@ TEST(FoveaLayout, DefaultGeometryMatchesThePaper) {
   EXPECT_LT(r.area(), 512 * 480 * 3 / 4);
 }
 
+// Issue 5's option: with image_centred_levels a level takes part in the pair
+// at offset c only while both of its cells lie inside that level's
+// image-centred block (half-widths 16, 32, 64, 128 px; cells 8, 16, 32, 64 px,
+// two per column), so the vector starts after the levels that cannot: level 0
+// up to |c| = 8, level 1 up to 16, level 2 up to 32, the coarsest always.
+TEST(FoveaLayout, ImageCentredLevelsLeaveOutTheFineLevelsAwayFromTheCentre) {
+  const auto sliding = FoveaLayout::Create(FoveaConfig{}, {512, 480});
+  for (int c = -71; c <= 71; ++c) ASSERT_EQ(sliding->ColumnStart(c), 0) << c;
+  FoveaConfig cfg;
+  cfg.image_centred_levels = true;
+  const auto centred = FoveaLayout::Create(cfg, {512, 480});
+  const int level = 4 * 2 * 6;  // one level's share of the 192 values
+  const std::vector<std::pair<int, int>> expected = {{0, 0},          {8, 0},          {-8, 0},         {9, level},
+                                                     {16, level},     {-17, 2 * level}, {32, 2 * level}, {33, 3 * level},
+                                                     {64, 3 * level}, {-71, 3 * level}};
+  for (const auto& [c, start] : expected) EXPECT_EQ(centred->ColumnStart(c), start) << c;
+  EXPECT_THROW(centred->ColumnStart(72), std::out_of_range);
+}
+
 TEST(FoveaLayout, TooSmallImageNamesTheSizeItNeeds) {
   const cv::Size need = FoveaLayout::MinImageSize(FoveaConfig{});
   EXPECT_LE(need.width, 512);

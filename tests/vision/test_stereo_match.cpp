@@ -52,6 +52,27 @@ TEST(FovealMatcher, FindsKnownShiftsAcrossTheWholeSearchRange) {
   EXPECT_GE(reliable, 0.75 * n);
 }
 
+// With image_centred_levels (issue 5) a far candidate is matched on the coarse
+// levels only: shifts over the whole range are still found within a column,
+// and near the centre, where every level takes part, within 1 px.
+TEST(FovealMatcher, ImageCentredLevelsStillFindShiftsAcrossTheRange) {
+  FoveaConfig cfg;
+  cfg.image_centred_levels = true;
+  const FovealMatcher matcher(cfg);
+  int col_ok = 0, near = 0, near_px_ok = 0;
+  const int n = 60;
+  for (int i = 0; i < n; ++i) {
+    const double s = -62.0 + 124.0 * (i + 0.5) / n;
+    auto [left, right] = test::SymmetricPair(Texture(3000 + i), kFrame, s);
+    const MatchResult m = matcher.Match(left, right);
+    col_ok += std::abs(m.p_col - s / cfg.cell_px) <= 1.0;
+    if (std::abs(s) <= 8) ++near, near_px_ok += std::abs(m.p_px - s) <= 1.0;
+  }
+  EXPECT_GE(col_ok, n - 1);
+  EXPECT_GE(near, 6);
+  EXPECT_EQ(near_px_ok, near);
+}
+
 // The sign convention of stereo_match.h: a feature right of centre in the left
 // image and left of centre in the right image asks for convergence, p_px > 0.
 TEST(FovealMatcher, PositiveOffsetMeansConverge) {
