@@ -1,26 +1,11 @@
 #include "scheduler/grant_reader_gate.h"
 
-#include <algorithm>
-#include <cctype>
-
 #include "common/yaml_util.h"
 
 namespace verge::sched {
-namespace {
-
-constexpr size_t kGuidHexDigits = 32;    // 12-byte prefix + 4-byte entity id
-constexpr size_t kPrefixHexDigits = 24;  // the participant's GUID prefix
-
-}  // namespace
 
 GrantReaderGate::GrantReaderGate(double report_after_s) : report_after_s_(report_after_s) {
   RequireInRange(report_after_s, 0, 1e9, "grant reader gate: report_after_s");
-}
-
-std::string GrantReaderGate::ParticipantOf(const std::string& guid) {
-  if (guid.size() != kGuidHexDigits) return {};
-  if (!std::all_of(guid.begin(), guid.end(), [](unsigned char c) { return std::isxdigit(c) != 0; })) return {};
-  return guid.substr(0, kPrefixHexDigits);
 }
 
 void GrantReaderGate::Update(const std::string& name, Task& task, double now_s) {
@@ -34,8 +19,7 @@ void GrantReaderGate::Update(const std::string& name, Task& task, double now_s) 
   }
 }
 
-void GrantReaderGate::OnProfileWriter(const std::string& task, const std::string& writer_guid, double now_s) {
-  const std::string participant = ParticipantOf(writer_guid);
+void GrantReaderGate::OnProfileWriter(const std::string& task, const std::string& participant, double now_s) {
   if (participant.empty()) return;
   auto [it, inserted] = tasks_.try_emplace(task);
   Task& t = it->second;
@@ -49,8 +33,8 @@ void GrantReaderGate::OnProfileWriter(const std::string& task, const std::string
   Update(task, t, now_s);
 }
 
-void GrantReaderGate::OnGrantReader(const std::string& reader_guid, bool matched, double now_s) {
-  const std::string participant = ParticipantOf(reader_guid);
+void GrantReaderGate::OnGrantReader(const std::string& reader_guid, const std::string& participant, bool matched,
+                                    double now_s) {
   if (participant.empty()) return;
   if (matched) {
     readers_[participant].insert(reader_guid);

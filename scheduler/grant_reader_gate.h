@@ -7,9 +7,9 @@
 // so a grant planned on the first profile could miss the reader (seen once in
 // 8 runs of the fault tests: docs/RELIABILITY.md, "Faults: processes").
 //
-// The gate joins the two topics by DDS participant. An endpoint GUID is 32
-// hex digits (HandleToString of dds/endpoint.h); its first 24 are the GUID
-// prefix of its participant. A task is *reachable* while the grant writer has
+// The gate joins the two topics by DDS participant: the GUID prefix that
+// dds/endpoint.h reports with every sample and match (SampleMeta::participant,
+// MatchEvent::participant). A task is *reachable* while the grant writer has
 // matched at least one grant reader of the participant that wrote the task's
 // latest accepted profile. The scheduler grants reachable tasks only
 // (SchedulerCore::SetGrantReader). A task whose reader goes away (its process
@@ -43,14 +43,11 @@ class GrantReaderGate {
   // `report_after_s` >= 0, on the clock of the times passed below.
   explicit GrantReaderGate(double report_after_s);
 
-  // The participant part (GUID prefix, 24 hex digits) of an endpoint GUID of
-  // 32 hex digits; "" for anything else.
-  static std::string ParticipantOf(const std::string& endpoint_guid);
-
-  // An accepted profile of `task` came from the writer `writer_guid`.
-  void OnProfileWriter(const std::string& task, const std::string& writer_guid, double now_s);
-  // The grant writer matched (`matched`) or lost the reader `reader_guid`.
-  void OnGrantReader(const std::string& reader_guid, bool matched, double now_s);
+  // An accepted profile of `task` came from a writer of `participant`.
+  // An empty participant is ignored (as in OnGrantReader).
+  void OnProfileWriter(const std::string& task, const std::string& participant, double now_s);
+  // The grant writer matched (`matched`) or lost the reader `reader_guid` of `participant`.
+  void OnGrantReader(const std::string& reader_guid, const std::string& participant, bool matched, double now_s);
 
   bool Reachable(const std::string& task) const;
   // Tasks whose reachability changed since the last call, each once, in name order.

@@ -187,18 +187,18 @@ struct SchedulerProcess::Impl {
   }
 
   void OnGrantReader(const dds::MatchEvent& e) {
-    gate.OnGrantReader(e.peer, e.matched, loop->Now());
+    gate.OnGrantReader(e.peer, e.participant, e.matched, loop->Now());
     SyncGate();
     Pump();
   }
 
-  void OnProfile(const PerformanceProfile& p, const std::string& writer, double source_unix_s) {
+  void OnProfile(const PerformanceProfile& p, const dds::SampleMeta& meta) {
     const double now = loop->Now();
-    const Verdict v = core.OnProfile(p, now, std::min(now, FromUnix(source_unix_s)));
+    const Verdict v = core.OnProfile(p, now, std::min(now, FromUnix(meta.source_timestamp_unix_s)));
     CountCoreVerdict(v);
     if (v.accepted) {
-      Remember(writer, p.task);
-      gate.OnProfileWriter(p.task, writer, now);
+      Remember(meta.writer, p.task);
+      gate.OnProfileWriter(p.task, meta.participant, now);
       SyncGate();
       // Always: the core forgets a task that left, the gate does not.
       core.SetGrantReader(p.task, gate.Reachable(p.task), now);
@@ -346,7 +346,7 @@ struct SchedulerProcess::Impl {
                                    dds::kOnlyFutureStamps},
                                   m.computed_at_unix_s());
                   PerformanceProfile p = dds::FromMsg(m);
-                  loop->Post([this, p = std::move(p), meta] { OnProfile(p, meta.writer, meta.source_timestamp_unix_s); });
+                  loop->Post([this, p = std::move(p), meta] { OnProfile(p, meta); });
                 },
             .validate =
                 [max_budgets](const dds::msg::PerformanceProfile& m) {

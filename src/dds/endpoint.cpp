@@ -7,15 +7,26 @@
 
 namespace verge::dds::detail {
 
-std::string HandleToString(const fdds::InstanceHandle_t& handle) {
+namespace {
+
+// The first `bytes` bytes of `handle`, two lower-case hex digits each.
+std::string Hex(const fdds::InstanceHandle_t& handle, size_t bytes) {
   std::string out;
-  out.reserve(32);
+  out.reserve(2 * bytes);
   char buffer[3];
-  for (int i = 0; i < 16; ++i) {
+  for (size_t i = 0; i < bytes; ++i) {
     std::snprintf(buffer, sizeof buffer, "%02x", static_cast<unsigned>(handle.value[i]));
     out += buffer;
   }
   return out;
+}
+
+}  // namespace
+
+std::string HandleToString(const fdds::InstanceHandle_t& handle) { return Hex(handle, sizeof handle.value); }
+
+std::string ParticipantOfHandle(const fdds::InstanceHandle_t& endpoint) {
+  return Hex(endpoint, eprosima::fastrtps::rtps::GuidPrefix_t::size);
 }
 
 double ToUnixSeconds(const eprosima::fastrtps::rtps::Time_t& time) {

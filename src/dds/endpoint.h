@@ -51,6 +51,7 @@ namespace verge::dds {
 // Identity and timing of one received sample.
 struct SampleMeta {
   std::string writer;                  // GUID of the writer that sent it (hex)
+  std::string participant;             // GUID prefix of the writer's participant (hex)
   double source_timestamp_unix_s = 0;  // when the writer wrote it
 };
 
@@ -67,7 +68,8 @@ struct LivelinessEvent {
 
 // Matched peers of an endpoint changed.
 struct MatchEvent {
-  std::string peer;  // GUID of the remote endpoint (hex)
+  std::string peer;         // GUID of the remote endpoint (hex)
+  std::string participant;  // GUID prefix of the remote endpoint's participant (hex)
   bool matched = false;
   int current_count = 0;
 };
@@ -84,7 +86,11 @@ struct ReaderStats {
 
 namespace detail {
 
+// An instance or endpoint handle as hex (32 digits). The handle of a remote
+// endpoint is its GUID: 12 bytes of its participant's GUID prefix, then 4 of
+// entity id; ParticipantOfHandle() is the prefix part (24 digits).
 std::string HandleToString(const fdds::InstanceHandle_t& handle);
+std::string ParticipantOfHandle(const fdds::InstanceHandle_t& endpoint);
 double ToUnixSeconds(const eprosima::fastrtps::rtps::Time_t& time);
 // Logs a rejected sample: the first 20 of a reader, then every 1000th.
 void LogRejection(const std::string& topic, const std::string& reason, uint64_t count);
@@ -262,6 +268,7 @@ class Writer : private fdds::DataWriterListener {
     cv_.notify_all();
     if (options_.on_matched) {
       options_.on_matched({detail::HandleToString(status.last_subscription_handle),
+                           detail::ParticipantOfHandle(status.last_subscription_handle),
                            status.current_count_change > 0, status.current_count});
     }
   }
@@ -395,7 +402,8 @@ class Reader : private fdds::DataReaderListener {
       it->second.writers.insert(writer);
     }
     if (options_.on_sample) {
-      options_.on_sample(sample, SampleMeta{writer, detail::ToUnixSeconds(info.source_timestamp)});
+      options_.on_sample(sample, SampleMeta{writer, detail::ParticipantOfHandle(info.publication_handle),
+                                            detail::ToUnixSeconds(info.source_timestamp)});
     }
   }
 
@@ -439,7 +447,10 @@ class Reader : private fdds::DataReaderListener {
     cv_.notify_all();
     std::lock_guard callback_lock(callback_mutex_);
     const std::string writer = detail::HandleToString(status.last_publication_handle);
-    if (options_.on_matched) options_.on_matched({writer, status.current_count_change > 0, status.current_count});
+    if (options_.on_matched) {
+      options_.on_matched({writer, detail::ParticipantOfHandle(status.last_publication_handle),
+                           status.current_count_change > 0, status.current_count});
+    }
     if (status.current_count_change < 0) {
       // The writer went away (its participant's lease expired, or it was
       // deleted). Fast DDS 2.9 reports no liveliness change for a writer

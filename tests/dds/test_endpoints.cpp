@@ -2,6 +2,8 @@
 // scheduler and the vergence component rely on from DDS.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <set>
@@ -71,18 +73,36 @@ TEST(DdsEndpoints, LateJoiningReaderReceivesEveryProfileOnce) {
   EXPECT_EQ(reader.stats().rejected, 0u);
 }
 
+// The GUID prefix of `participant` as Fast DDS holds it, in hex.
+std::string GuidPrefixHex(const Participant& participant) {
+  const auto& prefix = participant.core()->participant()->guid().guidPrefix;
+  std::string out;
+  char buffer[3];
+  for (const auto byte : prefix.value) {
+    std::snprintf(buffer, sizeof buffer, "%02x", static_cast<unsigned>(byte));
+    out += buffer;
+  }
+  return out;
+}
+
 TEST(DdsEndpoints, ThousandGrantsInARowNoneLostOrDuplicated) {
   Participant scheduler(Options("scheduler"));
   Participant component(Options("component"));
   const std::string task = TestTask("vergence");
   std::mutex mutex;
   std::vector<uint64_t> seqs;
-  Reader<msg::CycleGrant> reader(component, {.on_sample = [&](const msg::CycleGrant& g, const SampleMeta&) {
+  std::set<std::string> sample_participants;  // SampleMeta::participant
+  Reader<msg::CycleGrant> reader(component, {.on_sample = [&](const msg::CycleGrant& g, const SampleMeta& meta) {
     if (g.task().to_string() != task) return;
     std::lock_guard lock(mutex);
     seqs.push_back(g.id().seq());
+    sample_participants.insert(meta.participant);
   }});
-  Writer<msg::CycleGrant> writer(scheduler);
+  std::vector<MatchEvent> matches;
+  Writer<msg::CycleGrant> writer(scheduler, {.on_matched = [&](const MatchEvent& e) {
+    std::lock_guard lock(mutex);
+    matches.push_back(e);
+  }});
   ASSERT_TRUE(writer.WaitForReaders(1, 10.0));
   constexpr int kGrants = 1000;
   for (int i = 0; i < kGrants; ++i) ASSERT_TRUE(writer.Write(MakeGrant(task, static_cast<uint64_t>(i)))) << i;
@@ -92,6 +112,13 @@ TEST(DdsEndpoints, ThousandGrantsInARowNoneLostOrDuplicated) {
   std::lock_guard lock(mutex);
   ASSERT_EQ(seqs.size(), static_cast<size_t>(kGrants));
   for (int i = 0; i < kGrants; ++i) ASSERT_EQ(seqs[i], static_cast<uint64_t>(i)) << "out of order or lost";
+  // Each side names the other's participant by its GUID prefix (what the scheduler's grant reader gate joins on).
+  EXPECT_EQ(sample_participants, std::set<std::string>{GuidPrefixHex(scheduler)});
+  const std::string reader_guid = detail::HandleToString(reader.raw()->get_instance_handle());
+  const auto match = std::find_if(matches.begin(), matches.end(),
+                                  [&](const MatchEvent& m) { return m.matched && m.peer == reader_guid; });
+  ASSERT_NE(match, matches.end()) << "no match event for the reader " << reader_guid;
+  EXPECT_EQ(match->participant, GuidPrefixHex(component));
   EXPECT_EQ(writer.failed(), 0u);
   EXPECT_EQ(reader.stats().rejected, 0u);
 }

@@ -11,34 +11,24 @@
 namespace verge::sched {
 namespace {
 
-// Endpoint GUIDs as HandleToString prints them: 24 hex digits of participant
-// prefix, then 8 of entity id.
+// Participants (GUID prefixes) and endpoint GUIDs as dds/endpoint.h reports
+// them (MatchEvent::participant, MatchEvent::peer).
 const std::string kComponent = "010f3a2b11220000aabbccdd";
 const std::string kRestarted = "010f3a2b11220000aabbccee";
 const std::string kObserver = "010f3a2b1122000011111111";
 std::string Endpoint(const std::string& participant, const std::string& entity) { return participant + entity; }
-const std::string kProfileWriter = Endpoint(kComponent, "00000102");
 const std::string kGrantReader = Endpoint(kComponent, "00000207");
-
-TEST(SchedulerGrantReaderGate, ParticipantIsTheGuidPrefixOfAnEndpoint) {
-  EXPECT_EQ(GrantReaderGate::ParticipantOf(kProfileWriter), kComponent);
-  EXPECT_EQ(GrantReaderGate::ParticipantOf(kGrantReader), kComponent);
-  EXPECT_EQ(GrantReaderGate::ParticipantOf(""), "");
-  EXPECT_EQ(GrantReaderGate::ParticipantOf(kComponent), "");  // too short
-  EXPECT_EQ(GrantReaderGate::ParticipantOf(kProfileWriter + "00"), "");
-  EXPECT_EQ(GrantReaderGate::ParticipantOf(Endpoint(kComponent, "0000010g")), "");
-}
 
 // The race of docs/RELIABILITY.md: the profile arrives before the grant
 // writer matched the reader created just before it. Reachable only once both are known.
 TEST(SchedulerGrantReaderGate, ProfileBeforeItsReaderMatchedIsNotReachableUntilTheMatch) {
   GrantReaderGate gate(2.0);
-  gate.OnProfileWriter("vergence", kProfileWriter, 0.0);
+  gate.OnProfileWriter("vergence", kComponent, 0.0);
   EXPECT_FALSE(gate.Reachable("vergence"));
   EXPECT_TRUE(gate.TakeChanged().empty());  // unknown -> unreachable is no change
-  gate.OnGrantReader(Endpoint(kObserver, "00000207"), true, 0.01);  // someone else's reader
+  gate.OnGrantReader(Endpoint(kObserver, "00000207"), kObserver, true, 0.01);  // someone else's reader
   EXPECT_FALSE(gate.Reachable("vergence"));
-  gate.OnGrantReader(kGrantReader, true, 0.02);
+  gate.OnGrantReader(kGrantReader, kComponent, true, 0.02);
   EXPECT_TRUE(gate.Reachable("vergence"));
   EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
   EXPECT_TRUE(gate.TakeChanged().empty());
@@ -47,32 +37,32 @@ TEST(SchedulerGrantReaderGate, ProfileBeforeItsReaderMatchedIsNotReachableUntilT
 
 TEST(SchedulerGrantReaderGate, ReaderMatchedBeforeTheProfileIsReachableAtOnce) {
   GrantReaderGate gate(2.0);
-  gate.OnGrantReader(kGrantReader, true, 0.0);
-  gate.OnProfileWriter("vergence", kProfileWriter, 0.1);
+  gate.OnGrantReader(kGrantReader, kComponent, true, 0.0);
+  gate.OnProfileWriter("vergence", kComponent, 0.1);
   EXPECT_TRUE(gate.Reachable("vergence"));
   EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
   EXPECT_FALSE(gate.next_report_s().has_value());
   // More profiles from the same participant change nothing.
-  gate.OnProfileWriter("vergence", Endpoint(kComponent, "00000302"), 0.2);
+  gate.OnProfileWriter("vergence", kComponent, 0.2);
   EXPECT_TRUE(gate.Reachable("vergence"));
   EXPECT_TRUE(gate.TakeChanged().empty());
 }
 
 TEST(SchedulerGrantReaderGate, UnmatchedReaderMakesTheTaskUnreachableUntilAReaderMatchesAgain) {
   GrantReaderGate gate(2.0);
-  gate.OnGrantReader(kGrantReader, true, 0.0);
+  gate.OnGrantReader(kGrantReader, kComponent, true, 0.0);
   const std::string second_reader = Endpoint(kComponent, "00000407");
-  gate.OnGrantReader(second_reader, true, 0.0);
-  gate.OnProfileWriter("vergence", kProfileWriter, 0.0);
+  gate.OnGrantReader(second_reader, kComponent, true, 0.0);
+  gate.OnProfileWriter("vergence", kComponent, 0.0);
   gate.TakeChanged();
-  gate.OnGrantReader(kGrantReader, false, 1.0);  // one of two readers left
+  gate.OnGrantReader(kGrantReader, kComponent, false, 1.0);  // one of two readers left
   EXPECT_TRUE(gate.Reachable("vergence"));
-  gate.OnGrantReader(second_reader, false, 1.5);  // the last one: the component died
+  gate.OnGrantReader(second_reader, kComponent, false, 1.5);  // the last one: the component died
   EXPECT_FALSE(gate.Reachable("vergence"));
   EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
-  gate.OnGrantReader(second_reader, false, 1.6);  // a repeated loss is nothing
+  gate.OnGrantReader(second_reader, kComponent, false, 1.6);  // a repeated loss is nothing
   EXPECT_TRUE(gate.TakeChanged().empty());
-  gate.OnGrantReader(kGrantReader, true, 3.0);
+  gate.OnGrantReader(kGrantReader, kComponent, true, 3.0);
   EXPECT_TRUE(gate.Reachable("vergence"));
   EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
 }
@@ -82,18 +72,18 @@ TEST(SchedulerGrantReaderGate, UnmatchedReaderMakesTheTaskUnreachableUntilAReade
 // (dead) participant's reader is still matched. The task waits for the new one.
 TEST(SchedulerGrantReaderGate, ProfilesFromANewParticipantWaitForItsReaderNotTheOldOne) {
   GrantReaderGate gate(2.0);
-  gate.OnGrantReader(kGrantReader, true, 0.0);
-  gate.OnProfileWriter("vergence", kProfileWriter, 0.0);
+  gate.OnGrantReader(kGrantReader, kComponent, true, 0.0);
+  gate.OnProfileWriter("vergence", kComponent, 0.0);
   ASSERT_TRUE(gate.Reachable("vergence"));
   gate.TakeChanged();
-  gate.OnProfileWriter("vergence", Endpoint(kRestarted, "00000102"), 5.0);
+  gate.OnProfileWriter("vergence", kRestarted, 5.0);
   EXPECT_FALSE(gate.Reachable("vergence"));
   EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
   ASSERT_TRUE(gate.next_report_s().has_value());
   EXPECT_DOUBLE_EQ(*gate.next_report_s(), 7.0);  // the wait starts at the new profile
-  gate.OnGrantReader(Endpoint(kRestarted, "00000207"), true, 5.1);
+  gate.OnGrantReader(Endpoint(kRestarted, "00000207"), kRestarted, true, 5.1);
   EXPECT_TRUE(gate.Reachable("vergence"));
-  gate.OnGrantReader(kGrantReader, false, 6.0);  // the old lease expires: no matter
+  gate.OnGrantReader(kGrantReader, kComponent, false, 6.0);  // the old lease expires: no matter
   EXPECT_TRUE(gate.Reachable("vergence"));
   EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
 }
@@ -101,8 +91,8 @@ TEST(SchedulerGrantReaderGate, ProfilesFromANewParticipantWaitForItsReaderNotThe
 // Bounded: a wait is reported once after report_after_s, the task still unreachable.
 TEST(SchedulerGrantReaderGate, AWaitLongerThanTheBoundIsReportedOncePerWait) {
   GrantReaderGate gate(2.0);
-  gate.OnProfileWriter("lonely", kProfileWriter, 10.0);
-  gate.OnProfileWriter("other", Endpoint(kObserver, "00000102"), 11.0);
+  gate.OnProfileWriter("lonely", kComponent, 10.0);
+  gate.OnProfileWriter("other", kObserver, 11.0);
   ASSERT_TRUE(gate.next_report_s().has_value());
   EXPECT_DOUBLE_EQ(*gate.next_report_s(), 12.0);
   EXPECT_TRUE(gate.TakeOverdue(11.9).empty());
@@ -118,20 +108,20 @@ TEST(SchedulerGrantReaderGate, AWaitLongerThanTheBoundIsReportedOncePerWait) {
   EXPECT_TRUE(gate.TakeOverdue(30.0).empty());  // each wait once
   EXPECT_FALSE(gate.next_report_s().has_value());
   // Matched, then lost: a new wait, reported again.
-  gate.OnGrantReader(kGrantReader, true, 31.0);
+  gate.OnGrantReader(kGrantReader, kComponent, true, 31.0);
   EXPECT_TRUE(gate.Reachable("lonely"));
   EXPECT_TRUE(gate.TakeOverdue(40.0).empty());
-  gate.OnGrantReader(kGrantReader, false, 41.0);
+  gate.OnGrantReader(kGrantReader, kComponent, false, 41.0);
   EXPECT_TRUE(gate.TakeOverdue(42.9).empty());
   overdue = gate.TakeOverdue(43.0);
   ASSERT_EQ(overdue.size(), 1u);
   EXPECT_EQ(overdue[0].task, "lonely");
 }
 
-TEST(SchedulerGrantReaderGate, NonGuidsAreIgnored) {
+TEST(SchedulerGrantReaderGate, EmptyParticipantsAreIgnored) {
   GrantReaderGate gate(1.0);
-  gate.OnProfileWriter("t", "not-a-guid", 0);
-  gate.OnGrantReader("also-not", true, 0);
+  gate.OnProfileWriter("t", "", 0);
+  gate.OnGrantReader(kGrantReader, "", true, 0);
   EXPECT_FALSE(gate.Reachable("t"));
   EXPECT_FALSE(gate.next_report_s().has_value());
   EXPECT_THROW(GrantReaderGate(-1.0), std::exception);
