@@ -319,6 +319,7 @@ struct Rig {
   std::unique_ptr<CanTap> tap;
   std::unique_ptr<ChildProcess> head, component, scheduler, task;
   int component_runs = 0, scheduler_runs = 0;
+  double started_s = 0;  // when StartServed() started the processes
 
   explicit Rig(const std::string& test) {
     domain = testing::TestDomain();
@@ -352,11 +353,6 @@ struct Rig {
   }
   const Axis& vergence_axis() const { return axes.back(); }
   std::string Csv(int run) const { return (dir / ("frames" + std::to_string(run) + ".csv")).string(); }
-
-  // Outside ctest (no fixture) the learned files are trained here, bounded.
-  void EnsureLearned() {
-    ASSERT_TRUE(verge::testing::EnsureLearnedFiles(learned.string(), (dir / "train.log").string())) << "training did not finish";
-  }
 
   std::vector<std::string> Env() const { return {"SKIP_DEFAULT_XML_FILE=1", "VERGE_LOG=info"}; }
   std::string D() const { return std::to_string(domain); }
@@ -400,6 +396,16 @@ struct Rig {
     StartComponent();
     StartScheduler();
     StartTask();
+  }
+  // The start-up of every test: trains the learned files if needed (outside
+  // ctest, no fixture; bounded), starts every process at `started_s` and
+  // waits until both tasks were served after it.
+  void StartServed() {
+    ASSERT_TRUE(verge::testing::EnsureLearnedFiles(learned.string(), (dir / "train.log").string()))
+        << "training did not finish";
+    started_s = Now();
+    StartAll();
+    ASSERT_TRUE(WaitUntil([&] { return BothServed(started_s); }, 40.0)) << Diagnostics();
   }
 
   // `task` received a first revision after `after` and its outcome came back.
@@ -484,10 +490,8 @@ uint64_t EpochOf(const std::vector<Seen<dds::msg::CycleGrant>>& grants) {
 
 TEST(FaultsProcesses, ComponentKilledMidGrantIsNoticedDrivesStopAndARestartIsServed) {
   Rig rig("component");
-  ASSERT_NO_FATAL_FAILURE(rig.EnsureLearned());
-  const double t_start = Now();
-  rig.StartAll();
-  ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_start); }, 40.0)) << rig.Diagnostics();
+  ASSERT_NO_FATAL_FAILURE(rig.StartServed());
+  const double t_start = rig.started_s;
   std::cout << "both tasks served after " << Now() - t_start << " s\n";
   const Axis& va = rig.vergence_axis();
 
@@ -617,10 +621,8 @@ TEST(FaultsProcesses, ComponentKilledMidGrantIsNoticedDrivesStopAndARestartIsSer
 
 TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewScheduler) {
   Rig rig("scheduler");
-  ASSERT_NO_FATAL_FAILURE(rig.EnsureLearned());
-  const double t_start = Now();
-  rig.StartAll();
-  ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_start); }, 40.0)) << rig.Diagnostics();
+  ASSERT_NO_FATAL_FAILURE(rig.StartServed());
+  const double t_start = rig.started_s;
   const uint64_t epoch1 = EpochOf(rig.obs->Grants(rig.vergence));
   const Axis& va = rig.vergence_axis();
 
@@ -731,10 +733,8 @@ TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewS
 // clear it, so every later set-point was refused).
 TEST(FaultsProcesses, CanLinkCutBrieflyTheComponentMovesTheHeadAgain) {
   Rig rig("cut");
-  ASSERT_NO_FATAL_FAILURE(rig.EnsureLearned());
-  const double t_start = Now();
-  rig.StartAll();
-  ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_start); }, 40.0)) << rig.Diagnostics();
+  ASSERT_NO_FATAL_FAILURE(rig.StartServed());
+  const double t_start = rig.started_s;
   const Axis& va = rig.vergence_axis();
   const double t_cut = Now();
   rig.tap->Cut(0.6);
@@ -847,10 +847,8 @@ void WriteOrFail(fdds::DataWriter* w, T sample) {
 
 TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAreServed) {
   Rig rig("garbage");
-  ASSERT_NO_FATAL_FAILURE(rig.EnsureLearned());
-  const double t_start = Now();
-  rig.StartAll();
-  ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_start); }, 40.0)) << rig.Diagnostics();
+  ASSERT_NO_FATAL_FAILURE(rig.StartServed());
+  const double t_start = rig.started_s;
   const uint64_t epoch = EpochOf(rig.obs->Grants(rig.vergence));
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   using namespace dds::msg;
