@@ -4,12 +4,16 @@
 
 namespace verge::sched {
 
-GrantReaderGate::GrantReaderGate(double report_after_s) : report_after_s_(report_after_s) {
+GrantReaderGate::GrantReaderGate(double report_after_s, double settle_s)
+    : report_after_s_(report_after_s), settle_s_(settle_s) {
   RequireInRange(report_after_s, 0, 1e9, "grant reader gate: report_after_s");
+  RequireInRange(settle_s, 0, 1e9, "grant reader gate: settle_s");
 }
 
 void GrantReaderGate::Update(const std::string& name, Task& task, double now_s) {
-  const bool reachable = readers_.count(task.participant) != 0;
+  bool reachable = false;
+  if (const auto it = readers_.find(task.participant); it != readers_.end())
+    for (const auto& [guid, matched_at] : it->second) reachable = reachable || matched_at + settle_s_ <= now_s;
   if (reachable == task.reachable) return;
   task.reachable = reachable;
   changed_.insert(name);
@@ -37,7 +41,7 @@ void GrantReaderGate::OnGrantReader(const std::string& reader_guid, const std::s
                                     double now_s) {
   if (participant.empty()) return;
   if (matched) {
-    readers_[participant].insert(reader_guid);
+    readers_[participant].try_emplace(reader_guid, now_s);
   } else {
     auto it = readers_.find(participant);
     if (it == readers_.end()) return;
@@ -46,6 +50,23 @@ void GrantReaderGate::OnGrantReader(const std::string& reader_guid, const std::s
   }
   for (auto& [name, t] : tasks_)
     if (t.participant == participant) Update(name, t, now_s);
+}
+
+void GrantReaderGate::Poll(double now_s) {
+  for (auto& [name, t] : tasks_)
+    if (!t.reachable) Update(name, t, now_s);
+}
+
+std::optional<double> GrantReaderGate::next_settle_s() const {
+  std::optional<double> next;
+  for (const auto& [name, t] : tasks_) {
+    if (t.reachable) continue;
+    const auto it = readers_.find(t.participant);
+    if (it == readers_.end()) continue;
+    for (const auto& [guid, matched_at] : it->second)
+      if (!next || matched_at + settle_s_ < *next) next = matched_at + settle_s_;
+  }
+  return next;
 }
 
 bool GrantReaderGate::Reachable(const std::string& task) const {

@@ -17,6 +17,8 @@
 // participant matches; a task whose profiles now come from another
 // participant (a process restarted faster than the old one's lease) waits
 // for a reader of the new one, not the old one's (lost, not yet unmatched).
+// A reader counts once it has been matched for `settle_s` (the scheduler:
+// grant_reader_settle_s, 0.25 s): see the constructor.
 // Only profiles move a task: they make it a task for the core, and an
 // accepted request or outcome naming a task may come from anyone.
 //
@@ -40,14 +42,23 @@ namespace verge::sched {
 
 class GrantReaderGate {
  public:
-  // `report_after_s` >= 0, on the clock of the times passed below.
-  explicit GrantReaderGate(double report_after_s);
+  // `report_after_s` >= 0 and `settle_s` >= 0, on the clock of the times
+  // passed below. A matched reader counts only `settle_s` after its match:
+  // the writer's side of a match can come before the reader's, and a
+  // volatile reader drops what it receives before it knows the writer
+  // (eProsima/Fast-DDS#2641); the settle gives the reader's side time.
+  explicit GrantReaderGate(double report_after_s, double settle_s = 0);
 
   // An accepted profile of `task` came from a writer of `participant`.
   // An empty participant is ignored (as in OnGrantReader).
   void OnProfileWriter(const std::string& task, const std::string& participant, double now_s);
   // The grant writer matched (`matched`) or lost the reader `reader_guid` of `participant`.
   void OnGrantReader(const std::string& reader_guid, const std::string& participant, bool matched, double now_s);
+
+  // Re-evaluates every task at `now_s` (a settle may have passed).
+  void Poll(double now_s);
+  // When the next settle passes; nullopt if none is pending.
+  std::optional<double> next_settle_s() const;
 
   bool Reachable(const std::string& task) const;
   // Tasks whose reachability changed since the last call, each once, in name order.
@@ -73,8 +84,9 @@ class GrantReaderGate {
   void Update(const std::string& name, Task& task, double now_s);
 
   double report_after_s_;
+  double settle_s_;
   std::map<std::string, Task> tasks_;
-  std::map<std::string, std::set<std::string>> readers_;  // participant -> its matched grant readers
+  std::map<std::string, std::map<std::string, double>> readers_;  // participant -> its matched grant readers, matched at
   std::set<std::string> changed_;
 };
 

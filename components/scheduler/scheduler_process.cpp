@@ -30,6 +30,19 @@ namespace {
 
 std::shared_ptr<spdlog::logger> Log() { return log::Get("scheduler"); }
 
+// The volatile-reader discovery race (eProsima/Fast-DDS#2641): the grant
+// writer may match a task's reader (the gate opens) before that reader has
+// matched the writer; a grant written in between reaches the reader while it
+// does not know the writer, and the reader, volatile, then treats it as
+// history and never delivers it. So every grant and revision written within
+// kRepeatWindowWallS of a task becoming reachable is written again, the same
+// id and revision, at these wall-clock delays (unless a later revision of it
+// was written meanwhile), stamped with the time of writing; the task's
+// GrantTracker ignores a repeat it already has (kIgnoreRepeated), so delivery
+// stays idempotent.
+constexpr double kRepeatWindowWallS = 3.0;
+constexpr double kRepeatDelaysWallS[] = {0.2, 0.6, 1.5, 3.0};
+
 // Final columns travel as pixels (TaskOutcome.final_p_px); the accuracy
 // histograms of profiles are in columns one finest cell (8 px) wide.
 constexpr double kPxPerColumn = 8.0;
@@ -39,7 +52,8 @@ constexpr double kPxPerColumn = 8.0;
 SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   RejectUnknownKeys(root, {"scheduler", "time_scale", "frames", "duration_s", "first_frame_s", "request_grace_s",
-                           "grant_reader_report_s", "csv", "qos_profile", "clock_skew_tolerance_s"},
+                           "grant_reader_report_s", "grant_reader_settle_s", "csv", "qos_profile",
+                           "clock_skew_tolerance_s"},
                     path);
   SchedulerProcessOptions o;
   o.scheduler = SchedulerConfig::FromYaml(root["scheduler"], path + ": scheduler");
@@ -53,6 +67,8 @@ SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& pat
       RequireInRange(YamlGet<double>(root, "request_grace_s", path, o.request_grace_s), 0, 600, path + ": request_grace_s");
   o.grant_reader_report_s = RequireInRange(YamlGet<double>(root, "grant_reader_report_s", path, o.grant_reader_report_s),
                                            0, 3600, path + ": grant_reader_report_s");
+  o.grant_reader_settle_s = RequireInRange(YamlGet<double>(root, "grant_reader_settle_s", path, o.grant_reader_settle_s),
+                                           0, 10, path + ": grant_reader_settle_s");
   o.csv_path = YamlGet<std::string>(root, "csv", path, o.csv_path);
   o.qos_profile = YamlGet<std::string>(root, "qos_profile", path, o.qos_profile);
   o.clock_skew_tolerance_s = dds::CheckClockSkewTolerance(
@@ -78,6 +94,8 @@ struct SchedulerProcess::Impl {
   };
   std::map<std::string, Pending> pending_requests;  // waiting for the task's first profile
   GrantReaderGate gate;  // which tasks the grant writer reaches (loop thread; clock seconds)
+  std::map<std::string, double> reachable_since;  // task -> when the gate last opened for it (clock s)
+  std::map<dds::GrantKey, uint32_t> last_revision;  // of each grant written, while it may be repeated
   EventLoop::TimerId report_timer = 0;
   double report_at = 0;
   std::atomic<int64_t> rejected_samples{0};
@@ -95,7 +113,7 @@ struct SchedulerProcess::Impl {
       : opt(std::move(o)),
         loop(EventLoop::MakeReal(opt.time_scale)),
         core(Config(opt)),
-        gate(opt.grant_reader_report_s * opt.time_scale),
+        gate(opt.grant_reader_report_s * opt.time_scale, opt.grant_reader_settle_s * opt.time_scale),
         skew(dds::ClockSkewOptions{.tolerance_s = opt.clock_skew_tolerance_s}) {}
 
   static SchedulerConfig Config(const SchedulerProcessOptions& o) {
@@ -133,6 +151,34 @@ struct SchedulerProcess::Impl {
       }
       Log()->debug("grant task={} id={}:{} revision={} cycles={} start_in_s={:.3f}", g.task, g.id.epoch, g.id.sequence,
                    g.revision, g.cycles, m.start_unix_s() - UnixTimeNow());
+      ScheduleRepeats(m);
+    }
+  }
+
+  // See kRepeatWindowWallS.
+  void ScheduleRepeats(const dds::msg::CycleGrant& m) {
+    const dds::GrantKey key = dds::KeyOf(m.id());
+    const std::string task = m.task().to_string();
+    const auto since = reachable_since.find(task);
+    const double now = loop->Now();
+    if (since == reachable_since.end() || now - since->second > kRepeatWindowWallS * opt.time_scale) {
+      last_revision.erase(key);
+      return;
+    }
+    last_revision[key] = m.revision();
+    for (const double d : kRepeatDelaysWallS) {
+      const bool last = d == kRepeatDelaysWallS[std::size(kRepeatDelaysWallS) - 1];
+      loop->CallAt(now + d * opt.time_scale, [this, again = m, task, key, last]() mutable {
+        const auto it = last_revision.find(key);
+        if (it == last_revision.end() || it->second != again.revision() || stopping) return;
+        if (!gate.Reachable(task)) return;
+        // A first revision more than a period past its start is refused as stale (dds/validate.h).
+        if (again.revision() == 0 && UnixTimeNow() - again.start_unix_s() > again.period_s()) return;
+        again.issued_at_unix_s(UnixTimeNow());  // written now (the tasks check this stamp against the clock)
+        if (grants->Write(again)) ++summary.grants_repeated;
+        Log()->debug("grant repeated task={} id={} revision={}", task, dds::ToString(again.id()), again.revision());
+        if (last) last_revision.erase(it);
+      });
     }
   }
 
@@ -156,16 +202,19 @@ struct SchedulerProcess::Impl {
   // report of tasks waiting too long for their grant reader.
   void SyncGate() {
     const double now = loop->Now();
+    gate.Poll(now);
     for (const std::string& task : gate.TakeChanged()) {
       const bool reachable = gate.Reachable(task);
       if (reachable) {
+        reachable_since[task] = now;
         Log()->info("grant reader matched task={}", task);
       } else {
         Log()->warn("grant reader lost task={} msg=\"no grants until one matches again\"", task);
       }
       core.SetGrantReader(task, reachable, now);
     }
-    const std::optional<double> next = gate.next_report_s();
+    std::optional<double> next = gate.next_report_s();
+    if (const auto settle = gate.next_settle_s(); settle && (!next || *settle < *next)) next = settle;
     if (next && (report_timer == 0 || *next < report_at)) {
       if (report_timer) loop->Cancel(report_timer);
       report_at = *next;
@@ -184,6 +233,7 @@ struct SchedulerProcess::Impl {
                   o.waited_s / opt.time_scale);
     }
     SyncGate();
+    Pump();  // a settle that passed may have made a task reachable
   }
 
   void OnGrantReader(const dds::MatchEvent& e) {
@@ -423,10 +473,10 @@ SchedulerRunSummary SchedulerProcess::run() {
   m.summary.calibration_flagged = m.core.calibration().flagged_tasks();
   std::string flagged;
   for (const auto& t : m.summary.calibration_flagged) flagged += (flagged.empty() ? "" : ",") + t;
-  Log()->info("stop frames={} grants_published={} grant_write_failures={} outcomes={} rejected_samples={} "
+  Log()->info("stop frames={} grants_published={} grants_repeated={} grant_write_failures={} outcomes={} rejected_samples={} "
               "rejected_by_core={} grant_reader_waits={} predicted_utility_mean={:.4f} realised_utility_mean={:.4f} "
               "calibration_flagged={}",
-              m.summary.frames, m.summary.grants_published, m.summary.grant_write_failures, m.summary.outcomes_accepted,
+              m.summary.frames, m.summary.grants_published, m.summary.grants_repeated, m.summary.grant_write_failures, m.summary.outcomes_accepted,
               m.summary.rejected_samples, m.summary.rejected_by_core, m.summary.grant_reader_waits,
               m.summary.frames ? m.summary.predicted_sum / double(m.summary.frames) : 0.0,
               m.summary.frames ? m.summary.realised_sum / double(m.summary.frames) : 0.0, flagged.empty() ? "-" : flagged);

@@ -49,6 +49,10 @@ struct SchedulerProcessOptions {
   double first_frame_s = 1.0;    // clock time of frame 0 (time for discovery)
   double request_grace_s = 2.0;  // wall seconds a request waits for its task's profile
   double grant_reader_report_s = 2.0;  // wall seconds a task waits for its grant reader before it is logged
+  // Wall seconds a matched grant reader must have been matched before its
+  // task is granted (the reader's side of the match may come later than the
+  // writer's: scheduler/grant_reader_gate.h).
+  double grant_reader_settle_s = 0.25;
   std::string csv_path;          // frame log (CSV), "" none
   int domain_id = 0;
   std::string qos_profile = "loopback";
@@ -58,7 +62,7 @@ struct SchedulerProcessOptions {
 
   // Reads a scheduler YAML file (deploy/config/scheduler.yaml): `scheduler:`
   // (SchedulerConfig::FromYaml) and time_scale, frames, duration_s,
-  // first_frame_s, request_grace_s, grant_reader_report_s, csv, qos_profile. Relative `csv` paths
+  // first_frame_s, request_grace_s, grant_reader_report_s, grant_reader_settle_s, csv, qos_profile. Relative `csv` paths
   // are relative to the working folder. Throws InputError naming the file and key.
   static SchedulerProcessOptions FromYaml(const std::string& path);
 };
@@ -68,6 +72,7 @@ struct SchedulerRunSummary {
   int64_t frames = 0;
   int64_t grants_published = 0;  // grant samples written (revisions included)
   int64_t grant_write_failures = 0;
+  int64_t grants_repeated = 0;  // early grants written again (the discovery race, scheduler_process.cpp)
   int64_t outcomes_accepted = 0;
   int64_t rejected_samples = 0;  // refused by DDS validation (bad fields)
   int64_t rejected_by_core = 0;  // refused by the core (unknown task or grant, k > max_k, ...)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/error.h"
 #include "scheduler/grant_reader_gate.h"
 
 namespace verge::sched {
@@ -33,6 +34,37 @@ TEST(SchedulerGrantReaderGate, ProfileBeforeItsReaderMatchedIsNotReachableUntilT
   EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
   EXPECT_TRUE(gate.TakeChanged().empty());
   EXPECT_FALSE(gate.Reachable("other"));
+}
+
+// The writer's side of a match can come before the reader's (a volatile
+// reader drops what arrives before it knows the writer): with a settle, a
+// reader counts only that long after its match; Poll() and next_settle_s()
+// let the caller act when it passes. A reader lost and matched again settles anew.
+TEST(SchedulerGrantReaderGate, AMatchedReaderCountsOnlyOnceItHasSettled) {
+  GrantReaderGate gate(2.0, 0.25);
+  gate.OnProfileWriter("vergence", kComponent, 0.0);
+  EXPECT_FALSE(gate.next_settle_s().has_value());
+  gate.OnGrantReader(kGrantReader, kComponent, true, 1.0);
+  EXPECT_FALSE(gate.Reachable("vergence"));
+  ASSERT_TRUE(gate.next_settle_s().has_value());
+  EXPECT_DOUBLE_EQ(*gate.next_settle_s(), 1.25);
+  gate.Poll(1.2);
+  EXPECT_FALSE(gate.Reachable("vergence"));
+  EXPECT_TRUE(gate.TakeChanged().empty());
+  gate.Poll(1.25);
+  EXPECT_TRUE(gate.Reachable("vergence"));
+  EXPECT_EQ(gate.TakeChanged(), std::vector<std::string>{"vergence"});
+  EXPECT_FALSE(gate.next_settle_s().has_value());
+  // Matched again (a repeated match event) does not restart the settle.
+  gate.OnGrantReader(kGrantReader, kComponent, true, 2.0);
+  EXPECT_TRUE(gate.Reachable("vergence"));
+  gate.OnGrantReader(kGrantReader, kComponent, false, 3.0);
+  EXPECT_FALSE(gate.Reachable("vergence"));
+  gate.OnGrantReader(kGrantReader, kComponent, true, 4.0);
+  EXPECT_FALSE(gate.Reachable("vergence"));
+  gate.Poll(4.25);
+  EXPECT_TRUE(gate.Reachable("vergence"));
+  EXPECT_THROW(GrantReaderGate(2.0, -1.0), InputError);
 }
 
 TEST(SchedulerGrantReaderGate, ReaderMatchedBeforeTheProfileIsReachableAtOnce) {
