@@ -8,6 +8,7 @@
 #include <map>
 #include <random>
 
+#include "common/stall_watch.h"
 #include "common/clock.h"
 #include "common/error.h"
 #include "common/event_loop.h"
@@ -93,6 +94,7 @@ struct AnytimeTaskProcess::Impl {
   std::unique_ptr<dds::Writer<dds::msg::TaskOutcome>> outcomes;
   std::unique_ptr<dds::Reader<dds::msg::CycleGrant>> grants;
   std::optional<dds::msg::PerformanceProfile> last_conditional;
+  std::unique_ptr<StallWatch> stall_watch;  // from the first profile publication on
   std::unique_ptr<dds::ClockSkewMonitor> skew;  // the scheduler's grant stamps (DDS thread)
 
   explicit Impl(AnytimeTaskOptions o)
@@ -271,6 +273,14 @@ AnytimeTaskSummary AnytimeTaskProcess::run() {
               overall.max_k(), m.task.state_dependent() ? "yes" : "no");
   m.Publish(overall);
   m.PublishRequest();
+  // Stopped longer than a DDS lease, the task was forgotten by the scheduler:
+  // profile and request again (common/stall_watch.h).
+  m.stall_watch = std::make_unique<StallWatch>(*m.loop, 1.0, 0.25, kStallWallS, [&m](double gap_s) {
+    Log()->warn("process did not run for {:.2f} s (longer than a DDS lease may be): profile and request written again",
+                gap_s);
+    m.Publish(m.task.overall_profile());
+    m.PublishRequest();
+  });
   if (m.task.state_dependent()) m.StateTick();
   if (m.opt.duration_s > 0) m.loop->CallAfter(m.opt.duration_s, [&m] { m.loop->Stop(); });
   m.loop->Run();

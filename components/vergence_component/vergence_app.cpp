@@ -355,6 +355,7 @@ void VergenceApp::Execute(Pending pending) {
   std::unique_ptr<LearningPolicy> learning;
   if (config_.online.enabled) learning = std::make_unique<LearningPolicy>(learner_->table, *explorer_);
   VergencePolicy& policy = learning ? static_cast<VergencePolicy&>(*learning) : greedy;
+  std::string drive_problem;  // the outcome's failure when no cycle could run because of the drive
   if (vergence_->fault()) {
     Log()->warn("vergence drive in fault before grant {}: resetting", dds::ToString(g.id()));
     if (vergence_->FaultReset(0.5) != AxisResult::kOk || vergence_->Enable(1.0) != AxisResult::kOk) {
@@ -363,6 +364,7 @@ void VergenceApp::Execute(Pending pending) {
       const AxisResult r = vergence_->Boot();
       const AxisResult e = r == AxisResult::kOk ? vergence_->Enable(1.0) : r;
       Log()->warn("vergence drive booted again before grant {}: {}", dds::ToString(g.id()), ToString(e));
+      if (e != AxisResult::kOk) drive_problem = std::string("vergence drive unavailable: boot ") + ToString(e);
     }
   }
   current_executor_ = &executor;
@@ -396,6 +398,13 @@ void VergenceApp::Execute(Pending pending) {
     failure = out.failure;
   }
   if (stop_ && failure.empty() && out.budget_final < out.budget_initial) failure = "component shutting down";
+  // Nothing ran and nothing said why: name it (the drive, or no usable frame).
+  if (failure.empty() && out.executed == 0 && out.invalid > 0) {
+    failure = !drive_problem.empty() ? drive_problem
+                                     : fmt::format("no cycle executed: {} invalid (no usable stereo frame, or the move "
+                                                   "was refused)",
+                                                   out.invalid);
+  }
   const int used = out.executed + out.dropped + out.invalid;
   if (first_setpoint_unix > 0) {
     // Latency figures (docs/BENCHMARKS.md), wall microseconds:
@@ -478,6 +487,13 @@ int VergenceApp::Run() {
                 config_.boot_wait_s);
   }
   PublishProfiles();
+  // Stopped longer than a DDS lease (SIGSTOP, a stalled host), this process
+  // was forgotten by the scheduler, which will not get the profiles again
+  // from the same writer: write them again (common/stall_watch.h).
+  stall_watch_ = std::make_unique<StallWatch>(*loop_, config_.time_scale, 0.25, kStallWallS, [this](double gap_s) {
+    Log()->warn("process did not run for {:.2f} s (longer than a DDS lease may be): profiles written again", gap_s);
+    PublishProfiles();
+  });
   // The queued grant that starts first; it enters the executor once its start
   // is at most kStartLeadS (wall) away, so that a grant starting far ahead (a
   // valid one may start up to a day ahead) waits in the queue instead of

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "common/stall_watch.h"
 #include "can/axis_config.h"
 #include "can/canopen_master.h"
 #include "can/cia402_axis.h"
@@ -148,6 +149,7 @@ class VergenceApp {
   std::deque<TrialRecord> recent_;
   int grants_since_checkpoint_ = 0;
   double last_republish_unix_s_ = 0;
+  std::unique_ptr<StallWatch> stall_watch_;  // from the first profile publication on
   bool profiles_dirty_ = false;
   FovealMatcher matcher_;
   // Hardware.

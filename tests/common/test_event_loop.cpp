@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <thread>
+#include <vector>
 
 #include "common/event_loop.h"
+#include "common/stall_watch.h"
 
 namespace verge {
 namespace {
@@ -69,6 +72,28 @@ TEST(EventLoopReal, ScaledClockRunsFaster) {
   EXPECT_TRUE(loop->RunUntil([&] { return fired; }, loop->Now() + 10.0));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(wall, 0.5);
+}
+
+}  // namespace
+}  // namespace verge
+
+// common/stall_watch.h: a loop that runs normally reports no stall; one whose
+// thread is held for 1.5 s (as SIGSTOP would) reports one, with the gap.
+namespace verge {
+namespace {
+
+TEST(StallWatch, ReportsAGapLongerThanItsThresholdAndNothingElse) {
+  auto loop = EventLoop::MakeReal(4.0);  // a faster clock: the watch ticks in wall time all the same
+  std::vector<double> gaps;
+  StallWatch watch(*loop, 4.0, 0.05, 1.0, [&](double gap) { gaps.push_back(gap); });
+  loop->RunUntil([] { return false; }, loop->Now() + 0.8 * 4.0);  // 0.8 s wall of normal running
+  EXPECT_TRUE(gaps.empty());
+  loop->Post([] { std::this_thread::sleep_for(std::chrono::milliseconds(1500)); });  // the thread held
+  loop->RunUntil([&] { return !gaps.empty(); }, loop->Now() + 3.0 * 4.0);
+  ASSERT_EQ(gaps.size(), 1u);
+  EXPECT_GE(gaps[0], 1.5);
+  EXPECT_LT(gaps[0], 2.5);
+  EXPECT_EQ(watch.stalls(), 1);
 }
 
 }  // namespace

@@ -24,6 +24,16 @@
 //     at the 64-character bound with bad characters, unknown tasks, grants an
 //     hour in the past, repeated and older revisions). Nothing crashes, the
 //     rejections are in the logs and counters, real grants keep being served.
+//  4. CanLinkCutBriefly: the CAN link is cut for 0.6 s; both ends see the
+//     heartbeats stop, and the component moves the head again after it.
+//  5. SimHeadKilledMidGrant: SIGKILL sim_head (cameras and drives at once)
+//     during a move. The component stays up and answers every grant without
+//     success, naming why; the anytime task keeps being served; a restarted
+//     sim_head is booted again by the component and moved.
+//  6. ComponentStoppedAndContinued: SIGSTOP the component for 4 s during a
+//     move (a hung process, not a dead one), then SIGCONT. The scheduler
+//     takes it for dead within the lease, the drives quick-stop; continued,
+//     it answers the grant it was running and moves the head again.
 //
 // Children get PR_SET_PDEATHSIG and are SIGKILLed at the end whatever happens
 // (ChildProcess); each also has a --duration limit where it takes one.
@@ -419,6 +429,23 @@ struct Rig {
   }
   bool BothServed(double after, uint64_t epoch = 0) { return Served(vergence, after, epoch) && Served(anytime, after, epoch); }
 
+  // Since `t`: a vergence set-point on the bus, and a vergence grant received
+  // after `t` whose outcome executed cycles without a failure.
+  bool MovedAgain(double t) {
+    if (SetPoints(vergence_axis(), t, Now()).empty()) return false;
+    for (const auto& g : obs->Grants(vergence, t))
+      if (auto o = obs->OutcomeOf(g.sample.id());
+          o && o->sample.cycles_executed() > 0 && o->sample.failure().to_string().empty())
+        return true;
+    return false;
+  }
+  // The first vergence set-point after `t` (Now() if none).
+  double FirstSetPoint(double t) const {
+    double first = Now();
+    for (const auto& e : SetPoints(vergence_axis(), t, Now())) first = std::min(first, e.t);
+    return first;
+  }
+
   // Positions of `axis` reported by the drive (TPDO1 and TPDO2) in [t0, t1].
   std::vector<std::pair<double, double>> Positions(const Axis& axis, double t0, double t1) const {
     std::vector<std::pair<double, double>> out;
@@ -486,6 +513,31 @@ uint64_t EpochOf(const std::vector<Seen<dds::msg::CycleGrant>>& grants) {
   return grants.empty() ? 0 : grants.back().sample.id().epoch();
 }
 
+// Waits (up to 20 s) for a vergence grant that has started, has no outcome
+// yet and for which the component has just sent a set-point (a move under
+// way), then sends `sig` to `child`. The grant and when the signal went, or
+// nothing.
+struct Signalled {
+  dds::msg::CycleGrant grant;
+  double at_s = 0;
+};
+std::optional<Signalled> SignalDuringAMove(Rig& rig, ChildProcess& child, int sig) {
+  std::optional<Signalled> out;
+  WaitUntil([&] {
+    const double now = Now();
+    for (const auto& g : rig.obs->Grants(rig.vergence, now - 3.0)) {
+      if (g.sample.revision() != 0 || rig.obs->OutcomeOf(g.sample.id())) continue;
+      if (g.sample.start_unix_s() > UnixTimeNow()) continue;  // not started yet
+      if (rig.SetPoints(rig.vergence_axis(), std::max(g.t, now - 0.05), now).empty()) continue;
+      child.Signal(sig);
+      out = Signalled{g.sample, Now()};
+      return true;
+    }
+    return false;
+  }, 20.0);
+  return out;
+}
+
 // ---------------------------------------------------------------- 1
 
 TEST(FaultsProcesses, ComponentKilledMidGrantIsNoticedDrivesStopAndARestartIsServed) {
@@ -497,21 +549,10 @@ TEST(FaultsProcesses, ComponentKilledMidGrantIsNoticedDrivesStopAndARestartIsSer
 
   // Kill in the middle of a grant: a vergence grant without its outcome yet,
   // for which the component has just sent a new set-point to the drive.
-  std::optional<dds::msg::CycleGrant> victim;
-  double t_kill = 0;
-  ASSERT_TRUE(WaitUntil([&] {
-    const double now = Now();
-    for (const auto& g : rig.obs->Grants(rig.vergence, now - 3.0)) {
-      if (g.sample.revision() != 0 || rig.obs->OutcomeOf(g.sample.id())) continue;
-      if (g.sample.start_unix_s() > UnixTimeNow()) continue;  // not started yet
-      if (rig.SetPoints(va, std::max(g.t, now - 0.05), now).empty()) continue;
-      rig.component->Signal(SIGKILL);
-      t_kill = Now();
-      victim = g.sample;
-      return true;
-    }
-    return false;
-  }, 20.0)) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
+  const auto signalled = SignalDuringAMove(rig, *rig.component, SIGKILL);
+  ASSERT_TRUE(signalled) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
+  const double t_kill = signalled->at_s;
+  const std::optional<dds::msg::CycleGrant> victim = signalled->grant;
   rig.component->Kill();  // reap
   std::cout << "component killed during grant " << dds::ToString(victim->id()) << " (" << victim->cycles()
             << " cycles)\n";
@@ -628,21 +669,10 @@ TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewS
 
   // Kill the scheduler while a vergence grant is under way (started, a
   // set-point just sent, no outcome yet).
-  std::optional<dds::msg::CycleGrant> running;
-  double t_kill = 0;
-  ASSERT_TRUE(WaitUntil([&] {
-    const double now = Now();
-    for (const auto& g : rig.obs->Grants(rig.vergence, now - 3.0)) {
-      if (g.sample.revision() != 0 || rig.obs->OutcomeOf(g.sample.id())) continue;
-      if (g.sample.start_unix_s() > UnixTimeNow()) continue;
-      if (rig.SetPoints(va, std::max(g.t, now - 0.05), now).empty()) continue;
-      rig.scheduler->Signal(SIGKILL);
-      t_kill = Now();
-      running = g.sample;
-      return true;
-    }
-    return false;
-  }, 20.0)) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
+  const auto signalled = SignalDuringAMove(rig, *rig.scheduler, SIGKILL);
+  ASSERT_TRUE(signalled) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
+  const double t_kill = signalled->at_s;
+  const std::optional<dds::msg::CycleGrant> running = signalled->grant;
   rig.scheduler->Kill();
   const size_t moves_before = rig.SetPoints(va, 0, t_kill).size();
   EXPECT_GT(moves_before, 0u);  // the tap does see moves when there are grants
@@ -1111,6 +1141,120 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   std::cout << "scheduler: rejected_samples=" << rejected_samples << " rejected_by_core=" << rejected_by_core
             << "; component: grant samples rejected (logged count) >= " << component_rejected
             << ", grants ignored=" << ignored << "\n";
+  std::cout << "wall time " << Now() - t_start << " s\n";
+}
+
+// ---------------------------------------------------------------- 5
+
+// The head process dies (power loss of the head: cameras and drives at once)
+// while a move of a vergence grant is under way. The component stays up and
+// answers every grant it receives: the victim and every grant while the head
+// is gone end without success, naming why; the anytime task keeps being
+// served. A restarted sim_head (drives booting afresh, pre-operational) is
+// brought back by the component: it boots the vergence drive again and moves
+// the head in a later grant.
+TEST(FaultsProcesses, SimHeadKilledMidGrantFailsItsGrantsByNameAndARestartedHeadIsServed) {
+  Rig rig("head");
+  ASSERT_NO_FATAL_FAILURE(rig.StartServed());
+  const double t_start = rig.started_s;
+  const auto signalled = SignalDuringAMove(rig, *rig.head, SIGKILL);
+  ASSERT_TRUE(signalled) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
+  const double t_kill = signalled->at_s;
+  const std::optional<dds::msg::CycleGrant> victim = signalled->grant;
+  rig.head->Kill();  // reap
+
+  // The victim's outcome comes back with the reason. (Its success bit may be
+  // set: when the refused set-point was the first thing to fail, the final
+  // match used a frame exposed after the last finished move, before the head died.)
+  std::optional<Seen<dds::msg::TaskOutcome>> out;
+  ASSERT_TRUE(WaitUntil([&] { return (out = rig.obs->OutcomeOf(victim->id())).has_value(); }, 15.0))
+      << "no outcome for the grant under way when the head died\n" << rig.Diagnostics();
+  EXPECT_FALSE(out->sample.failure().to_string().empty());
+  std::cout << "grant " << dds::ToString(victim->id()) << " under way when sim_head died: outcome after "
+            << out->t - t_kill << " s, success " << out->sample.success() << ", failure \""
+            << out->sample.failure().to_string() << "\"\n";
+
+  // While the head is gone: the anytime task is served, and every vergence
+  // grant issued then gets an outcome without success.
+  const double t_gone = Now();
+  ASSERT_TRUE(WaitUntil([&] { return rig.Served(rig.anytime, t_gone); }, 15.0)) << rig.Diagnostics();
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  int answered = 0, pending = 0;
+  std::set<std::string> reasons;
+  for (const auto& g : rig.obs->Grants(rig.vergence, t_kill + 0.1)) {
+    if (g.sample.revision() != 0 || g.sample.cycles() == 0) continue;
+    if (g.t > Now() - 3.0) continue;  // may still be running
+    if (auto o = rig.obs->OutcomeOf(g.sample.id())) {
+      ++answered;
+      EXPECT_FALSE(o->sample.success()) << dds::ToString(g.sample.id()) << " succeeded without a head";
+      EXPECT_FALSE(o->sample.failure().to_string().empty()) << dds::ToString(g.sample.id()) << " failed without a reason";
+      reasons.insert(o->sample.failure().to_string());
+    } else {
+      ++pending;
+    }
+  }
+  EXPECT_EQ(pending, 0) << "grants without an outcome while the head was gone\n" << rig.Diagnostics();
+  std::cout << "head gone " << Now() - t_kill << " s: " << answered << " vergence grants answered, failures:";
+  for (const auto& r : reasons) std::cout << " \"" << r << "\"";
+  std::cout << "\n";
+  EXPECT_TRUE(rig.component->running() && rig.scheduler->running() && rig.task->running());
+
+  // A new head: the component boots the drive again and moves it.
+  const double t_restart = Now();
+  rig.StartHead();
+  ASSERT_TRUE(WaitUntil([&] { return rig.MovedAgain(t_restart); }, 30.0))
+      << "the component did not move the restarted head\n" << rig.Diagnostics();
+  EXPECT_TRUE(rig.component->Log().find("booted again") != std::string::npos) << rig.component->Log();
+  std::cout << "restarted sim_head: first set-point " << rig.FirstSetPoint(t_restart) - t_restart
+            << " s after its start\n";
+  std::cout << "wall time " << Now() - t_start << " s\n";
+}
+
+// ---------------------------------------------------------------- 6
+
+// The component's process is stopped (SIGSTOP: a stalled host, a debugger)
+// for 4 s while a move is under way, then continued. The scheduler takes the
+// task for dead within the lease and serves the anytime task; the drives
+// quick-stop on the lost controller heartbeat. Continued, the component
+// answers the grant it was running, is taken back by the scheduler and moves
+// the head again (booting the drive again first).
+TEST(FaultsProcesses, ComponentStoppedAndContinuedIsTakenBackAndMovesTheHeadAgain) {
+  Rig rig("stop");
+  ASSERT_NO_FATAL_FAILURE(rig.StartServed());
+  const double t_start = rig.started_s;
+  const auto signalled = SignalDuringAMove(rig, *rig.component, SIGSTOP);
+  ASSERT_TRUE(signalled) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
+  const double t_stop = signalled->at_s;
+  const std::optional<dds::msg::CycleGrant> victim = signalled->grant;
+  const std::string lost = "liveliness lost task=" + rig.vergence;
+  const auto t_notice = WaitForLog(*rig.scheduler, lost, 5.0);
+  EXPECT_TRUE(t_notice.has_value()) << rig.Diagnostics();
+  if (t_notice) {
+    EXPECT_LT(*t_notice - t_stop, kNoticeBoundS);
+    std::cout << "scheduler took the stopped component for dead after " << *t_notice - t_stop << " s\n";
+  }
+  EXPECT_TRUE(WaitForLog(*rig.head, "controller heartbeat lost", 3.0).has_value()) << rig.head->Log();
+  const double t_gone = Now();
+  EXPECT_TRUE(WaitUntil([&] { return rig.Served(rig.anytime, t_gone); }, 10.0)) << rig.Diagnostics();
+  std::this_thread::sleep_for(std::chrono::duration<double>(std::max(0.0, t_stop + 4.0 - Now())));
+
+  rig.component->Signal(SIGCONT);
+  const double t_cont = Now();
+  // Continued: the grant it was running is answered (late; the scheduler
+  // keeps it or drops it as stale, but nothing hangs), the task is served
+  // again and the head moves.
+  EXPECT_TRUE(WaitUntil([&] { return rig.obs->OutcomeOf(victim->id()).has_value(); }, 15.0))
+      << "the continued component never answered the grant it was running\n" << rig.Diagnostics();
+  if (auto o = rig.obs->OutcomeOf(victim->id()))
+    std::cout << "grant under way at the stop answered " << o->t - t_cont << " s after SIGCONT, success "
+              << o->sample.success() << ", failure \"" << o->sample.failure().to_string() << "\"\n";
+  ASSERT_TRUE(WaitUntil([&] { return rig.MovedAgain(t_cont); }, 30.0))
+      << "the continued component did not move the head\n" << rig.Diagnostics();
+  // How it came back: it noticed its own stall and wrote its profiles again
+  // (the scheduler had forgotten it and would not get them again otherwise).
+  EXPECT_TRUE(WaitForLog(*rig.component, "profiles written again", 5.0).has_value()) << rig.component->Log();
+  std::cout << "continued component: first set-point " << rig.FirstSetPoint(t_cont) - t_cont << " s after SIGCONT\n";
+  EXPECT_TRUE(rig.component->running() && rig.scheduler->running() && rig.task->running() && rig.head->running());
   std::cout << "wall time " << Now() - t_start << " s\n";
 }
 
