@@ -1178,19 +1178,28 @@ TEST(FaultsProcesses, SimHeadKilledMidGrantFailsItsGrantsByNameAndARestartedHead
   // grant issued then gets an outcome without success.
   const double t_gone = Now();
   ASSERT_TRUE(WaitUntil([&] { return rig.Served(rig.anytime, t_gone); }, 15.0)) << rig.Diagnostics();
-  std::this_thread::sleep_for(std::chrono::seconds(4));
-  int answered = 0, pending = 0;
+  // The grants issued in the 4 s after the kill: each answered (bounded: a
+  // grant runs its ticks and the drive's boot attempt before it answers).
+  std::this_thread::sleep_for(std::chrono::duration<double>(std::max(0.0, t_kill + 4.0 - Now())));
+  std::vector<dds::msg::CycleGrant> issued;
+  for (const auto& g : rig.obs->Grants(rig.vergence, t_kill + 0.1))
+    if (g.sample.revision() == 0 && g.sample.cycles() > 0 && g.t <= t_kill + 4.0) issued.push_back(g.sample);
+  auto unanswered = [&] {
+    int n = 0;
+    for (const auto& g : issued) n += !rig.obs->OutcomeOf(g.id());
+    return n;
+  };
+  EXPECT_FALSE(issued.empty()) << "the scheduler granted nothing to the component while its head was gone";
+  WaitUntil([&] { return unanswered() == 0; }, 20.0);
+  const int pending = unanswered();
+  int answered = 0;
   std::set<std::string> reasons;
-  for (const auto& g : rig.obs->Grants(rig.vergence, t_kill + 0.1)) {
-    if (g.sample.revision() != 0 || g.sample.cycles() == 0) continue;
-    if (g.t > Now() - 3.0) continue;  // may still be running
-    if (auto o = rig.obs->OutcomeOf(g.sample.id())) {
+  for (const auto& g : issued) {
+    if (auto o = rig.obs->OutcomeOf(g.id())) {
       ++answered;
-      EXPECT_FALSE(o->sample.success()) << dds::ToString(g.sample.id()) << " succeeded without a head";
-      EXPECT_FALSE(o->sample.failure().to_string().empty()) << dds::ToString(g.sample.id()) << " failed without a reason";
+      EXPECT_FALSE(o->sample.success()) << dds::ToString(g.id()) << " succeeded without a head";
+      EXPECT_FALSE(o->sample.failure().to_string().empty()) << dds::ToString(g.id()) << " failed without a reason";
       reasons.insert(o->sample.failure().to_string());
-    } else {
-      ++pending;
     }
   }
   EXPECT_EQ(pending, 0) << "grants without an outcome while the head was gone\n" << rig.Diagnostics();
