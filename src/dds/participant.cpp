@@ -137,8 +137,17 @@ fdds::Topic* ParticipantCore::GetTopic(const std::string& name, fdds::TypeSuppor
 }
 
 void ParticipantCore::AddPeerCallback(std::function<void(const PeerEvent&)> callback) {
-  std::lock_guard lock(peers_mutex_);
-  peer_callbacks_.push_back(std::move(callback));
+  // The peers discovered before the callback was added (discovery starts
+  // with the participant) are replayed to it first, in order with later
+  // events: both happen under delivery_mutex_.
+  std::lock_guard delivery(delivery_mutex_);
+  std::map<std::string, std::string> known;
+  {
+    std::lock_guard lock(peers_mutex_);
+    peer_callbacks_.push_back(callback);
+    known = peers_;
+  }
+  for (const auto& [guid, name] : known) callback(PeerEvent{PeerEvent::Kind::kDiscovered, name, guid});
 }
 
 std::vector<std::string> ParticipantCore::peer_names() const {
@@ -158,6 +167,7 @@ void ParticipantCore::on_participant_discovery(fdds::DomainParticipant*, Partici
   }
   event.name = info.info.m_participantName.to_string();
   event.guid_prefix = GuidPrefixString(info.info.m_guid.guidPrefix);
+  std::lock_guard delivery(delivery_mutex_);
   std::vector<std::function<void(const PeerEvent&)>> callbacks;
   {
     std::lock_guard lock(peers_mutex_);

@@ -87,6 +87,7 @@ class ParticipantCore : public fdds::DomainParticipantListener {
   std::mutex topics_mutex_;
   std::vector<fdds::Topic*> topics_;  // creation order
   mutable std::mutex peers_mutex_;
+  std::mutex delivery_mutex_;  // orders peer events: replay on AddPeerCallback, then live ones
   std::map<std::string, std::string> peers_;  // guid prefix -> name
   std::vector<std::function<void(const PeerEvent&)>> peer_callbacks_;
 };
@@ -101,7 +102,10 @@ class Participant {
 
   int domain_id() const { return core_->domain_id(); }
   fdds::DomainParticipant* raw() { return core_->participant(); }
-  // Called from a Fast DDS thread for every peer event; keep it short.
+  // Called from a Fast DDS thread for every peer event; keep it short. The
+  // peers discovered before this call (discovery starts with the
+  // participant) are first replayed to it as kDiscovered, on this thread;
+  // events stay in order. The callback must not call OnPeerEvent.
   void OnPeerEvent(std::function<void(const PeerEvent&)> callback) {
     core_->AddPeerCallback(std::move(callback));
   }

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <mutex>
 #include <optional>
+#include <vector>
 
 #include "dds/endpoint.h"
 #include "dds_test_util.h"
@@ -23,6 +24,39 @@ using Clock = std::chrono::steady_clock;
 using testing::TestDomain;
 using testing::TestTask;
 using testing::WaitUntil;
+
+// A peer discovered before OnPeerEvent was called is replayed to the new
+// callback at once (verge top registered its callback after creating its
+// participant and, when the peers were found first, listed none).
+TEST(DdsParticipant, PeersKnownBeforeOnPeerEventAreReplayedToIt) {
+  std::mutex mutex;  // before the participants: their callbacks run until they are gone
+  std::vector<PeerEvent> seen;
+  ParticipantOptions options;
+  options.domain_id = TestDomain();
+  options.name = "late-listener";
+  Participant late(options);
+  const std::string name = "early-peer-" + TestTask("replay");
+  options.name = name;
+  Participant peer(options);
+  auto knows_peer = [&] {
+    for (const auto& n : late.peer_names())
+      if (n == name) return true;
+    return false;
+  };
+  ASSERT_TRUE(WaitUntil(knows_peer, 10.0)) << "the peer was never discovered";
+  late.OnPeerEvent([&](const PeerEvent& e) {  // the replay runs on this thread, inside OnPeerEvent
+    std::lock_guard lock(mutex);
+    seen.push_back(e);
+  });
+  bool replayed = false;
+  size_t events = 0;
+  {
+    std::lock_guard lock(mutex);
+    events = seen.size();
+    for (const auto& e : seen) replayed = replayed || (e.name == name && e.kind == PeerEvent::Kind::kDiscovered);
+  }
+  EXPECT_TRUE(replayed) << events << " events replayed";
+}
 
 TEST(DdsLiveliness, KilledPeerIsNoticedWithinTwoSeconds) {
   ParticipantOptions options;
