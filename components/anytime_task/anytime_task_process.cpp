@@ -8,11 +8,11 @@
 #include <map>
 #include <random>
 
-#include "common/stall_watch.h"
 #include "common/clock.h"
 #include "common/error.h"
 #include "common/event_loop.h"
 #include "common/log.h"
+#include "common/stall_watch.h"
 #include "common/yaml_util.h"
 #include "dds/clock_skew.h"
 #include "dds/convert.h"

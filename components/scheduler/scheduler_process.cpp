@@ -166,9 +166,9 @@ struct SchedulerProcess::Impl {
       return;
     }
     last_revision[key] = m.revision();
-    for (const double d : kRepeatDelaysWallS) {
-      const bool last = d == kRepeatDelaysWallS[std::size(kRepeatDelaysWallS) - 1];
-      loop->CallAt(now + d * opt.time_scale, [this, again = m, task, key, last]() mutable {
+    for (size_t i = 0; i < std::size(kRepeatDelaysWallS); ++i) {
+      const bool last = i + 1 == std::size(kRepeatDelaysWallS);
+      loop->CallAt(now + kRepeatDelaysWallS[i] * opt.time_scale, [this, again = m, task, key, last]() mutable {
         const auto it = last_revision.find(key);
         if (it == last_revision.end() || it->second != again.revision() || stopping) return;
         if (!gate.Reachable(task)) return;

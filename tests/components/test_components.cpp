@@ -471,6 +471,7 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
   std::ofstream(dir / "bad_axes.yaml") << "axes: pan.yaml\nscene: natural.yaml\n";
   std::ofstream(dir / "bad_dynamics.yaml") << "vergence_dynamics: fast\n";
   std::ofstream(dir / "bad_sched.yaml") << "grant_reader_report_s: -1\n";
+  std::ofstream(dir / "bad_settle.yaml") << "grant_reader_settle_s: 11\n";
   const std::vector<Case> cases = {
       {{Bin("sim_head"), "--time-scale", "0"}, "time_scale"},
       {{Bin("sim_head"), "--config", (dir / "bad.yaml").string()}, "bogus_key"},
@@ -487,6 +488,8 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
        "vergence_dynamics must be 'simulator' or 'file'"},
       {{Bin("scheduler"), "--config", (dir / "bad_sched.yaml").string()}, "grant_reader_report_s"},
       {{Bin("scheduler"), "--no-such-flag"}, "--no-such-flag"},
+      {{Bin("scheduler"), "--config", (dir / "bad_settle.yaml").string()}, "grant_reader_settle_s"},
+      {{Bin("verge_reliability_study"), "--pairs", "0"}, "--pairs"},
       {{Bin("anytime_task"), "--time-scale", "-1"}, "--time-scale"},
   };
   for (const auto& c : cases) {

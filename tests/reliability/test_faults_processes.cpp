@@ -515,27 +515,26 @@ uint64_t EpochOf(const std::vector<Seen<dds::msg::CycleGrant>>& grants) {
 
 // Waits (up to 20 s) for a vergence grant that has started, has no outcome
 // yet and for which the component has just sent a set-point (a move under
-// way), then sends `sig` to `child`. The grant and when the signal went, or
-// nothing.
+// way), then sends `sig` to `child`: the grant and when the signal went in
+// `*out`. A fatal failure when no such grant comes.
 struct Signalled {
   dds::msg::CycleGrant grant;
   double at_s = 0;
 };
-std::optional<Signalled> SignalDuringAMove(Rig& rig, ChildProcess& child, int sig) {
-  std::optional<Signalled> out;
-  WaitUntil([&] {
+void SignalDuringAMove(Rig& rig, ChildProcess& child, int sig, Signalled* out) {
+  const bool sent = WaitUntil([&] {
     const double now = Now();
     for (const auto& g : rig.obs->Grants(rig.vergence, now - 3.0)) {
       if (g.sample.revision() != 0 || rig.obs->OutcomeOf(g.sample.id())) continue;
       if (g.sample.start_unix_s() > UnixTimeNow()) continue;  // not started yet
       if (rig.SetPoints(rig.vergence_axis(), std::max(g.t, now - 0.05), now).empty()) continue;
       child.Signal(sig);
-      out = Signalled{g.sample, Now()};
+      *out = Signalled{g.sample, Now()};
       return true;
     }
     return false;
   }, 20.0);
-  return out;
+  ASSERT_TRUE(sent) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
 }
 
 // ---------------------------------------------------------------- 1
@@ -549,12 +548,12 @@ TEST(FaultsProcesses, ComponentKilledMidGrantIsNoticedDrivesStopAndARestartIsSer
 
   // Kill in the middle of a grant: a vergence grant without its outcome yet,
   // for which the component has just sent a new set-point to the drive.
-  const auto signalled = SignalDuringAMove(rig, *rig.component, SIGKILL);
-  ASSERT_TRUE(signalled) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
-  const double t_kill = signalled->at_s;
-  const std::optional<dds::msg::CycleGrant> victim = signalled->grant;
+  Signalled signalled;
+  ASSERT_NO_FATAL_FAILURE(SignalDuringAMove(rig, *rig.component, SIGKILL, &signalled));
+  const double t_kill = signalled.at_s;
+  const dds::msg::CycleGrant& victim = signalled.grant;
   rig.component->Kill();  // reap
-  std::cout << "component killed during grant " << dds::ToString(victim->id()) << " (" << victim->cycles()
+  std::cout << "component killed during grant " << dds::ToString(victim.id()) << " (" << victim.cycles()
             << " cycles)\n";
 
   // The scheduler notices within the lease.
@@ -597,7 +596,7 @@ TEST(FaultsProcesses, ComponentKilledMidGrantIsNoticedDrivesStopAndARestartIsSer
             << can::cia402::ToString(can::cia402::DecodeState(
                    static_cast<uint16_t>(*rig.tap->SdoRead(va.node, can::cia402::kStatusword, 0))))
             << "\n";
-  EXPECT_FALSE(rig.obs->OutcomeOf(victim->id()).has_value()) << "the victim grant was finished before the kill";
+  EXPECT_FALSE(rig.obs->OutcomeOf(victim.id()).has_value()) << "the victim grant was finished before the kill";
 
   // Re-planned: the anytime task is served in grants issued after the notice;
   // no new grant for the dead task.
@@ -669,10 +668,10 @@ TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewS
 
   // Kill the scheduler while a vergence grant is under way (started, a
   // set-point just sent, no outcome yet).
-  const auto signalled = SignalDuringAMove(rig, *rig.scheduler, SIGKILL);
-  ASSERT_TRUE(signalled) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
-  const double t_kill = signalled->at_s;
-  const std::optional<dds::msg::CycleGrant> running = signalled->grant;
+  Signalled signalled;
+  ASSERT_NO_FATAL_FAILURE(SignalDuringAMove(rig, *rig.scheduler, SIGKILL, &signalled));
+  const double t_kill = signalled.at_s;
+  const dds::msg::CycleGrant& running = signalled.grant;
   rig.scheduler->Kill();
   const size_t moves_before = rig.SetPoints(va, 0, t_kill).size();
   EXPECT_GT(moves_before, 0u);  // the tap does see moves when there are grants
@@ -694,10 +693,10 @@ TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewS
     return true;
   }, 15.0)) << rig.Diagnostics();
   // The grant under way was finished without a scheduler: its outcome came after the kill.
-  const auto finished = rig.obs->OutcomeOf(running->id());
+  const auto finished = rig.obs->OutcomeOf(running.id());
   ASSERT_TRUE(finished.has_value());
   EXPECT_GT(finished->t, t_kill);
-  std::cout << "scheduler killed during grant " << dds::ToString(running->id()) << " (" << running->cycles()
+  std::cout << "scheduler killed during grant " << dds::ToString(running.id()) << " (" << running.cycles()
             << " cycles, " << moves_before << " set-points before the kill); its outcome " << finished->t - t_kill
             << " s after the kill (executed " << finished->sample.cycles_executed() << "), last outcome of the old "
             << "scheduler's grants " << t_last - t_kill << " s after the kill\n";
@@ -1157,20 +1156,20 @@ TEST(FaultsProcesses, SimHeadKilledMidGrantFailsItsGrantsByNameAndARestartedHead
   Rig rig("head");
   ASSERT_NO_FATAL_FAILURE(rig.StartServed());
   const double t_start = rig.started_s;
-  const auto signalled = SignalDuringAMove(rig, *rig.head, SIGKILL);
-  ASSERT_TRUE(signalled) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
-  const double t_kill = signalled->at_s;
-  const std::optional<dds::msg::CycleGrant> victim = signalled->grant;
+  Signalled signalled;
+  ASSERT_NO_FATAL_FAILURE(SignalDuringAMove(rig, *rig.head, SIGKILL, &signalled));
+  const double t_kill = signalled.at_s;
+  const dds::msg::CycleGrant& victim = signalled.grant;
   rig.head->Kill();  // reap
 
   // The victim's outcome comes back with the reason. (Its success bit may be
   // set: when the refused set-point was the first thing to fail, the final
   // match used a frame exposed after the last finished move, before the head died.)
   std::optional<Seen<dds::msg::TaskOutcome>> out;
-  ASSERT_TRUE(WaitUntil([&] { return (out = rig.obs->OutcomeOf(victim->id())).has_value(); }, 15.0))
+  ASSERT_TRUE(WaitUntil([&] { return (out = rig.obs->OutcomeOf(victim.id())).has_value(); }, 15.0))
       << "no outcome for the grant under way when the head died\n" << rig.Diagnostics();
   EXPECT_FALSE(out->sample.failure().to_string().empty());
-  std::cout << "grant " << dds::ToString(victim->id()) << " under way when sim_head died: outcome after "
+  std::cout << "grant " << dds::ToString(victim.id()) << " under way when sim_head died: outcome after "
             << out->t - t_kill << " s, success " << out->sample.success() << ", failure \""
             << out->sample.failure().to_string() << "\"\n";
 
@@ -1231,10 +1230,10 @@ TEST(FaultsProcesses, ComponentStoppedAndContinuedIsTakenBackAndMovesTheHeadAgai
   Rig rig("stop");
   ASSERT_NO_FATAL_FAILURE(rig.StartServed());
   const double t_start = rig.started_s;
-  const auto signalled = SignalDuringAMove(rig, *rig.component, SIGSTOP);
-  ASSERT_TRUE(signalled) << "no vergence grant with a set-point under way\n" << rig.Diagnostics();
-  const double t_stop = signalled->at_s;
-  const std::optional<dds::msg::CycleGrant> victim = signalled->grant;
+  Signalled signalled;
+  ASSERT_NO_FATAL_FAILURE(SignalDuringAMove(rig, *rig.component, SIGSTOP, &signalled));
+  const double t_stop = signalled.at_s;
+  const dds::msg::CycleGrant& victim = signalled.grant;
   const std::string lost = "liveliness lost task=" + rig.vergence;
   const auto t_notice = WaitForLog(*rig.scheduler, lost, 5.0);
   EXPECT_TRUE(t_notice.has_value()) << rig.Diagnostics();
@@ -1252,9 +1251,9 @@ TEST(FaultsProcesses, ComponentStoppedAndContinuedIsTakenBackAndMovesTheHeadAgai
   // Continued: the grant it was running is answered (late; the scheduler
   // keeps it or drops it as stale, but nothing hangs), the task is served
   // again and the head moves.
-  EXPECT_TRUE(WaitUntil([&] { return rig.obs->OutcomeOf(victim->id()).has_value(); }, 15.0))
+  EXPECT_TRUE(WaitUntil([&] { return rig.obs->OutcomeOf(victim.id()).has_value(); }, 15.0))
       << "the continued component never answered the grant it was running\n" << rig.Diagnostics();
-  if (auto o = rig.obs->OutcomeOf(victim->id()))
+  if (auto o = rig.obs->OutcomeOf(victim.id()))
     std::cout << "grant under way at the stop answered " << o->t - t_cont << " s after SIGCONT, success "
               << o->sample.success() << ", failure \"" << o->sample.failure().to_string() << "\"\n";
   ASSERT_TRUE(WaitUntil([&] { return rig.MovedAgain(t_cont); }, 30.0))

@@ -29,7 +29,12 @@ int main(int argc, char** argv) {
   app.add_option("--pairs", pairs, "rendered pairs")->check(CLI::Range(16, 1000000));
   app.add_option("--max-offset", max_offset, "true offsets uniform in +-this (px)")->check(CLI::Range(1.0, 400.0));
   app.add_option("--seed", seed, "seed of scenes and poses");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help, or the flag and what is wrong
+    return code == 0 ? 0 : 2;
+  }
   const std::string dir = DefaultTextureDir();
   if (const std::string missing = PhotoPoseSet::MissingPhoto(dir); !missing.empty()) {
     std::fprintf(stderr, "verge_reliability_study: texture folder %s: missing %s (run tools/setup.sh or set VERGE_TEXTURE_DIR)\n",
