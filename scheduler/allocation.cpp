@@ -60,6 +60,55 @@ std::vector<int> EarliestDeadlineOrder(const AllocationProblem& p) {
   return order;
 }
 
+std::vector<int> DeadlineOrder(const AllocationProblem& p, const std::vector<int>& cycles,
+                               const std::vector<int>& preferred) {
+  const size_t n = p.tasks.size();
+  std::vector<int> rank(n, 0);  // position in `preferred`: breaks ties
+  for (size_t pos = 0; pos < preferred.size(); ++pos) rank[static_cast<size_t>(preferred[pos])] = static_cast<int>(pos);
+  std::vector<int> order, jobs, rest;
+  int slot = 0;  // the pinned grants run first, from slot 0
+  for (int i : preferred) {
+    const auto& t = p.tasks[static_cast<size_t>(i)];
+    const int k = cycles[static_cast<size_t>(i)];
+    if (t.pinned_first) {
+      order.push_back(i);
+      slot += k;
+    } else if (k > 0 && t.deadline_slot >= 0) {
+      jobs.push_back(i);
+    } else {
+      rest.push_back(i);
+    }
+  }
+  auto earlier = [&](int a, int b) {
+    const int da = p.tasks[static_cast<size_t>(a)].deadline_slot, db = p.tasks[static_cast<size_t>(b)].deadline_slot;
+    return da != db ? da < db : rank[static_cast<size_t>(a)] < rank[static_cast<size_t>(b)];
+  };
+  std::sort(jobs.begin(), jobs.end(), earlier);
+  std::vector<int> on_time, late;
+  for (int j : jobs) {
+    on_time.push_back(j);
+    slot += cycles[static_cast<size_t>(j)];
+    if (slot <= p.tasks[static_cast<size_t>(j)].deadline_slot) continue;
+    // The longest grant so far goes late (ties: the later deadline): the
+    // rest then end earliest, which is what keeps the most on time.
+    auto longest = on_time.begin();
+    for (auto it = on_time.begin(); it != on_time.end(); ++it)
+      if (cycles[static_cast<size_t>(*it)] >= cycles[static_cast<size_t>(*longest)]) longest = it;
+    slot -= cycles[static_cast<size_t>(*longest)];
+    late.push_back(*longest);
+    on_time.erase(longest);
+  }
+  std::sort(late.begin(), late.end(), earlier);
+  order.insert(order.end(), on_time.begin(), on_time.end());
+  order.insert(order.end(), late.begin(), late.end());
+  order.insert(order.end(), rest.begin(), rest.end());
+  return order;
+}
+
+Allocation OrderGrants(const AllocationProblem& p, const Allocation& decided) {
+  return FinishAllocation(p, decided.cycles, DeadlineOrder(p, decided.cycles, decided.order));
+}
+
 Allocation FinishAllocation(const AllocationProblem& p, std::vector<int> cycles, std::vector<int> order) {
   Allocation a;
   const size_t n = p.tasks.size();

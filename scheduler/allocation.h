@@ -10,7 +10,11 @@
 // each grant within the frame.
 //
 // Policies implement AllocationPolicy and are chosen by name (MakePolicy).
-// Adding one is one class and one line in the table in policies.cpp.
+// Adding one is one class and one line in the table in policies.cpp. A
+// policy decides HOW MANY cycles each task gets (Decide); one shared step,
+// OrderGrants, then orders the grants so that as many deadlines as possible
+// are met. The utility of an allocation, sum_i w_i U_i(k_i), does not depend
+// on the order, so the step never changes it.
 #pragma once
 
 #include <memory>
@@ -70,6 +74,20 @@ Allocation FinishAllocation(const AllocationProblem& p, std::vector<int> cycles,
 std::vector<int> InputOrder(const AllocationProblem& p);
 // Pinned tasks first, then by deadline (earliest first, none last), stable.
 std::vector<int> EarliestDeadlineOrder(const AllocationProblem& p);
+// The order of a fixed allocation `cycles` that meets the most deadlines
+// (Moore-Hodgson, 1968: the fewest late jobs on one resource). Pinned tasks
+// first, in `preferred` order; then the grants with a deadline that can be
+// met, earliest deadline first (EDF: their start slots follow); then those
+// that cannot, by deadline; then every other task in `preferred` order.
+// Schedule the deadline tasks by EDF; whenever one ends after its deadline,
+// move the longest of those scheduled so far to the late ones. If some order
+// meets every deadline, this is the EDF order. O(N log N).
+std::vector<int> DeadlineOrder(const AllocationProblem& p, const std::vector<int>& cycles,
+                               const std::vector<int>& preferred);
+// The ordering step of every policy: `decided` with its cycles unchanged and
+// its grants in DeadlineOrder (its own order breaking ties). Never more
+// deadline misses than `decided`, the same predicted utility.
+Allocation OrderGrants(const AllocationProblem& p, const Allocation& decided);
 
 // Throws std::invalid_argument when the problem is malformed (sizes, NaNs,
 // min_k > K, sum of min_k > H); the scheduler core validates its inputs before building one.
@@ -79,8 +97,11 @@ class AllocationPolicy {
  public:
   virtual ~AllocationPolicy() = default;
   virtual std::string name() const = 0;
+  // The policy's own decision: k_i for every task, in the policy's order.
   // Precondition: CheckProblem(p) passes. Never exceeds H slots.
-  virtual Allocation Allocate(const AllocationProblem& p) const = 0;
+  virtual Allocation Decide(const AllocationProblem& p) const = 0;
+  // What the scheduler runs: OrderGrants(p, Decide(p)).
+  Allocation Allocate(const AllocationProblem& p) const { return OrderGrants(p, Decide(p)); }
 };
 
 // Names of the registered policies, in registration order.

@@ -1,5 +1,7 @@
 // The allocation policies and their registry. To add a policy: write a class
-// deriving from AllocationPolicy and add one line to kPolicies below.
+// deriving from AllocationPolicy (its Decide says how many cycles each task
+// gets; AllocationPolicy::Allocate orders the grants) and add one line to
+// kPolicies below.
 #include <algorithm>
 #include <numeric>
 
@@ -13,14 +15,14 @@ namespace {
 class ExactPolicy final : public AllocationPolicy {
  public:
   std::string name() const override { return "exact"; }
-  Allocation Allocate(const AllocationProblem& p) const override { return SolveExact(p, InputOrder(p), false); }
+  Allocation Decide(const AllocationProblem& p) const override { return SolveExact(p, InputOrder(p), false); }
 };
 
 // Greedy by marginal utility; optimal when every curve is concave.
 class GreedyPolicy final : public AllocationPolicy {
  public:
   std::string name() const override { return "greedy"; }
-  Allocation Allocate(const AllocationProblem& p) const override {
+  Allocation Decide(const AllocationProblem& p) const override {
     std::vector<int> start;
     for (const auto& t : p.tasks) start.push_back(t.min_k);
     return SolveGreedy(p, std::move(start));
@@ -31,7 +33,7 @@ class GreedyPolicy final : public AllocationPolicy {
 class EqualSharePolicy final : public AllocationPolicy {
  public:
   std::string name() const override { return "equal_share"; }
-  Allocation Allocate(const AllocationProblem& p) const override {
+  Allocation Decide(const AllocationProblem& p) const override {
     const size_t n = p.tasks.size();
     std::vector<int> k(n);
     int left = p.horizon_slots;
@@ -62,7 +64,7 @@ class EqualSharePolicy final : public AllocationPolicy {
 class RequirementFirstPolicy final : public AllocationPolicy {
  public:
   std::string name() const override { return "requirement_first"; }
-  Allocation Allocate(const AllocationProblem& p) const override {
+  Allocation Decide(const AllocationProblem& p) const override {
     const size_t n = p.tasks.size();
     std::vector<int> k(n);
     int left = p.horizon_slots;
@@ -90,7 +92,7 @@ class RequirementFirstPolicy final : public AllocationPolicy {
 class DeadlinePolicy final : public AllocationPolicy {
  public:
   std::string name() const override { return "deadline"; }
-  Allocation Allocate(const AllocationProblem& p) const override {
+  Allocation Decide(const AllocationProblem& p) const override {
     return SolveExact(p, EarliestDeadlineOrder(p), true);
   }
 };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -46,15 +47,54 @@ TEST(Experiment, ShippedExamplesRun) {
   }
 }
 
-TEST(Experiment, ShapesExampleShowsShorteningAndDeadlineMisses) {
+TEST(Experiment, ShapesExampleShowsShorteningAndEveryPolicyMeetsTheDeadline) {
   ExperimentSpec spec = ExperimentSpec::Load(Example("shapes.yaml"));
   spec.seeds = {1};
   const ExperimentResult r = RunExperiment(spec);
   EXPECT_GT(Row(r, "exact").shortened, 0);          // the late arrival cuts running grants
-  EXPECT_GT(Row(r, "equal_share").deadline_misses, 0);
+  // The step task's grant fits its deadline in every policy's allocation, and
+  // the shared ordering step runs it first.
+  for (const auto& policy : spec.policies) EXPECT_EQ(Row(r, policy).deadline_misses, 0) << policy;
   EXPECT_EQ(Row(r, "requirement_first").requirements_met, Row(r, "requirement_first").requirements);
   EXPECT_GE(Row(r, "exact").realised_mean, Row(r, "equal_share").realised_mean);
   EXPECT_EQ(Row(r, "exact").calibration_flags, 0);  // synthetic outcomes follow their profiles
+}
+
+// Ordering a fixed allocation costs no utility: every policy runs its grants
+// so that it misses no deadline the deadline policy meets, unless its own
+// allocation makes that impossible (a grant longer than its deadline, which
+// no order can meet: greedy and requirement_first give the tracker 8 cycles
+// for a deadline at slot 6); and the exact policy then reaches the deadline
+// policy's utility, frame by frame.
+TEST(Experiment, VergencePoliciesMissNoDeadlineTheDeadlinePolicyMeets) {
+  ExperimentSpec spec = ExperimentSpec::Load(Example("vergence.yaml"));
+  spec.frames = 50;
+  spec.seeds = {1, 2};
+  spec.policies = {"deadline", "exact", "greedy", "equal_share", "requirement_first"};
+  const ExperimentResult r = RunExperiment(spec);
+  std::map<std::pair<uint64_t, uint64_t>, const FrameRecord*> deadline;
+  for (const FrameSample& f : r.frames)
+    if (f.policy == "deadline") deadline[{f.seed, f.record.frame}] = &f.record;
+  ASSERT_EQ(deadline.size(), 100u);
+  for (const FrameSample& f : r.frames) {
+    const FrameRecord& d = *deadline.at({f.seed, f.record.frame});
+    int unavoidable = 0;  // grants that end after their deadline even when run first
+    for (const TaskPlan& tp : f.record.tasks)
+      if (tp.deadline_slot >= 0 && tp.cycles > tp.deadline_slot) ++unavoidable;
+    EXPECT_LE(f.record.deadline_misses, d.deadline_misses + unavoidable)
+        << f.policy << " seed " << f.seed << " frame " << f.record.frame;
+    if (f.policy == "exact" || f.policy == "equal_share") {
+      EXPECT_EQ(unavoidable, 0) << f.policy;
+    }
+    if (f.policy == "exact") {
+      EXPECT_NEAR(f.record.predicted_utility, d.predicted_utility, 1e-9) << "frame " << f.record.frame;
+      EXPECT_NEAR(f.record.realised_utility, d.realised_utility, 1e-9) << "frame " << f.record.frame;
+    }
+  }
+  EXPECT_EQ(Row(r, "deadline").deadline_misses, 0);
+  EXPECT_EQ(Row(r, "exact").deadline_misses, 0);
+  EXPECT_EQ(Row(r, "equal_share").deadline_misses, 0);
+  EXPECT_GT(Row(r, "deadline").grants, 0);
 }
 
 TEST(Experiment, ConditionalProfilesGainOverOverallProfiles) {

@@ -1,6 +1,7 @@
 // Allocation policies: exact == brute force, the greedy gap, requirements.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -240,12 +241,76 @@ TEST(DeadlinePolicy, RunsEarliestDeadlineFirstAndMeetsDeadlines) {
   soon.deadline_slot = 2;
   p.tasks = {late, soon};
   const Allocation exact = MakePolicy("exact")->Allocate(p);
-  EXPECT_EQ(exact.deadline_misses, std::vector<int>{1});  // input order puts 'late' first
+  EXPECT_EQ(exact.cycles[1], 3);                          // 3 cycles cannot end by slot 2 in any order
+  EXPECT_EQ(exact.deadline_misses, std::vector<int>{1});
   const Allocation d = MakePolicy("deadline")->Allocate(p);
   EXPECT_TRUE(d.deadline_misses.empty());
   EXPECT_EQ(d.order.front(), 1);
   EXPECT_EQ(d.cycles[1], 2);
   EXPECT_EQ(d.start_slot[0], 2);
+}
+
+// The fewest deadline misses of `cycles` over every order with the pinned tasks first.
+size_t FewestMisses(const AllocationProblem& p, const std::vector<int>& cycles) {
+  std::vector<int> pinned, free;
+  for (int i = 0; i < static_cast<int>(p.tasks.size()); ++i)
+    (p.tasks[static_cast<size_t>(i)].pinned_first ? pinned : free).push_back(i);
+  size_t best = p.tasks.size() + 1;
+  std::sort(free.begin(), free.end());
+  do {
+    std::vector<int> order = pinned;
+    order.insert(order.end(), free.begin(), free.end());
+    best = std::min(best, FinishAllocation(p, cycles, order).deadline_misses.size());
+  } while (std::next_permutation(free.begin(), free.end()));
+  return best;
+}
+
+TEST(OrderGrants, MeetsTheMostDeadlinesOfAFixedAllocation) {
+  std::mt19937_64 rng(23);
+  int instances_with_misses = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    AllocationProblem p = RandomSmallProblem(rng, Shape::kAny, true);
+    // Tight deadlines, so that not every order meets them all.
+    for (auto& t : p.tasks)
+      if (t.deadline_slot >= 0) t.deadline_slot = std::uniform_int_distribution<int>(0, 5)(rng);
+    // Any allocation that fits: random cycles within min_k..K, trimmed to H.
+    std::vector<int> cycles(p.tasks.size());
+    int left = p.horizon_slots;
+    for (size_t i = 0; i < p.tasks.size(); ++i) left -= (cycles[i] = p.tasks[i].min_k);
+    for (size_t i = 0; i < p.tasks.size(); ++i) {
+      const int add = std::min(left, std::uniform_int_distribution<int>(0, p.tasks[i].max_k() - cycles[i])(rng));
+      cycles[i] += add;
+      left -= add;
+    }
+    const Allocation decided = FinishAllocation(p, cycles, InputOrder(p));
+    const Allocation ordered = OrderGrants(p, decided);
+    ASSERT_EQ(ordered.cycles, cycles) << "trial " << trial;
+    ASSERT_NEAR(ordered.predicted_utility, decided.predicted_utility, 1e-12) << "trial " << trial;
+    for (size_t pos = 0; pos < ordered.order.size(); ++pos) {  // pinned grants still run first
+      if (p.tasks[static_cast<size_t>(ordered.order[pos])].pinned_first) {
+        ASSERT_EQ(pos, 0u) << "trial " << trial;
+      }
+    }
+    ASSERT_EQ(ordered.deadline_misses.size(), FewestMisses(p, cycles)) << "trial " << trial;
+    if (FewestMisses(p, cycles) > 0) ++instances_with_misses;
+  }
+  EXPECT_GT(instances_with_misses, 100);  // the instances include ones where not every deadline can be met
+}
+
+TEST(OrderGrants, EveryPolicyKeepsItsCyclesAndUtilityAndMissesNoMoreDeadlines) {
+  std::mt19937_64 rng(29);
+  for (const auto& name : PolicyNames()) {
+    auto pol = MakePolicy(name);
+    for (int trial = 0; trial < 500; ++trial) {
+      const AllocationProblem p = RandomSmallProblem(rng, Shape::kAny, true);
+      const Allocation decided = pol->Decide(p);
+      const Allocation a = pol->Allocate(p);
+      ASSERT_EQ(a.cycles, decided.cycles) << name << " trial " << trial;
+      ASSERT_NEAR(a.predicted_utility, decided.predicted_utility, 1e-12) << name << " trial " << trial;
+      ASSERT_LE(a.deadline_misses.size(), decided.deadline_misses.size()) << name << " trial " << trial;
+      ASSERT_EQ(a.deadline_misses.size(), FewestMisses(p, a.cycles)) << name << " trial " << trial;
+    }
+  }
 }
 
 TEST(PolicyRegistry, UnknownNameIsAnInputErrorListingTheKnownOnes) {
