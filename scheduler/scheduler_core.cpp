@@ -166,13 +166,16 @@ Verdict SchedulerCore::OnOutcome(const TaskOutcome& o, double now_s) {
     return Reject(now_s, "outcome", o.task, fmt::format("cycles_executed {} not in 0..{}", o.cycles_executed, g.grant.cycles));
   if (!std::isfinite(o.final_p_cols)) return Reject(now_s, "outcome", o.task, "final_p_cols is not finite");
   g.outcome = true;
-  if (calibration_.Record(o.task, g.grant.cycles, g.grant.predicted_success, o.success)) {
+  // Success and utility follow from what was executed: a grant that ran no
+  // cycle achieved nothing, whatever it reports.
+  const bool success = o.success && o.cycles_executed > 0;
+  if (calibration_.Record(o.task, g.grant.cycles, g.grant.predicted_success, success)) {
     Log()->warn("calibration task={} worst_error={:.3f} margin={:.3f} msg=\"profile disagrees with outcomes\"", o.task,
                 calibration_.worst_error(o.task), calibration_.margin());
   }
   if (FrameRecord* fr = FindFrame(g.grant.frame)) {
     for (TaskPlan& tp : fr->tasks) {
-      if (tp.grant == o.grant) tp.realised = tp.weight * cfg_.utility.Realised(o.success, o.final_p_cols, o.cycles_executed);
+      if (tp.grant == o.grant) tp.realised = tp.weight * cfg_.utility.Realised(success, o.final_p_cols, o.cycles_executed);
     }
     Summarise(*fr);
     ReportFrames(false);

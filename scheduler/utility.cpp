@@ -126,6 +126,7 @@ UtilityFunction UtilityFunction::Expression(const std::string& text, const std::
   for (double r : {0.0, 0.5, 1.0}) {
     if (!std::isfinite(u.Eval(r, r, 1))) throw InputError(where, "expression \"" + text + "\" is not finite at r = acc = " + fmt::format("{}", r));
   }
+  if (!std::isfinite(u.Eval(0, 0, 0))) throw InputError(where, "expression \"" + text + "\" is not finite at r = acc = k = 0 (U(0))");
   return u;
 }
 
@@ -207,30 +208,40 @@ double UtilityFunction::Eval(double r, double acc, int k) const {
 
 double UtilityFunction::AccuracyScore(double p_cols) const { return 1.0 / (1.0 + std::abs(p_cols) / scale_cols_); }
 
-double UtilityFunction::ExpectedAccuracy(const BudgetStats& b) const {
-  double total = 0, score = 0;
+double UtilityFunction::OfOutcome(bool success, double p_cols, int cycles) const {
+  if (cycles <= 0) return Eval(0.0, 0.0, 0);
+  return success ? Eval(1.0, AccuracyScore(p_cols), cycles) : Eval(0.0, 0.0, cycles);
+}
+
+// E[g(p) | success] over the budget's accuracy histogram (|p| = sigma_c without one).
+template <typename G>
+double OverAccuracy(const BudgetStats& b, G g) {
+  double total = 0, sum = 0;
   for (size_t i = 0; i < b.accuracy_hist.size(); ++i) {
     const double n = b.accuracy_hist[i];
     total += n;
-    score += n * AccuracyScore(b.accuracy_hist_min_col + static_cast<int>(i));
+    if (n > 0) sum += n * g(b.accuracy_hist_min_col + static_cast<int>(i));
   }
-  const double given_success = total > 0 ? score / total : AccuracyScore(b.sigma_c);
-  return b.success_rate * given_success;
+  return total > 0 ? sum / total : g(b.sigma_c);
+}
+
+double UtilityFunction::Expected(const BudgetStats& b, int cycles) const {
+  const double r = b.success_rate;
+  const double given_success = OverAccuracy(b, [&](double p) { return OfOutcome(true, p, cycles); });
+  return (1.0 - r) * OfOutcome(false, 0.0, cycles) + r * given_success;
 }
 
 std::vector<double> UtilityFunction::Curve(const PerformanceProfile& p, int max_k) const {
   if (max_k < 0) max_k = p.max_k();
   std::vector<double> u(static_cast<size_t>(max_k) + 1);
-  u[0] = Eval(0.0, 0.0, 0);
-  for (int k = 1; k <= max_k; ++k) {
-    const BudgetStats& b = p.budgets[static_cast<size_t>(std::min(k, p.max_k()) - 1)];
-    u[static_cast<size_t>(k)] = Eval(b.success_rate, kind_ == Kind::kSuccessRate ? 0.0 : ExpectedAccuracy(b), k);
-  }
+  u[0] = OfOutcome(false, 0.0, 0);
+  for (int k = 1; k <= max_k; ++k)
+    u[static_cast<size_t>(k)] = Expected(p.budgets[static_cast<size_t>(std::min(k, p.max_k()) - 1)], k);
   return u;
 }
 
 double UtilityFunction::Realised(bool success, double final_p_cols, int cycles) const {
-  return Eval(success ? 1.0 : 0.0, success ? AccuracyScore(final_p_cols) : 0.0, cycles);
+  return OfOutcome(success, std::round(final_p_cols), cycles);
 }
 
 }  // namespace verge::sched

@@ -308,11 +308,16 @@ void VergenceApp::PublishOutcome(const Pending& p, int executed, int dropped, in
   o.cycles_executed(static_cast<uint16_t>(executed));
   o.cycles_dropped(static_cast<uint16_t>(dropped));
   o.cycles_returned(static_cast<uint16_t>(std::max(0, returned)));
-  const bool success = out && out->final_valid && out->final_match.reliable;
   if (out && out->final_valid) PublishConditionalProfile(out->final_match);
+  // A grant's success is what its cycles achieved: with none executed (all
+  // dropped, withdrawn, no usable frame) the final match, however good, is
+  // not the grant's doing, and the grant reports no success.
+  const bool success = executed > 0 && out && out->final_valid && out->final_match.reliable;
   o.success(success);
   o.final_p_px(out && out->final_valid ? Clamp(out->final_match.p_px, dds::kMaxAbsPPx) : 0.0);
-  // Utility as the paper scores a trial: 1 for success (p, p' adjacent), else 0.
+  // The task's own score, as the paper scores a trial: 1 for success (p, p'
+  // adjacent), else 0. The scheduler scores the outcome with its utility rule
+  // from success, final_p_px and cycles_executed (scheduler/utility.h).
   o.utility(success ? 1.0 : 0.0);
   o.finished_at_unix_s(UnixTimeNow());
   o.failure(failure.substr(0, dds::msg::kMaxReasonLength));

@@ -4,7 +4,8 @@ scheduler:                   # SchedulerConfig (docs/SCHEDULER.md)
   horizon_slots: 20          # H: cycle slots per frame
   period_s: 0.7              # one slot per perception-action cycle (paper section 3)
   policy: exact              # exact, greedy, equal_share, requirement_first, deadline
-  utility: success           # success, accuracy, or {kind: expression, expression: "0.8*r + 0.2*acc"}
+  utility: accuracy          # u = success x 1 / (1 + |p| / 1 column): values r and the accuracy histogram; or success, or
+                             # {kind: expression, expression: "0.8*r + 0.2*acc"} (docs/SCHEDULER.md, "Utility")
   use_conditional_profiles: true
   max_k: 64                  # largest budget accepted in a profile or request
   calibration_margin: 0.1

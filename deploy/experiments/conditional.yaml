@@ -12,7 +12,7 @@ compare_conditional: true
 scheduler:
   horizon_slots: 12
   period_s: 0.7
-  utility: success
+  utility: success            # its synthetic tasks specify r only (their accuracy histograms are the default filler, sigma_c 3): r alone is measured
 tasks:
   - name: stateful
     weight: 1.5

@@ -10,7 +10,7 @@ policies: [exact, greedy, equal_share]
 scheduler:
   horizon_slots: 10
   period_s: 0.7
-  utility: success
+  utility: success            # its synthetic tasks specify r only (their accuracy histograms are the default filler, sigma_c 3): r alone is measured
 tasks:
   - name: concave
     weight: 1.0

@@ -12,7 +12,7 @@ policies: [exact, greedy, equal_share, requirement_first, deadline]
 scheduler:
   horizon_slots: 12
   period_s: 0.7
-  utility: {kind: expression, expression: "0.7*r + 0.3*acc", accuracy_scale_cols: 1}
+  utility: accuracy           # u = success x 1 / (1 + |p|): r and the accuracy histogram (docs/SCHEDULER.md, "Utility")
 tasks:
   - name: vergence
     weight: 2.0

@@ -282,7 +282,8 @@ TEST(Utility, ExpressionOfRateAndAccuracy) {
   b.success_rate = 0.8;
   b.accuracy_hist_min_col = -1;
   b.accuracy_hist = {1, 2, 1};  // |p| = 1, 0, 1
-  EXPECT_NEAR(UtilityFunction::Accuracy().ExpectedAccuracy(b), 0.8 * (0.25 * 0.5 + 0.5 * 1 + 0.25 * 0.5), 1e-12);
+  EXPECT_NEAR(UtilityFunction::Accuracy().Expected(b, 1), 0.8 * (0.25 * 0.5 + 0.5 * 1 + 0.25 * 0.5), 1e-12);
+  EXPECT_THROW(UtilityFunction::Expression("log(k)", "t"), InputError);  // U(0) = log(0)
   const YAML::Node bad = YAML::Load("{kind: expression, expression: 'r * q'}");
   try {
     UtilityFunction::FromYaml(bad, "exp.yaml: utility");
@@ -290,6 +291,69 @@ TEST(Utility, ExpressionOfRateAndAccuracy) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("exp.yaml: utility: expression"), std::string::npos) << e.what();
   }
+}
+
+// One rule scores an outcome and, in expectation over the profile, a budget:
+// the mean realised utility of outcomes drawn from a profile is its U(k),
+// for linear and non-linear expressions alike.
+TEST(Utility, ThePlannedUtilityIsTheMeanRealisedUtilityOfTheProfilesOutcomes) {
+  const YAML::Node n = YAML::Load("{profile: {shape: concave, r_max: 0.9, rate: 0.5, max_k: 4, sigma_c: 2}}");
+  const SyntheticTask t = SyntheticTask::FromYaml(n, "test", "syn", "");
+  const std::vector<UtilityFunction> rules = {UtilityFunction(), UtilityFunction::Accuracy(),
+                                              UtilityFunction::Expression("0.7*r + 0.3*acc - 0.01*k", "t"),
+                                              UtilityFunction::Expression("sqrt(acc) + 0.1*r*k", "t")};
+  for (const UtilityFunction& u : rules) {
+    const std::vector<double> curve = u.Curve(t.overall_profile());
+    std::mt19937_64 rng(3);
+    for (int k = 1; k <= 4; ++k) {
+      const int draws = 40000;
+      double sum = 0, sum2 = 0;
+      for (int i = 0; i < draws; ++i) {
+        const SyntheticOutcome o = t.Execute(k, rng);
+        const double x = u.Realised(o.success, o.final_p_cols, o.cycles_executed);
+        sum += x;
+        sum2 += x * x;
+      }
+      const double mean = sum / draws, sd = std::sqrt(std::max(0.0, sum2 / draws - mean * mean));
+      EXPECT_NEAR(mean, curve[static_cast<size_t>(k)], 4 * sd / std::sqrt(double(draws)) + 1e-12)
+          << u.Describe() << " k " << k;
+    }
+  }
+  // The accuracy rule values what a cycle buys beyond success: the same r,
+  // a sharper accuracy histogram, more utility.
+  PerformanceProfile p = Profile("v", {0.9, 0.9});
+  p.budgets[0].accuracy_hist_min_col = -1;
+  p.budgets[0].accuracy_hist = {30, 40, 30};  // |p| = 1 in 60 %
+  p.budgets[1].accuracy_hist_min_col = 0;
+  p.budgets[1].accuracy_hist = {100};         // |p| = 0
+  const std::vector<double> acc = UtilityFunction::Accuracy().Curve(p);
+  EXPECT_NEAR(acc[1], 0.9 * (0.6 * 0.5 + 0.4), 1e-12);
+  EXPECT_NEAR(acc[2], 0.9, 1e-12);
+  EXPECT_EQ(UtilityFunction().Curve(p)[1], UtilityFunction().Curve(p)[2]);  // success alone sees no gain
+}
+
+// A grant that executed no cycle achieves U(0), whatever it reports; the
+// realised utility scores the whole column the histograms count.
+TEST(Utility, AnOutcomeWithNoCycleExecutedAchievesUZero) {
+  for (const UtilityFunction& u : {UtilityFunction(), UtilityFunction::Accuracy(),
+                                   UtilityFunction::Expression("0.5 + 0.5*acc - 0.1*k", "t")}) {
+    EXPECT_EQ(u.Realised(true, 0.0, 0), u.Eval(0, 0, 0)) << u.Describe();
+    EXPECT_EQ(u.Realised(true, 0.3, 2), u.Realised(true, 0.0, 2)) << u.Describe();
+    EXPECT_EQ(u.Realised(true, 0.7, 2), u.Realised(true, 1.0, 2)) << u.Describe();
+  }
+  SchedulerCore core(Config(10));
+  std::vector<FrameRecord> frames;
+  core.SetFrameSink([&](const FrameRecord& f) { frames.push_back(f); });
+  core.OnProfile(Profile("a", kConcave), 0);
+  core.OnTime(0);
+  const auto gs = core.TakeGrants();
+  ASSERT_EQ(gs.size(), 1u);
+  ASSERT_TRUE(core.OnOutcome({.task = "a", .grant = gs[0].id, .cycles_executed = 0, .success = true}, 8).accepted);
+  core.OnTime(10);
+  ASSERT_EQ(frames.size(), 1u);
+  ASSERT_TRUE(frames[0].tasks[0].realised.has_value());
+  EXPECT_EQ(*frames[0].tasks[0].realised, 0.0);
+  EXPECT_EQ(frames[0].realised_utility, 0.0);
 }
 
 // The scheduler process's gating (SchedulerConfig::require_grant_reader): a
