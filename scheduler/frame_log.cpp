@@ -64,8 +64,11 @@ std::string FrameLogRow(const FrameRecord& f) {
   std::string decisions, tasks;
   for (double us : f.decision_us) decisions += fmt::format("{}{:.1f}", decisions.empty() ? "" : ";", us);
   for (const TaskPlan& tp : f.tasks) {
-    tasks += fmt::format("{}{}:{}:{}:{}", tasks.empty() ? "" : ";", Escape(tp.task), tp.cycles,
-                         tp.realised ? fmt::format("{:.6f}", *tp.realised) : std::string("-"), Escape(tp.condition));
+    std::string curve;
+    for (double u : tp.utility) curve += fmt::format("{}{:.6f}", curve.empty() ? "" : "/", u);
+    tasks += fmt::format("{}{}:{}:{}:{}:{}:{}", tasks.empty() ? "" : ";", Escape(tp.task), tp.cycles,
+                         tp.realised ? fmt::format("{:.6f}", *tp.realised) : std::string("-"), Escape(tp.condition),
+                         tp.weight, curve);
   }
   return fmt::format("{},{:.6f},{},{},{:.6f},{:.6f},{},{},{},{},{},{},{},{}\n", f.frame, f.start_s, f.policy, f.plans,
                      f.predicted_utility, f.realised_utility, f.grants, f.outcomes, f.requirements, f.requirements_met,
@@ -104,12 +107,18 @@ std::vector<FrameRecord> ReadFrameLog(const std::string& path) {
       if (!cols[13].empty()) {
         for (const auto& t : Split(cols[13], ';')) {
           const auto parts = Split(t, ':');
-          if (parts.size() != 4) throw InputError(where, "task entry '" + t + "' is not name:cycles:realised:condition");
+          if (parts.size() != 4 && parts.size() != 6)
+            throw InputError(where, "task entry '" + t + "' is not name:cycles:realised:condition[:weight:utility]");
           TaskPlan tp;
           tp.task = Unescape(parts[0]);
           tp.cycles = std::stoi(parts[1]);
           if (parts[2] != "-") tp.realised = std::stod(parts[2]);
           tp.condition = Unescape(parts[3]);
+          if (parts.size() == 6) {
+            tp.weight = std::stod(parts[4]);
+            if (!parts[5].empty())
+              for (const auto& u : Split(parts[5], '/')) tp.utility.push_back(std::stod(u));
+          }
           f.tasks.push_back(std::move(tp));
         }
       }

@@ -5,9 +5,13 @@
 //   requirements,requirements_met,deadline_misses,shortened,decision_us,tasks
 //
 // decision_us: the wall-clock time of every plan of the frame, ';'-separated.
-// tasks: "name:cycles:realised:condition" per task, ';'-separated; realised is
-// the weighted realised utility or '-' when no outcome arrived; condition is
-// the planning profile's condition ("" overall).
+// tasks: "name:cycles:realised:condition:weight:utility" per task,
+// ';'-separated; realised is the weighted realised utility or '-' when no
+// outcome arrived; condition is the planning profile's condition ("" overall);
+// weight w and utility U(0)/U(1)/.../U(K) (unweighted, '/'-separated) are what
+// the task was planned with at the frame's last plan, so that a report can say
+// why it got its cycles (the gain w (U(k) - U(k-1)) of its last cycle against
+// that of one more). The reader also takes the older four-part entries.
 #pragma once
 
 #include <string>
@@ -19,8 +23,8 @@ namespace verge::sched {
 
 std::string FrameLogHeader();  // with the trailing newline
 std::string FrameLogRow(const FrameRecord& f);  // with the trailing newline
-// Reads a frame log back (the task plans hold task, cycles, realised and
-// condition only). Throws InputError naming the file and line.
+// Reads a frame log back (the task plans hold task, cycles, realised,
+// condition, weight and utility only). Throws InputError naming the file and line.
 std::vector<FrameRecord> ReadFrameLog(const std::string& path);
 
 }  // namespace verge::sched

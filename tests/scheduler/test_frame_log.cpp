@@ -30,6 +30,8 @@ TEST(FrameLog, RoundTripsFramesWithConditionsHoldingSeparators) {
   a.cycles = 6;
   a.condition = "pbin=2,nb=1";
   a.realised = 1.5;
+  a.weight = 2.0;
+  a.utility = {0.0, 0.5, 0.75};
   TaskPlan b;
   b.task = "task:b";
   b.cycles = 4;
@@ -60,8 +62,11 @@ TEST(FrameLog, RoundTripsFramesWithConditionsHoldingSeparators) {
   EXPECT_EQ(g.tasks[0].condition, "pbin=2,nb=1");
   ASSERT_TRUE(g.tasks[0].realised);
   EXPECT_DOUBLE_EQ(*g.tasks[0].realised, 1.5);
+  EXPECT_DOUBLE_EQ(g.tasks[0].weight, 2.0);  // the curve it was planned with: why it got 6 cycles
+  EXPECT_EQ(g.tasks[0].utility, (std::vector<double>{0.0, 0.5, 0.75}));
   EXPECT_EQ(g.tasks[1].task, "task:b");
   EXPECT_FALSE(g.tasks[1].realised);
+  EXPECT_TRUE(g.tasks[1].utility.empty());
 }
 
 TEST(FrameLog, MalformedRowNamesFileAndLine) {

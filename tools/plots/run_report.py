@@ -3,14 +3,18 @@
 
 Inputs, written by the C++ processes:
   --frames   the scheduler's frame log (scheduler --csv): one row per frame, the
-             column `tasks` is "task:cycles:realised:condition;..." (names %XX-escaped)
+             column `tasks` is "task:cycles:realised:condition:weight:utility;..."
+             (names %XX-escaped; utility U(0)/U(1)/... as planned)
   --record   a `verge record` folder: grants.csv, outcomes.csv, telemetry.csv
 
 Outputs in --out:
   allocation.png  cycles granted per task in every scheduling frame (stacked)
   outcomes.png    grants, successes and failures per task
   vergence.png    the vergence task's telemetry: p (px) and total vergence (deg) over time
-and --summary: a per-task table (also printed when --summary is not given).
+  why.txt         per frame and task: cycles k of K, the gain w (U(k) - U(k-1)) of
+                  its last cycle and the gain w (U(k+1) - U(k)) one more would bring
+and --summary: a per-task table and why each task got its cycles in the last
+frame (also printed when --summary is not given).
 
   /usr/bin/python3 tools/plots/run_report.py --frames out/demo/frames.csv --record out/demo/record --out out/demo
 """
@@ -39,16 +43,49 @@ def read_csv(path):
 
 
 def read_frames(path):
-    """[(frame, {task: cycles})] from the scheduler's frame log."""
+    """[(frame, {task: cycles}, {task: (weight, [U(0), U(1), ...], condition)})] from the frame log."""
     frames = []
     for row in read_csv(path):
-        alloc = {}
+        alloc, plans = {}, {}
         for item in filter(None, row.get("tasks", "").split(";")):
             parts = item.split(":")
             if len(parts) >= 2:
                 alloc[unescape(parts[0])] = alloc.get(unescape(parts[0]), 0) + int(parts[1])
-        frames.append((int(row["frame"]), alloc))
+            if len(parts) >= 6 and parts[5]:
+                plans[unescape(parts[0])] = (float(parts[4]), [float(u) for u in parts[5].split("/")], unescape(parts[3]))
+        frames.append((int(row["frame"]), alloc, plans))
     return frames
+
+
+def gains(k, weight, curve):
+    """(gain of the last cycle granted, gain of one more): w (U(k) - U(k-1)), w (U(k+1) - U(k)); None past 0 or K."""
+    last = weight * (curve[k] - curve[k - 1]) if 0 < k < len(curve) else None
+    more = weight * (curve[k + 1] - curve[k]) if 0 <= k < len(curve) - 1 else None
+    return last, more
+
+
+def fmt_gain(g):
+    return "-" if g is None else f"{g:+.4f}"
+
+
+def explain(frames):
+    """why.txt lines for every frame, and the summary's lines for the last frame with plans."""
+    rows = [f"{'frame':>5} {'task':<14}{'k/K':>7} {'w':>5} {'w U(k)':>8} {'last cycle':>11} {'one more':>9}  condition"]
+    last_lines = []
+    for frame, alloc, plans in frames:
+        for t, (w, curve, cond) in sorted(plans.items()):
+            k = alloc.get(t, 0)
+            last, more = gains(k, w, curve)
+            rows.append(f"{frame:>5} {t:<14}{f'{k}/{len(curve) - 1}':>7} {w:>5.2f} {w * curve[min(k, len(curve) - 1)]:>8.4f} "
+                        f"{fmt_gain(last):>11} {fmt_gain(more):>9}  {cond or '(overall)'}")
+        if plans:
+            last_lines = [f"why (frame {frame}): a cycle goes where it gains most; each task's last cycle against one more:"]
+            for t, (w, curve, cond) in sorted(plans.items()):
+                k = alloc.get(t, 0)
+                last, more = gains(k, w, curve)
+                last_lines.append(f"  {t:<12} k = {k} of {len(curve) - 1}: last cycle {fmt_gain(last)}, one more {fmt_gain(more)}"
+                                  f"  (w = {w:g}, U = {' '.join(f'{u:.3f}' for u in curve)}; {cond or 'overall profile'})")
+    return rows, last_lines
 
 
 def main():
@@ -64,14 +101,14 @@ def main():
     grants = read_csv(os.path.join(a.record, "grants.csv"))
     outcomes = read_csv(os.path.join(a.record, "outcomes.csv"))
     telemetry = read_csv(os.path.join(a.record, "telemetry.csv"))
-    tasks = sorted({t for _, al in frames for t in al} | {g["task"] for g in grants} | {o["task"] for o in outcomes})
+    tasks = sorted({t for _, al, _ in frames for t in al} | {g["task"] for g in grants} | {o["task"] for o in outcomes})
 
     # allocation over time
     fig, ax = plt.subplots(figsize=(9, 4))
-    xs = [f for f, _ in frames]
+    xs = [f for f, _, _ in frames]
     bottom = [0] * len(frames)
     for t in tasks:
-        ys = [al.get(t, 0) for _, al in frames]
+        ys = [al.get(t, 0) for _, al, _ in frames]
         ax.bar(xs, ys, bottom=bottom, label=t)
         bottom = [b + y for b, y in zip(bottom, ys)]
     ax.set_xlabel("scheduling frame")
@@ -124,7 +161,7 @@ def main():
     # summary
     cycles = collections.Counter()
     served = collections.Counter()
-    for _, al in frames:
+    for _, al, _ in frames:
         for t, c in al.items():
             cycles[t] += c
             served[t] += 1 if c > 0 else 0
@@ -137,7 +174,12 @@ def main():
         mean_p = sum(abs(float(o["final_p_px"])) for o in outs) / n if n else float("nan")
         rate = f"{100.0 * succ[t] / n:.0f}%" if n else "-"
         lines.append(f"{t:<14}{served[t]:>7}{cycles[t]:>8}{n_grants[t]:>8}{n:>9}{rate:>9}{mean_p:>10.2f}")
-    lines.append(f"figures: {', '.join(os.path.join(a.out, n) for n in ('allocation.png', 'outcomes.png', 'vergence.png'))}")
+    why_rows, why_last = explain(frames)
+    with open(os.path.join(a.out, "why.txt"), "w") as f:
+        f.write("\n".join(why_rows) + "\n")
+    lines.extend(why_last)
+    lines.append(f"figures: {', '.join(os.path.join(a.out, n) for n in ('allocation.png', 'outcomes.png', 'vergence.png'))}"
+                 f"; per frame: {os.path.join(a.out, 'why.txt')}")
     text = "\n".join(lines) + "\n"
     if a.summary:
         with open(a.summary, "w") as f:
