@@ -170,6 +170,20 @@ TEST_F(Components, GrantOfKCyclesGivesOneOutcomeAndTelemetryPerCycle) {
   ASSERT_EQ(outs.size(), 1u);
   EXPECT_EQ(outs[0].cycles_executed() + outs[0].cycles_dropped(), 5);
   EXPECT_EQ(outs[0].cycles_returned(), 3);
+  // A grant whose deadline passes while it waits behind another (3 cycles of
+  // 0.7 s) runs no cycle: the final match, however good (the head has just
+  // converged), is not its success.
+  ASSERT_TRUE(peer.grants().Write(SchedulerPeer::MakeGrant(task_, 10, 3)));
+  auto late = SchedulerPeer::MakeGrant(task_, 9, 3);
+  late.deadline_unix_s(late.start_unix_s() + 0.5);
+  ASSERT_TRUE(peer.grants().Write(late));
+  ASSERT_EQ(AwaitOutcome(peer, 10).size(), 1u);
+  const auto none = AwaitOutcome(peer, 9);
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_EQ(none[0].cycles_executed(), 0);
+  EXPECT_EQ(none[0].cycles_returned(), 3);
+  EXPECT_FALSE(none[0].success());
+  EXPECT_EQ(none[0].utility(), 0.0);
   std::this_thread::sleep_for(std::chrono::seconds(1));
   EXPECT_EQ(peer.OutcomesOf(1).size(), 1u);
   EXPECT_EQ(peer.OutcomesOf(3).size(), 1u);

@@ -217,20 +217,27 @@ TEST(Allocation, ReportsWhichRequirementsCannotBeMet) {
   EXPECT_EQ(e.cycles[0], 3);  // a's requirement fits, b's cannot be met at all
 }
 
-TEST(Allocation, NoPolicyExceedsTheHorizon) {
-  std::mt19937_64 rng(17);
+// Calls check(name, policy, problem) on `trials` random small problems (with
+// requirements, deadlines and running grants) for every registered policy.
+template <typename Check>
+void ForEveryPolicyOnRandomProblems(uint64_t seed, int trials, Check check) {
+  std::mt19937_64 rng(seed);
   for (const auto& name : PolicyNames()) {
     auto pol = MakePolicy(name);
-    for (int trial = 0; trial < 300; ++trial) {
-      const AllocationProblem p = RandomSmallProblem(rng, Shape::kAny, true);
-      const Allocation a = pol->Allocate(p);
-      ASSERT_LE(a.used_slots(), p.horizon_slots) << name;
-      for (size_t i = 0; i < p.tasks.size(); ++i) {
-        ASSERT_GE(a.cycles[i], p.tasks[i].min_k) << name;
-        ASSERT_LE(a.cycles[i], p.tasks[i].max_k()) << name;
-      }
-    }
+    for (int trial = 0; trial < trials; ++trial) check(name, *pol, RandomSmallProblem(rng, Shape::kAny, true));
   }
+}
+
+TEST(Allocation, NoPolicyExceedsTheHorizon) {
+  ForEveryPolicyOnRandomProblems(17, 300, [](const std::string& name, const AllocationPolicy& pol,
+                                             const AllocationProblem& p) {
+    const Allocation a = pol.Allocate(p);
+    ASSERT_LE(a.used_slots(), p.horizon_slots) << name;
+    for (size_t i = 0; i < p.tasks.size(); ++i) {
+      ASSERT_GE(a.cycles[i], p.tasks[i].min_k) << name;
+      ASSERT_LE(a.cycles[i], p.tasks[i].max_k()) << name;
+    }
+  });
 }
 
 TEST(DeadlinePolicy, RunsEarliestDeadlineFirstAndMeetsDeadlines) {
@@ -298,19 +305,15 @@ TEST(OrderGrants, MeetsTheMostDeadlinesOfAFixedAllocation) {
 }
 
 TEST(OrderGrants, EveryPolicyKeepsItsCyclesAndUtilityAndMissesNoMoreDeadlines) {
-  std::mt19937_64 rng(29);
-  for (const auto& name : PolicyNames()) {
-    auto pol = MakePolicy(name);
-    for (int trial = 0; trial < 500; ++trial) {
-      const AllocationProblem p = RandomSmallProblem(rng, Shape::kAny, true);
-      const Allocation decided = pol->Decide(p);
-      const Allocation a = pol->Allocate(p);
-      ASSERT_EQ(a.cycles, decided.cycles) << name << " trial " << trial;
-      ASSERT_NEAR(a.predicted_utility, decided.predicted_utility, 1e-12) << name << " trial " << trial;
-      ASSERT_LE(a.deadline_misses.size(), decided.deadline_misses.size()) << name << " trial " << trial;
-      ASSERT_EQ(a.deadline_misses.size(), FewestMisses(p, a.cycles)) << name << " trial " << trial;
-    }
-  }
+  ForEveryPolicyOnRandomProblems(29, 500, [](const std::string& name, const AllocationPolicy& pol,
+                                             const AllocationProblem& p) {
+    const Allocation decided = pol.Decide(p);
+    const Allocation a = pol.Allocate(p);
+    ASSERT_EQ(a.cycles, decided.cycles) << name;
+    ASSERT_NEAR(a.predicted_utility, decided.predicted_utility, 1e-12) << name;
+    ASSERT_LE(a.deadline_misses.size(), decided.deadline_misses.size()) << name;
+    ASSERT_EQ(a.deadline_misses.size(), FewestMisses(p, a.cycles)) << name;
+  });
 }
 
 TEST(PolicyRegistry, UnknownNameIsAnInputErrorListingTheKnownOnes) {
