@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 
@@ -15,25 +16,76 @@ namespace {
 ScenarioClass BuiltinClass(const std::string& label, const std::string& where, const std::string& texture_dir) {
   ScenarioClass c;
   c.label = label;
-  if (label == "natural" || label == "photo") {
+  if (label == "natural" || label == "photo" || label == "clutter" || label == "real_depth") {
     c.spec = DefaultSceneSpec(NoiseClass::kNatural);
   } else if (label == "low_contrast") {
     c.spec = DefaultSceneSpec(NoiseClass::kLowContrast);
-    c.hard = true;
   } else if (label == "periodic") {
     c.spec = DefaultSceneSpec(NoiseClass::kPeriodic);
-    c.hard = true;
   } else if (label == "moving") {
     c.spec = DefaultSceneSpec(NoiseClass::kMoving);
-    c.hard = true;
   } else {
-    throw InputError(where, "unknown class '" + label + "' (natural, photo, low_contrast, periodic, moving)");
+    throw InputError(where, "unknown class '" + label + "' (natural, photo, low_contrast, periodic, moving, clutter, real_depth)");
   }
   c.spec.texture_dir = texture_dir;
   return c;
 }
 
+const std::vector<std::string> kClutterKeys = {
+    "wall_distance_m", "wall_yaw_deg", "wall_pitch_deg", "wall_size_rel", "surfaces", "surface_distance_m",
+    "surface_size_m", "surface_spread_deg", "surface_yaw_deg", "surface_pitch_deg", "photo_share",
+    "surface_texture_px", "wall_texture_px"};
+const std::vector<std::string> kRealDepthKeys = {"left", "right", "disparity", "disparity_scale", "photo_focal_px",
+                                                 "window_px"};
+
+ClutterSpec ParseClutter(const YAML::Node& c, const std::string& where) {
+  ClutterSpec k;
+  k.wall_distance_m = GetRange(c, "wall_distance_m", where, k.wall_distance_m);
+  k.wall_yaw_deg = GetRange(c, "wall_yaw_deg", where, k.wall_yaw_deg);
+  k.wall_pitch_deg = GetRange(c, "wall_pitch_deg", where, k.wall_pitch_deg);
+  k.wall_size_rel = YamlGet<double>(c, "wall_size_rel", where, k.wall_size_rel);
+  const Range n = GetRange(c, "surfaces", where, Range{double(k.surfaces_min), double(k.surfaces_max)});
+  if (n.lo != std::floor(n.lo) || n.hi != std::floor(n.hi))
+    throw InputError(where + ": surfaces", "must be whole numbers [min, max]");
+  k.surfaces_min = int(n.lo);
+  k.surfaces_max = int(n.hi);
+  k.surface_distance_m = GetRange(c, "surface_distance_m", where, k.surface_distance_m);
+  k.surface_size_m = GetRange(c, "surface_size_m", where, k.surface_size_m);
+  k.surface_spread_deg = YamlGet<double>(c, "surface_spread_deg", where, k.surface_spread_deg);
+  k.surface_yaw_deg = GetRange(c, "surface_yaw_deg", where, k.surface_yaw_deg);
+  k.surface_pitch_deg = GetRange(c, "surface_pitch_deg", where, k.surface_pitch_deg);
+  k.photo_share = YamlGet<double>(c, "photo_share", where, k.photo_share);
+  k.surface_texture_px = YamlGet<int>(c, "surface_texture_px", where, k.surface_texture_px);
+  k.wall_texture_px = YamlGet<int>(c, "wall_texture_px", where, k.wall_texture_px);
+  ValidateClutterSpec(k, where);
+  return k;
+}
+
+RealDepthSpec ParseRealDepth(const YAML::Node& c, const std::string& where) {
+  RealDepthSpec r;
+  r.left = YamlGet<std::string>(c, "left", where, r.left);
+  r.right = YamlGet<std::string>(c, "right", where, r.right);
+  r.disparity = YamlGet<std::string>(c, "disparity", where, r.disparity);
+  r.disparity_scale = YamlGet<double>(c, "disparity_scale", where, r.disparity_scale);
+  r.photo_focal_px = YamlGet<double>(c, "photo_focal_px", where, r.photo_focal_px);
+  if (const YAML::Node w = c["window_px"]) {
+    if (!w.IsSequence() || w.size() != 2) throw InputError(where + ": window_px", "must be [x, y] in photo pixels");
+    try {
+      r.window_x_px = w[0].as<double>();
+      r.window_y_px = w[1].as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(where + ": window_px", "must hold two numbers");
+    }
+  }
+  ValidateRealDepthSpec(r, where);
+  return r;
+}
+
 }  // namespace
+
+bool IsHardClass(const std::string& class_name) {
+  return class_name == "low_contrast" || class_name == "periodic" || class_name == "moving";
+}
 
 double Scenario::hard_share() const {
   double s = 0;
@@ -105,8 +157,13 @@ Scenario ParseScenario(const std::string& text, const std::string& name, const s
   for (size_t i = 0; i < classes.size(); ++i) {
     const std::string where = fmt::format("{}: classes[{}]", name, i);
     const YAML::Node c = classes[i];
-    RejectUnknownKeys(c, {"class", "share", "photos", "scene_file"}, where);
-    ScenarioClass sc = BuiltinClass(YamlGet<std::string>(c, "class", where), where, texture_dir);
+    const std::string cls = YamlGet<std::string>(c, "class", where);
+    std::vector<std::string> keys = {"class", "share", "photos", "scene_file"};
+    if (cls == "clutter") keys = {"class", "share", "photos"}, keys.insert(keys.end(), kClutterKeys.begin(), kClutterKeys.end());
+    if (cls == "real_depth") keys = {"class", "share"}, keys.insert(keys.end(), kRealDepthKeys.begin(), kRealDepthKeys.end());
+    RejectUnknownKeys(c, keys, where);
+    ScenarioClass sc = BuiltinClass(cls, where, texture_dir);
+    sc.hard = IsHardClass(cls);
     sc.share = YamlGet<double>(c, "share", where);
     if (!(sc.share > 0)) throw InputError(where, "share must be > 0");
     if (c["scene_file"]) {
@@ -117,7 +174,7 @@ Scenario ParseScenario(const std::string& text, const std::string& name, const s
       sc.hard = hard;
       sc.label += ":" + f.stem().string();
     }
-    if (sc.label == "photo") {
+    if (sc.label == "photo" || (sc.label == "clutter" && c["photos"])) {
       if (!c["photos"] || !c["photos"].IsSequence() || c["photos"].size() == 0) {
         throw InputError(where, "a photo class needs a list 'photos' of image files");
       }
@@ -129,8 +186,15 @@ Scenario ParseScenario(const std::string& text, const std::string& name, const s
         }
         sc.photos.push_back(file);
       }
+    }
+    if (sc.label == "photo") {
       sc.spec.target.texture.kind = TextureSpec::Kind::kPhoto;
       sc.spec.target.texture.file = sc.photos.front();
+    }
+    if (cls == "clutter") sc.clutter = ParseClutter(c, where);
+    if (cls == "real_depth") {
+      sc.real_depth = ParseRealDepth(c, where);
+      sc.depth_photo = LoadDepthPhoto(*sc.real_depth, texture_dir, sc.spec.head.baseline_m, where);
     }
     sc.spec.sensor.noise_sd_grey = s.sensor_noise_sd;
     sc.spec.target.distance_m = {s.distance_min_m, s.distance_max_m};

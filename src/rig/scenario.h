@@ -20,24 +20,36 @@
 //     - {class: periodic, share: 0.12}
 //     - {class: moving, share: 0.11}
 //     - {class: natural, share: 0.1, scene_file: ../scenes/slanted.yaml}
+//     - {class: clutter, share: 0.2, photos: [baboon.jpg], surfaces: [2, 6], ...}   # ClutterSpec's keys
+//     - {class: real_depth, share: 0.1, left: aloeL.jpg, right: aloeR.jpg, disparity: aloeGT.png}
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "sim/depth_scene.h"
 #include "sim/scene.h"
 
 namespace verge {
 
 struct ScenarioClass {
-  std::string label;     // natural, photo, low_contrast, periodic, moving (or the scene file's name)
+  std::string label;     // natural, photo, low_contrast, periodic, moving, clutter, real_depth (or the scene file's name)
   double share = 0.0;    // normalised to sum 1 on load
   bool hard = false;     // a noise class of the paper (low contrast, periodic, moving)
   SceneSpec spec;
-  std::vector<std::string> photos;  // photo class: files in the texture folder
+  std::vector<std::string> photos;  // photo class: files in the texture folder; clutter: optional
+  std::optional<ClutterSpec> clutter;          // set for the clutter class
+  std::optional<RealDepthSpec> real_depth;     // set for the real_depth class
+  std::shared_ptr<const DepthPhoto> depth_photo;  // real_depth: the pair, read on load
 };
+
+// Whether a class name is one of the paper's noise classes (low_contrast,
+// periodic, moving): what Scenario::hard_share() counts.
+bool IsHardClass(const std::string& class_name);
 
 // Imperfection of the vergence transmission (motor -> camera) applied by the
 // rig to the drive emulator's DriveModel (sim/drive_model.h, SettlingModel).

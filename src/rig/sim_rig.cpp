@@ -98,7 +98,13 @@ Scene& SimRig::PoolScene(int class_index, int texture_index) {
     SceneSpec spec = c.spec;
     if (!c.photos.empty()) spec.target.texture.file = c.photos[static_cast<size_t>(texture_index) % c.photos.size()];
     std::mt19937_64 rng(scenario_.seed * 7919 + static_cast<uint64_t>(class_index) * 104729 + texture_index);
-    slot = Instantiate(spec, rng, 1.0);
+    if (c.clutter) {
+      slot = MakeClutterTextures(spec, *c.clutter, c.photos, texture_index, rng);  // geometry: per trial
+    } else if (c.depth_photo) {
+      slot = DrawRealDepthScene(spec, c.depth_photo, *c.real_depth, rng);  // the view: redrawn per trial
+    } else {
+      slot = Instantiate(spec, rng, 1.0);
+    }
   }
   return *slot;
 }
@@ -116,6 +122,18 @@ TrialSetup SimRig::BeginTrial(uint64_t trial_seed) {
   const int tex = std::uniform_int_distribution<int>(0, scenario_.textures_per_class - 1)(rng);
   t.distance_m = std::uniform_real_distribution<double>(scenario_.distance_min_m, scenario_.distance_max_m)(rng);
   const double err = std::uniform_real_distribution<double>(scenario_.start_error_min_deg, scenario_.start_error_max_deg)(rng);
+  // Scenes with depth: the geometry (clutter) or the photo's view (real_depth) is drawn per trial from
+  // its own stream of the trial seed, and the distance is that of the first surface on the gaze axis.
+  const ScenarioClass& cls = scenario_.classes[static_cast<size_t>(t.class_index)];
+  const bool depth_class = cls.clutter || cls.depth_photo;
+  if (depth_class) {
+    std::mt19937_64 geometry(trial_seed ^ 0x6a09e667f3bcc909ULL);
+    scene_ = cls.clutter ? DrawClutterScene(PoolScene(t.class_index, tex), *cls.clutter, geometry)
+                         : DrawRealDepthScene(cls.spec, cls.depth_photo, *cls.real_depth, geometry);
+    const auto gaze = scene_.GazePoint(HeadPose{});
+    if (!gaze) throw std::runtime_error("scene class '" + cls.label + "': the gaze axis meets no surface");
+    t.distance_m = gaze->norm();
+  }
   const double fixating = head_.VergenceForDistance(t.distance_m);
   double start = fixating - err;
   if (scenario_.start_vergence == StartVergence::kFixation) {
@@ -136,8 +154,10 @@ TrialSetup SimRig::BeginTrial(uint64_t trial_seed) {
   MoveVergenceTo(t.start_vergence_deg);
   drive_->model().SetTransmissionGain(loop_->Now(), gain_error);  // anchored where the head now is
   t.start_error_deg = fixating - t.start_vergence_deg;  // as commanded (the camera is within the play of it)
-  scene_ = PoolScene(t.class_index, tex);
-  PlaceTarget(scene_, 1.0, t.distance_m, loop_->Now(), ax, ay);
+  if (!depth_class) {
+    scene_ = PoolScene(t.class_index, tex);
+    PlaceTarget(scene_, 1.0, t.distance_m, loop_->Now(), ax, ay);
+  }
   camera_->SetScene(scene_);
   return t;
 }

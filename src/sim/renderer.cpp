@@ -4,6 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "sim/depth_scene.h"
 
 namespace verge {
 namespace {
@@ -98,8 +103,37 @@ void StereoRenderer::Render(const Scene& scene, const HeadPose& pose, double t_s
   RenderEye(scene, pose, Eye::kRight, t_s, right, options);
 }
 
+void StereoRenderer::SetUpSensor(const Scene& scene, Eye eye, bool noisy, int32_t lut16[256]) {
+  const double gain = noisy ? (eye == Eye::kLeft ? scene.sensor.gain_left : scene.sensor.gain_right) : 1.0;
+  const double offset = noisy ? (eye == Eye::kLeft ? scene.sensor.offset_left_grey : scene.sensor.offset_right_grey) : 0.0;
+  for (int g = 0; g < 256; ++g) lut16[g] = static_cast<int32_t>(std::lround(16.0 * (gain * g + offset))) + 8;
+  EnsureNoiseTable(noisy ? scene.sensor.noise_sd_grey : 0.0);
+}
+
+void StereoRenderer::RenderDepthPhotoEye(const Scene& scene, const HeadPose& pose, Eye eye, cv::Mat* out,
+                                         const RenderOptions& options) {
+  if (pose.pan_deg != 0 || pose.tilt_deg != 0)
+    throw std::invalid_argument("real_depth scenes are rendered exactly at pan = tilt = 0 only");
+  const DepthPhotoView& view = *scene.depth_photo;
+  const auto& k = head_.camera();
+  const int level = options.use_mips ? DepthPhotoLevel(*view.photo, k) : 0;
+  const cv::Mat& src = (eye == Eye::kLeft ? view.photo->left_mips : view.photo->right_mips)[static_cast<size_t>(level)];
+  const cv::Matx33d h = DepthPhotoHomography(view, k, head_.PoseOf(eye, pose).rotation, level);
+  cv::warpPerspective(src, *out, h, cv::Size(k.width_px, k.height_px), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                      cv::BORDER_CONSTANT, cv::Scalar(cv::saturate_cast<uint8_t>(scene.background_grey)));
+  if (!options.sensor_noise) return;
+  int32_t lut16[256];
+  SetUpSensor(scene, eye, true, lut16);
+  for (int v = 0; v < out->rows; ++v) {
+    uint8_t* dst = out->ptr<uint8_t>(v);
+    const int32_t* noise = noise16_.data() + (NextRandom() % kNoiseTableSize);
+    for (int u = 0; u < out->cols; ++u) dst[u] = uint8_t(std::min(255, std::max(0, (lut16[dst[u]] + noise[u]) >> 4)));
+  }
+}
+
 void StereoRenderer::RenderEye(const Scene& scene, const HeadPose& pose, Eye eye, double t_s, cv::Mat* out,
                                const RenderOptions& options) {
+  if (scene.depth_photo) return RenderDepthPhotoEye(scene, pose, eye, out, options);
   const auto& k = head_.camera();
   const int width = k.width_px, height = k.height_px;
   out->create(height, width, CV_8UC1);
@@ -112,11 +146,8 @@ void StereoRenderer::RenderEye(const Scene& scene, const HeadPose& pose, Eye eye
 
   // Gain/offset table and noise, in 1/16 grey levels.
   const bool noisy = options.sensor_noise;
-  const double gain = noisy ? (eye == Eye::kLeft ? scene.sensor.gain_left : scene.sensor.gain_right) : 1.0;
-  const double offset = noisy ? (eye == Eye::kLeft ? scene.sensor.offset_left_grey : scene.sensor.offset_right_grey) : 0.0;
   int32_t lut16[256];
-  for (int g = 0; g < 256; ++g) lut16[g] = static_cast<int32_t>(std::lround(16.0 * (gain * g + offset))) + 8;
-  EnsureNoiseTable(noisy ? scene.sensor.noise_sd_grey : 0.0);
+  SetUpSensor(scene, eye, noisy, lut16);
   const uint8_t bg = cv::saturate_cast<uint8_t>(scene.background_grey);
 
   int32_t* xi = xi_.data();

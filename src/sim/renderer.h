@@ -16,6 +16,10 @@
 //  - sensor noise comes from a precomputed Gaussian table read at a random
 //    offset per row, gain/offset through a 256-entry table, in fixed point
 //    with 4 fractional bits.
+// A real_depth scene (Scene::depth_photo) is drawn instead by warping each
+// photo with its camera's homography K_photo R K_out^-1 (cv::warpPerspective,
+// bilinear, from the photo's mip level whose texels are about pixel-sized;
+// background grey outside the photo), then the same gain/offset and noise.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -57,6 +61,10 @@ class StereoRenderer {
     const uint8_t* texels;
     size_t stride;
   };
+  void RenderDepthPhotoEye(const Scene& scene, const HeadPose& pose, Eye eye, cv::Mat* out,
+                           const RenderOptions& options);
+  // The gain/offset table (1/16 grey levels, +8 for rounding) of `eye`, and the noise table.
+  void SetUpSensor(const Scene& scene, Eye eye, bool noisy, int32_t lut16[256]);
   bool SetUpView(const Plane& plane, const CameraPose& cam, double t_s, bool use_mips, PlaneView* view) const;
   void EnsureNoiseTable(double sd_grey);
   uint64_t NextRandom();

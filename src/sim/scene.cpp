@@ -11,6 +11,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/yaml_util.h"
+#include "sim/depth_scene.h"
 #include "sim/texture.h"
 
 namespace verge {
@@ -23,7 +24,8 @@ Eigen::Matrix3d PlaneRotation(double yaw_deg, double pitch_deg) {
       .toRotationMatrix();
 }
 
-// Mip pyramid, each level padded by one replicated column and row.
+}  // namespace
+
 std::vector<cv::Mat> BuildMips(const cv::Mat& tex) {
   std::vector<cv::Mat> mips;
   cv::Mat level = tex;
@@ -57,6 +59,8 @@ Range GetRange(const YAML::Node& node, const std::string& key, const std::string
     throw InputError(where, "'" + key + "' has the wrong type (line " + std::to_string(v.Mark().line + 1) + ")");
   }
 }
+
+namespace {
 
 Eigen::Vector3d GetVec3(const YAML::Node& node, const std::string& key, const std::string& where,
                         const Eigen::Vector3d& fallback) {
@@ -165,6 +169,7 @@ std::optional<double> Plane::Intersect(const Eigen::Vector3d& o, const Eigen::Ve
 }
 
 std::optional<Eigen::Vector3d> Scene::GazePoint(const HeadPose& pose, double t_s) const {
+  if (depth_photo) return DepthPhotoGazePoint(*depth_photo, pose);
   const Eigen::Vector3d dir = StereoHead::GazeDirection(pose);
   std::optional<double> best;
   for (const auto& p : planes) {

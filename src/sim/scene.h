@@ -11,12 +11,17 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "head/stereo_geometry.h"
+
+namespace YAML {
+class Node;
+}
 
 namespace verge {
 
@@ -41,6 +46,10 @@ struct Range {
     return lo == hi ? lo : std::uniform_real_distribution<double>(lo, hi)(rng);
   }
 };
+
+// Reads node[key] as a number (lo == hi) or a [min, max] pair; `fallback` when
+// absent. InputError naming `where` and the key otherwise.
+Range GetRange(const YAML::Node& node, const std::string& key, const std::string& where, Range fallback);
 
 // Non-stationary scenes: the target moves between cycles (paper section 4).
 struct MotionSpec {
@@ -115,6 +124,29 @@ struct Plane {
   std::optional<double> Intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& r, double t_s) const;
 };
 
+// A rectified photograph pair with ground-truth disparity (the real_depth
+// class, sim/depth_scene.h). The virtual head's cameras sit where the photos
+// were taken: the left at (-b/2, 0, 0), the right at (+b/2, 0, 0) of the head
+// frame, axes parallel at vergence 0, both with focal length focal_px and the
+// same principal point; a left-photo pixel with disparity d (px) then shows a
+// point at depth z = focal_px * baseline_m / d.
+struct DepthPhoto {
+  std::string name;                  // the left photo's file name
+  std::vector<cv::Mat> left_mips;    // CV_8UC1, level 0 = the photo, then cv::pyrDown levels (unpadded)
+  std::vector<cv::Mat> right_mips;
+  cv::Mat disparity;                 // CV_32FC1, left view, photo pixels; 0 = unknown
+  double max_disparity_px = 0.0;
+  double focal_px = 1240.0;          // of the photos (a choice, docs/SIMULATOR.md)
+  double baseline_m = 0.15;          // the head's baseline
+};
+
+// One trial's view of a DepthPhoto: where the photos' principal point lies
+// (drawn per trial; the gaze axis projects there at vergence 0).
+struct DepthPhotoView {
+  std::shared_ptr<const DepthPhoto> photo;
+  double cx_px = 0.0, cy_px = 0.0;  // principal point in level-0 photo pixels
+};
+
 struct Scene {
   std::string name;
   NoiseClass noise_class = NoiseClass::kNatural;
@@ -124,6 +156,10 @@ struct Scene {
   std::vector<Plane> planes;  // planes[target_index] is the target
   int target_index = 0;
   double target_distance_m = 0.0;  // as drawn
+  // Set for a real_depth scene: the renderer warps the photographs instead of
+  // drawing planes (which are then ignored), and the gaze point comes from
+  // the ground-truth disparity (DepthPhotoGazePoint, sim/depth_scene.h).
+  std::optional<DepthPhotoView> depth_photo;
 
   // The first scene point on the gaze axis of `pose` at time t_s (nullopt if
   // the gaze hits nothing), and the ground truth for it.
@@ -145,6 +181,11 @@ SceneSpec DefaultSceneSpec(NoiseClass noise_class = NoiseClass::kNatural);
 // Draws one concrete scene. `distance_m`, when given, overrides the target's
 // distance range. Photo textures are read here (InputError when unreadable).
 Scene Instantiate(const SceneSpec& spec, std::mt19937_64& rng, std::optional<double> distance_m = std::nullopt);
+
+// A texture's mip pyramid as a Plane holds it (level 0 = full size, then
+// cv::pyrDown levels down to < 32 px or 8 levels, each padded by one replicated
+// row and column for bilinear sampling).
+std::vector<cv::Mat> BuildMips(const cv::Mat& tex);
 
 // Makes the texture of a spec (procedural or photo); InputError naming `where`.
 cv::Mat MakeTexture(const TextureSpec& spec, const std::string& texture_dir, uint64_t seed, const std::string& where);

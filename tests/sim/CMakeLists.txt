@@ -1,5 +1,5 @@
 verge_add_test(test_sim
-  SOURCES test_renderer.cpp test_scene.cpp test_timing.cpp test_sim_camera.cpp test_drive_model.cpp
+  SOURCES test_renderer.cpp test_scene.cpp test_timing.cpp test_sim_camera.cpp test_drive_model.cpp test_depth_scene.cpp
   LIBS verge_sim verge_head verge_drive verge_common)
 # The matcher on rendered scenes needs the vision library (issue 2).
 if(TARGET verge_vision AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_matcher_on_renders.cpp)
