@@ -172,7 +172,7 @@ Scenario ParseScenario(const std::string& text, const std::string& name, const s
       const bool hard = sc.hard;
       sc.spec = LoadSceneFile(f.string(), texture_dir);
       sc.hard = hard;
-      sc.label += ":" + f.stem().string();
+      sc.label += std::string(":").append(f.stem().string());
     }
     if (sc.label == "photo" || (sc.label == "clutter" && c["photos"])) {
       if (!c["photos"] || !c["photos"].IsSequence() || c["photos"].size() == 0) {

@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <map>
 #include <random>
+#include <set>
+
+#include <yaml-cpp/yaml.h>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -199,17 +202,114 @@ TEST(Scenario, BadFilesAreRefusedWithTheKey) {
   EXPECT_EQ(exact.fixation_spread_deg, 5);
 }
 
-TEST(Scenario, DefaultMixIsAtLeast30PercentHard) {
+TEST(Scenario, TheDepthClassesRefuseBadKeysNamingThem) {
+  auto bad = [](const std::string& cls, const std::string& needle) {
+    const std::string yaml = "classes:\n  - {" + cls + "}\n";
+    try {
+      ParseScenario(yaml, "s.yaml", "/nonexistent-texture-dir", ".");
+      ADD_FAILURE() << "accepted: " << yaml;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  bad("class: clutter, share: 1, wobble: 2", "unknown key 'wobble'");
+  bad("class: clutter, share: 1, surfaces: [5, 2]", "surfaces");
+  bad("class: clutter, share: 1, surfaces: [1.5, 3]", "surfaces");
+  bad("class: clutter, share: 1, wall_distance_m: [-1, 4]", "wall_distance_m");
+  bad("class: clutter, share: 1, surface_distance_m: [3, 1]", "surface_distance_m");
+  bad("class: clutter, share: 1, surface_spread_deg: 90", "surface_spread_deg");
+  bad("class: clutter, share: 1, photo_share: 1.5", "photo_share");
+  bad("class: clutter, share: 1, scene_file: x.yaml", "unknown key 'scene_file'");
+  bad("class: clutter, share: 1, photos: [missing.jpg]", "missing.jpg");
+  bad("class: real_depth, share: 1, photos: [a.jpg]", "unknown key 'photos'");
+  bad("class: real_depth, share: 1, window_px: [1]", "window_px");
+  bad("class: real_depth, share: 1, disparity_scale: 0", "disparity_scale");
+  bad("class: real_depth, share: 1, photo_focal_px: -5", "photo_focal_px");
+  bad("class: real_depth, share: 1, disparity: nothere.png", "aloeL.jpg");  // the first file read is missing
+  // The depth classes' keys belong to them only.
+  bad("class: natural, share: 1, surfaces: [1, 2]", "unknown key 'surfaces'");
+  bad("class: photo, share: 1, left: aloeL.jpg", "unknown key 'left'");
+  // A clutter class without photographs needs no files.
+  const Scenario ok = ParseScenario("classes:\n  - {class: clutter, share: 1, surfaces: [0, 3]}\n", "s.yaml",
+                                    "/nonexistent-texture-dir", ".");
+  ASSERT_TRUE(ok.classes[0].clutter);
+  EXPECT_EQ(ok.classes[0].clutter->surfaces_max, 3);
+  EXPECT_FALSE(ok.classes[0].hard);
+}
+
+// The shares of a committed scenario file's classes, read from the YAML
+// itself (its photographs need not be installed), and the share of the
+// paper's noise classes (IsHardClass, what Scenario::hard_share() counts).
+std::map<std::string, double> Shares(const std::string& file, double* hard) {
+  const YAML::Node doc = YAML::LoadFile(std::string(VERGE_SOURCE_DIR) + "/deploy/scenarios/" + file);
+  std::map<std::string, double> shares;
+  double total = 0;
+  for (const auto& c : doc["classes"]) {
+    shares[c["class"].as<std::string>()] += c["share"].as<double>();
+    total += c["share"].as<double>();
+  }
+  *hard = 0;
+  for (auto& [name, share] : shares) {
+    share /= total;
+    if (IsHardClass(name)) *hard += share;
+  }
+  return shares;
+}
+
+TEST(Scenario, DefaultMixIsAtLeast30PercentHardAndHasDepth) {
   const Scenario s = LoadScenario(std::string(VERGE_SOURCE_DIR) + "/deploy/scenarios/hard.yaml", ".");
   EXPECT_NEAR(s.hard_share(), 1.0, 1e-12);
-  // The default scenario names photographs; check its shares without them.
-  std::string text = ReadFile(std::string(VERGE_SOURCE_DIR) + "/deploy/scenarios/default.yaml");
-  const size_t at = text.find(", photos: [");
-  ASSERT_NE(at, std::string::npos);
-  text.erase(at, text.find(']', at) - at + 1);
-  text.replace(text.find("class: photo"), 12, "class: natural");
-  const Scenario d = ParseScenario(text, "default.yaml", ".", ".");
-  EXPECT_GE(d.hard_share(), 0.30);
+  double hard = 0;
+  auto d = Shares("default.yaml", &hard);
+  EXPECT_GE(hard, 0.30);
+  for (const char* c : {"natural", "photo", "clutter", "real_depth", "low_contrast", "periodic", "moving"})
+    EXPECT_GT(d[c], 0.0) << c;
+  // The paper's lab: clutter-dominated, the noise classes present.
+  auto p = Shares("paper.yaml", &hard);
+  EXPECT_GE(hard, 0.30);
+  for (const auto& [name, share] : p)
+    if (name != "clutter") EXPECT_GT(p["clutter"], share) << name;
+  for (const char* c : {"low_contrast", "periodic", "moving"}) EXPECT_GT(p[c], 0.0) << c;
+}
+
+TEST(Rig, DepthClassTrialsAreReproducibleAndStartFromTheFirstSurfaceOnTheAxis) {
+  Scenario sc = ParseScenario("seed: 2\nclasses:\n  - {class: clutter, share: 1, surfaces: [2, 6]}\n", "s.yaml", ".", ".");
+  sc.textures_per_class = 2;  // the generator's defaults, fewer textures to make
+  SimRig a(sc, TestRig(3)), b(sc, TestRig(4));
+  std::set<double> distances;
+  for (int i = 0; i < 6; ++i) {
+    const TrialSetup x = a.BeginTrial(TrialSeed(9, i)), y = b.BeginTrial(TrialSeed(9, i));
+    EXPECT_DOUBLE_EQ(x.distance_m, y.distance_m);
+    EXPECT_DOUBLE_EQ(x.start_vergence_deg, y.start_vergence_deg);
+    ASSERT_EQ(a.scene().planes.size(), b.scene().planes.size());
+    EXPECT_EQ(a.scene().planes.back().centre_m, b.scene().planes.back().centre_m);
+    // The trial's distance is the first surface on the gaze axis.
+    EXPECT_NEAR(a.scene().GazePoint(HeadPose{})->norm(), x.distance_m, 1e-12);
+    distances.insert(x.distance_m);
+    // The first frame's truth is the commanded start error (within the drive's play).
+    PdPolicy pd(0.0, 0.0, a.head().camera().focal_px);
+    a.RunBudget(1, pd);
+    ASSERT_TRUE(a.last_truth());
+    EXPECT_NEAR(a.last_truth()->vergence_error_deg, x.start_error_deg, 0.5) << i;
+  }
+  EXPECT_EQ(distances.size(), 6u);  // the geometry is redrawn per trial
+}
+
+TEST(Rig, RealDepthTrialsRunOnTheRig) {
+  const std::string dir = DefaultTextureDir();
+  if (!std::filesystem::exists(dir + "/aloeGT.png")) GTEST_SKIP() << "aloeGT.png not in " << dir << " (tools/setup.sh)";
+  const Scenario sc = ParseScenario("classes:\n  - {class: real_depth, share: 1}\n", "s.yaml", dir, ".");
+  SimRig rig(sc, TestRig(5));
+  for (int i = 0; i < 4; ++i) {
+    const TrialSetup t = rig.BeginTrial(TrialSeed(11, i));
+    EXPECT_EQ(t.scene_class, "real_depth");
+    ASSERT_TRUE(rig.scene().depth_photo);
+    PdPolicy pd(0.0, 0.0, rig.head().camera().focal_px);
+    rig.RunBudget(1, pd);
+    ASSERT_TRUE(rig.last_truth());
+    EXPECT_NEAR(rig.last_truth()->distance_m, t.distance_m, 1e-9);
+    EXPECT_NEAR(rig.last_truth()->vergence_error_deg, t.start_error_deg, 0.5) << i;
+  }
 }
 
 TEST(Calibration, TablesAreMonotoneAndTheFileRoundTrips) {

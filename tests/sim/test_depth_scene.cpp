@@ -218,13 +218,54 @@ TEST(RealDepth, TheGazePointOfAConstantDisparityIsAtFbOverD) {
 // The Aloe pair from the texture folder or opencv-doc; skips the test if absent.
 std::shared_ptr<const DepthPhoto> Aloe() {
   static std::shared_ptr<const DepthPhoto> photo = [] () -> std::shared_ptr<const DepthPhoto> {
-    for (const std::string dir : {DefaultTextureDir(), std::string("/usr/share/doc/opencv-doc/examples/data")}) {
+    for (const std::string& dir : {DefaultTextureDir(), std::string("/usr/share/doc/opencv-doc/examples/data")}) {
       if (std::filesystem::exists(dir + "/aloeGT.png") && std::filesystem::exists(dir + "/aloeL.jpg"))
         return LoadDepthPhoto(RealDepthSpec{}, dir, StereoHead().baseline_m(), "aloe");
     }
     return nullptr;
   }();
   return photo;
+}
+
+TEST(RealDepth, TheGroundTruthIsTheLeftViewsDisparityInPixels) {
+  // aloeGT.png against the photos: 15 x 15 patches of the left photo with
+  // ground truth and texture, matched along the same row of the right photo
+  // (normalised cross-correlation, parabolic sub-pixel peak). The measured
+  // disparity x_left - x_right equals the ground-truth value x 1: the map is
+  // the left view's, in full-size pixels (disparity_scale 1).
+  const auto photo = Aloe();
+  if (!photo) GTEST_SKIP() << "aloeGT.png not found (package opencv-doc)";
+  const cv::Mat& l = photo->left_mips[0];
+  const cv::Mat& r = photo->right_mips[0];
+  std::mt19937 rng(1);
+  constexpr int h = 7;
+  int n = 0, within = 0, within_if_right = 0;
+  while (n < 200) {
+    const int x = std::uniform_int_distribution<int>(330, 1200)(rng), y = std::uniform_int_distribution<int>(20, 1089)(rng);
+    const float gt = photo->disparity.at<float>(y, x);
+    if (!(gt > 0)) continue;
+    const cv::Mat patch = l(cv::Rect(x - h, y - h, 2 * h + 1, 2 * h + 1));
+    cv::Scalar mean, sd;
+    cv::meanStdDev(patch, mean, sd);
+    if (sd[0] < 12) continue;
+    const int x0 = x - 320;
+    cv::Mat score;
+    cv::matchTemplate(r(cv::Rect(x0 - h, y - h, 320 + 2 * h + 1, 2 * h + 1)), patch, score, cv::TM_CCOEFF_NORMED);
+    double best;
+    cv::Point at;
+    cv::minMaxLoc(score, nullptr, &best, nullptr, &at);
+    if (best < 0.9 || at.x == 0 || at.x == score.cols - 1) continue;
+    const float a = score.at<float>(0, at.x - 1), b = score.at<float>(0, at.x), c = score.at<float>(0, at.x + 1);
+    const double xr = x0 + at.x + 0.5 * (a - c) / (a - 2 * b + c);
+    ++n;
+    within += std::abs((x - xr) - gt) <= 1.0;
+    // Were it the right view's map, the value at the matched right pixel would agree as often.
+    within_if_right += std::abs((x - xr) - photo->disparity.at<float>(y, int(std::lround(xr)))) <= 1.0;
+  }
+  std::printf("[aloe] measured disparity within 1 px of the ground truth at %d of %d left pixels (%d if read at the right pixel)\n",
+              within, n, within_if_right);
+  EXPECT_GE(within, 170);
+  EXPECT_GT(within, within_if_right);
 }
 
 TEST(RealDepth, AtVergenceZeroTheRenderIsThePhotoAtHalfScale) {
@@ -267,8 +308,10 @@ TEST(RealDepth, AtVergenceZeroTheRenderIsThePhotoAtHalfScale) {
     return cv::mean(d)[0];
   };
   for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx)
-      if (dx || dy) EXPECT_LT(mad(0, 0), mad(dx, dy)) << dx << "," << dy;
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      EXPECT_LT(mad(0, 0), mad(dx, dy)) << dx << "," << dy;
+    }
   cv::Mat expect_r;
   cv::resize(photo->right_mips[0](cv::Rect(129, 75, 1024, 960)), expect_r, r.size(), 0, 0, cv::INTER_AREA);
   cv::absdiff(r, expect_r, diff);

@@ -12,6 +12,7 @@
 #include <vector>
 #include <random>
 
+#include "sim/depth_scene.h"
 #include "sim/renderer.h"
 #include "sim/scene.h"
 #include "vision/stereo_match.h"
@@ -165,6 +166,39 @@ TEST(MatcherOnRenders, ReliabilityDoesNotDropWhenThePhotographIsCentred) {
     EXPECT_GE(rate(rel, kind, 0, 1), rate(rel, kind, 2, 6) - 0.03) << kind;
     EXPECT_GE(rate(rel, kind, 0, 1), 0.95) << kind;
   }
+}
+
+// The foveal matcher on real_depth renders (the Aloe pair): at known vergence
+// errors the matched offset is the true offset from the ground truth at the
+// gaze, within 3 px. The cases are fixed views (seeds) and errors; figures printed.
+TEST(MatcherOnRenders, RealDepthRendersGiveTheTrueOffsetAtKnownVergenceErrors) {
+  const std::string dir = DefaultTextureDir();
+  if (!std::filesystem::exists(dir + "/aloeGT.png")) GTEST_SKIP() << "no aloeGT.png in " << dir << " (tools/setup.sh)";
+  const auto photo = LoadDepthPhoto(RealDepthSpec{}, dir, StereoHead().baseline_m(), "aloe");
+  const SceneSpec base = DefaultSceneSpec();
+  const StereoHead head(base.head);
+  StereoRenderer renderer(head, 7);
+  const FovealMatcher matcher;
+  cv::Mat left, right;
+  int n = 0, within = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    std::mt19937_64 rng(seed);
+    const Scene s = DrawRealDepthScene(base, photo, RealDepthSpec{}, rng);
+    for (double err : {-3.0, -1.0, 0.0, 1.0, 3.0}) {
+      HeadPose pose;
+      pose.vergence_deg = head.VergenceForDistance(s.target_distance_m) - err;
+      renderer.Render(s, pose, 0, &left, &right);
+      const auto t = s.Truth(head, pose);
+      ASSERT_TRUE(t);
+      const MatchResult m = matcher.Match(left, right);
+      std::printf("[real_depth] view %d error %+.1f deg: true offset %+7.2f px, p_px %+7.2f, reliable %d\n",
+                  int(seed), err, t->offset_px, m.p_px, int(m.reliable));
+      ++n;
+      within += std::abs(m.p_px - t->offset_px) <= 3.0;
+    }
+  }
+  std::printf("[real_depth] |p_px - true| <= 3 px in %d of %d\n", within, n);
+  EXPECT_GE(within, n * 9 / 10);
 }
 
 }  // namespace verge
