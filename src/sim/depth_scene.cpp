@@ -19,13 +19,6 @@ void RequireRange(const Range& r, double lo, double hi, const std::string& where
   RequireInRange(r.hi, r.lo, hi, where);
 }
 
-Eigen::Matrix3d Rotation(double yaw_deg, double pitch_deg) {
-  // As the plane specs: columns texture x, texture y, normal (away from the head).
-  return (Eigen::AngleAxisd(DegToRad(yaw_deg), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(DegToRad(pitch_deg), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
 cv::Mat ReadGrey(const std::string& dir, const std::string& file, int flags, const std::string& where) {
   std::filesystem::path p(file);
   if (p.is_relative()) p = std::filesystem::path(dir) / p;
@@ -84,12 +77,7 @@ void ValidateClutterSpec(const ClutterSpec& c, const std::string& where) {
 
 Scene MakeClutterTextures(const SceneSpec& base, const ClutterSpec& c, const std::vector<std::string>& photos,
                           int texture_index, std::mt19937_64& rng) {
-  Scene sc;
-  sc.name = base.name;
-  sc.noise_class = base.noise_class;
-  sc.head = base.head;
-  sc.background_grey = base.background_grey;
-  sc.sensor = base.sensor;
+  Scene sc = EmptyScene(base);
   std::uniform_real_distribution<double> uni(0, 1);
   int next_photo = texture_index;
   for (int i = 0; i <= c.surfaces_max; ++i) {
@@ -116,7 +104,7 @@ Scene DrawClutterScene(const Scene& textures, const ClutterSpec& c, std::mt19937
   Plane& wall = sc.planes[0];
   const double wd = c.wall_distance_m.Draw(rng);
   wall.centre_m = Eigen::Vector3d(0, 0, wd);
-  wall.rotation = Rotation(c.wall_yaw_deg.Draw(rng), c.wall_pitch_deg.Draw(rng));
+  wall.rotation = PlaneRotation(c.wall_yaw_deg.Draw(rng), c.wall_pitch_deg.Draw(rng));
   wall.width_m = wall.height_m = c.wall_size_rel * wd;
   for (int i = 1; i <= n; ++i) {
     Plane& p = sc.planes[static_cast<size_t>(i)];
@@ -126,7 +114,7 @@ Scene DrawClutterScene(const Scene& textures, const ClutterSpec& c, std::mt19937
     p.centre_m = Eigen::Vector3d(z * std::tan(ax), z * std::tan(ay), z);
     p.width_m = c.surface_size_m.Draw(rng);
     p.height_m = c.surface_size_m.Draw(rng);
-    p.rotation = Rotation(c.surface_yaw_deg.Draw(rng), c.surface_pitch_deg.Draw(rng));
+    p.rotation = PlaneRotation(c.surface_yaw_deg.Draw(rng), c.surface_pitch_deg.Draw(rng));
   }
   // The target is the surface the gaze axis meets first.
   const Eigen::Vector3d dir = StereoHead::GazeDirection(HeadPose{});
@@ -213,12 +201,7 @@ int DepthPhotoLevel(const DepthPhoto& photo, const CameraIntrinsics& k) {
 
 Scene DrawRealDepthScene(const SceneSpec& base, std::shared_ptr<const DepthPhoto> photo, const RealDepthSpec& r,
                          std::mt19937_64& rng) {
-  Scene sc;
-  sc.name = base.name;
-  sc.noise_class = base.noise_class;
-  sc.head = base.head;
-  sc.background_grey = base.background_grey;
-  sc.sensor = base.sensor;
+  Scene sc = EmptyScene(base);
   const double cx0 = 0.5 * (photo->disparity.cols - 1), cy0 = 0.5 * (photo->disparity.rows - 1);
   DepthPhotoView view;
   view.photo = std::move(photo);

@@ -17,14 +17,15 @@
 namespace verge {
 namespace {
 
+
+}  // namespace
+
 Eigen::Matrix3d PlaneRotation(double yaw_deg, double pitch_deg) {
   // Columns: texture x (right), texture y (down), normal (away from the head, +z).
   return (Eigen::AngleAxisd(DegToRad(yaw_deg), Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(DegToRad(pitch_deg), Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
-
-}  // namespace
 
 std::vector<cv::Mat> BuildMips(const cv::Mat& tex) {
   std::vector<cv::Mat> mips;
@@ -383,13 +384,18 @@ SceneSpec DefaultSceneSpec(NoiseClass noise_class) {
   return s;
 }
 
-Scene Instantiate(const SceneSpec& spec, std::mt19937_64& rng, std::optional<double> distance_m) {
+Scene EmptyScene(const SceneSpec& spec) {
   Scene sc;
   sc.name = spec.name;
   sc.noise_class = spec.noise_class;
   sc.head = spec.head;
   sc.background_grey = spec.background_grey;
   sc.sensor = spec.sensor;
+  return sc;
+}
+
+Scene Instantiate(const SceneSpec& spec, std::mt19937_64& rng, std::optional<double> distance_m) {
+  Scene sc = EmptyScene(spec);
   const double d = distance_m ? *distance_m : spec.target.distance_m.Draw(rng);
   if (!(d > 0)) throw InputError("target distance", fmt::format("must be positive, got {:g} m", d));
   sc.target_distance_m = d;

@@ -182,6 +182,12 @@ SceneSpec DefaultSceneSpec(NoiseClass noise_class = NoiseClass::kNatural);
 // distance range. Photo textures are read here (InputError when unreadable).
 Scene Instantiate(const SceneSpec& spec, std::mt19937_64& rng, std::optional<double> distance_m = std::nullopt);
 
+// A scene with `spec`'s name, class, head, background and sensor and no planes.
+Scene EmptyScene(const SceneSpec& spec);
+// A plane's rotation (columns: texture x, texture y, normal away from the
+// head) for a yaw about the vertical axis, then a pitch about the horizontal one.
+Eigen::Matrix3d PlaneRotation(double yaw_deg, double pitch_deg);
+
 // A texture's mip pyramid as a Plane holds it (level 0 = full size, then
 // cv::pyrDown levels down to < 32 px or 8 levels, each padded by one replicated
 // row and column for bilinear sampling).

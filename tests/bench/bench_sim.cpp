@@ -33,17 +33,23 @@ struct Fixture {
   }
 };
 
-void BM_RenderStereoPair(benchmark::State& state) {
-  Fixture f(state.range(0) / 10.0, double(state.range(1)));
-  const verge::StereoHead head(f.scene.head);
+// Renders `scene` at `pose` with our renderer, one pair per iteration.
+void RenderLoop(benchmark::State& state, const verge::Scene& scene, const verge::HeadPose& pose) {
+  const verge::StereoHead head(scene.head);
   verge::StereoRenderer renderer(head, 1);
   cv::Mat left, right;
   for (auto _ : state) {
-    renderer.Render(f.scene, f.pose, 0.0, &left, &right);
+    renderer.Render(scene, pose, 0.0, &left, &right);
     benchmark::DoNotOptimize(left.data);
     benchmark::DoNotOptimize(right.data);
   }
   state.SetItemsProcessed(state.iterations());
+  state.counters["planes"] = double(scene.planes.size());
+}
+
+void BM_RenderStereoPair(benchmark::State& state) {
+  const Fixture f(state.range(0) / 10.0, double(state.range(1)));
+  RenderLoop(state, f.scene, f.pose);
 }
 // Args: target distance in dm, target slant in deg.
 BENCHMARK(BM_RenderStereoPair)->Args({10, 0})->Args({3, 0})->Args({60, 0})->Args({15, 30})->Unit(benchmark::kMillisecond);
@@ -89,15 +95,20 @@ void WarpPerspectivePair(const verge::Scene& scene, const verge::StereoHead& hea
   }
 }
 
-void BM_RenderStereoPairWarpPerspectiveBaseline(benchmark::State& state) {
-  Fixture f(1.0);
-  const verge::StereoHead head(f.scene.head);
+void BaselineLoop(benchmark::State& state, const verge::Scene& scene, const verge::HeadPose& pose) {
+  const verge::StereoHead head(scene.head);
   cv::Mat out[2];
   cv::RNG rng(1);
   for (auto _ : state) {
-    WarpPerspectivePair(f.scene, head, f.pose, rng, out);
+    WarpPerspectivePair(scene, head, pose, rng, out);
     benchmark::DoNotOptimize(out[0].data);
   }
+  state.counters["planes"] = double(scene.planes.size());
+}
+
+void BM_RenderStereoPairWarpPerspectiveBaseline(benchmark::State& state) {
+  const Fixture f(1.0);
+  BaselineLoop(state, f.scene, f.pose);
 }
 BENCHMARK(BM_RenderStereoPairWarpPerspectiveBaseline)->Unit(benchmark::kMillisecond);
 
@@ -122,28 +133,13 @@ struct ClutterFixture {
 
 void BM_RenderClutterPair(benchmark::State& state) {
   static const ClutterFixture f;
-  const verge::StereoHead head(f.scene.head);
-  verge::StereoRenderer renderer(head, 1);
-  cv::Mat left, right;
-  for (auto _ : state) {
-    renderer.Render(f.scene, f.pose, 0.0, &left, &right);
-    benchmark::DoNotOptimize(left.data);
-    benchmark::DoNotOptimize(right.data);
-  }
-  state.counters["planes"] = double(f.scene.planes.size());
+  RenderLoop(state, f.scene, f.pose);
 }
 BENCHMARK(BM_RenderClutterPair)->Unit(benchmark::kMillisecond);
 
 void BM_RenderClutterPairWarpPerspectiveBaseline(benchmark::State& state) {
   static const ClutterFixture f;
-  const verge::StereoHead head(f.scene.head);
-  cv::Mat out[2];
-  cv::RNG rng(1);
-  for (auto _ : state) {
-    WarpPerspectivePair(f.scene, head, f.pose, rng, out);
-    benchmark::DoNotOptimize(out[0].data);
-  }
-  state.counters["planes"] = double(f.scene.planes.size());
+  BaselineLoop(state, f.scene, f.pose);
 }
 BENCHMARK(BM_RenderClutterPairWarpPerspectiveBaseline)->Unit(benchmark::kMillisecond);
 
@@ -157,14 +153,8 @@ void BM_RenderRealDepthPair(benchmark::State& state) {
   const auto photo = verge::LoadDepthPhoto(verge::RealDepthSpec{}, dir, verge::StereoHead().baseline_m(), "aloe");
   std::mt19937_64 rng(1);
   const verge::Scene scene = verge::DrawRealDepthScene(verge::DefaultSceneSpec(), photo, verge::RealDepthSpec{}, rng);
-  const verge::StereoHead head(scene.head);
-  verge::StereoRenderer renderer(head, 1);
-  const verge::HeadPose pose{0, 0, head.VergenceForDistance(scene.target_distance_m) + 1.0};
-  cv::Mat left, right;
-  for (auto _ : state) {
-    renderer.Render(scene, pose, 0.0, &left, &right);
-    benchmark::DoNotOptimize(left.data);
-  }
+  const verge::HeadPose pose{0, 0, verge::StereoHead(scene.head).VergenceForDistance(scene.target_distance_m) + 1.0};
+  RenderLoop(state, scene, pose);
 }
 BENCHMARK(BM_RenderRealDepthPair)->Unit(benchmark::kMillisecond);
 

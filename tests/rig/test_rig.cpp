@@ -169,15 +169,18 @@ TEST(Evaluator, ThreadsRunEveryPolicyOnTheSameBudgets) {
   }
 }
 
+// Expects ParseScenario to refuse `yaml` with an InputError whose text holds `needle`.
+void ExpectRefused(const std::string& yaml, const std::string& needle, const std::string& texture_dir = ".") {
+  try {
+    ParseScenario(yaml, "s.yaml", texture_dir, ".");
+    ADD_FAILURE() << "accepted: " << yaml;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
 TEST(Scenario, BadFilesAreRefusedWithTheKey) {
-  auto bad = [](const std::string& yaml, const std::string& needle) {
-    try {
-      ParseScenario(yaml, "s.yaml", ".", ".");
-      ADD_FAILURE() << "accepted: " << yaml;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-  };
+  auto bad = [](const std::string& yaml, const std::string& needle) { ExpectRefused(yaml, needle); };
   bad("classes: []\n", "classes");
   bad("classes:\n  - {class: marble, share: 1}\n", "marble");
   bad("classes:\n  - {class: natural, share: -1}\n", "share");
@@ -204,13 +207,7 @@ TEST(Scenario, BadFilesAreRefusedWithTheKey) {
 
 TEST(Scenario, TheDepthClassesRefuseBadKeysNamingThem) {
   auto bad = [](const std::string& cls, const std::string& needle) {
-    const std::string yaml = "classes:\n  - {" + cls + "}\n";
-    try {
-      ParseScenario(yaml, "s.yaml", "/nonexistent-texture-dir", ".");
-      ADD_FAILURE() << "accepted: " << yaml;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
+    ExpectRefused("classes:\n  - {" + cls + "}\n", needle, "/nonexistent-texture-dir");
   };
   bad("class: clutter, share: 1, wobble: 2", "unknown key 'wobble'");
   bad("class: clutter, share: 1, surfaces: [5, 2]", "surfaces");
@@ -267,8 +264,9 @@ TEST(Scenario, DefaultMixIsAtLeast30PercentHardAndHasDepth) {
   // The paper's lab: clutter-dominated, the noise classes present.
   auto p = Shares("paper.yaml", &hard);
   EXPECT_GE(hard, 0.30);
-  for (const auto& [name, share] : p)
-    if (name != "clutter") EXPECT_GT(p["clutter"], share) << name;
+  for (const auto& [name, share] : p) {
+    if (name != "clutter") EXPECT_GT(p.at("clutter"), share) << name;
+  }
   for (const char* c : {"low_contrast", "periodic", "moving"}) EXPECT_GT(p[c], 0.0) << c;
 }
 
