@@ -11,10 +11,14 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/yaml_util.h"
+#include "sim/depth_scene.h"
 #include "sim/texture.h"
 
 namespace verge {
 namespace {
+
+
+}  // namespace
 
 Eigen::Matrix3d PlaneRotation(double yaw_deg, double pitch_deg) {
   // Columns: texture x (right), texture y (down), normal (away from the head, +z).
@@ -23,7 +27,6 @@ Eigen::Matrix3d PlaneRotation(double yaw_deg, double pitch_deg) {
       .toRotationMatrix();
 }
 
-// Mip pyramid, each level padded by one replicated column and row.
 std::vector<cv::Mat> BuildMips(const cv::Mat& tex) {
   std::vector<cv::Mat> mips;
   cv::Mat level = tex;
@@ -57,6 +60,8 @@ Range GetRange(const YAML::Node& node, const std::string& key, const std::string
     throw InputError(where, "'" + key + "' has the wrong type (line " + std::to_string(v.Mark().line + 1) + ")");
   }
 }
+
+namespace {
 
 Eigen::Vector3d GetVec3(const YAML::Node& node, const std::string& key, const std::string& where,
                         const Eigen::Vector3d& fallback) {
@@ -165,6 +170,7 @@ std::optional<double> Plane::Intersect(const Eigen::Vector3d& o, const Eigen::Ve
 }
 
 std::optional<Eigen::Vector3d> Scene::GazePoint(const HeadPose& pose, double t_s) const {
+  if (depth_photo) return DepthPhotoGazePoint(*depth_photo, pose);
   const Eigen::Vector3d dir = StereoHead::GazeDirection(pose);
   std::optional<double> best;
   for (const auto& p : planes) {
@@ -378,13 +384,18 @@ SceneSpec DefaultSceneSpec(NoiseClass noise_class) {
   return s;
 }
 
-Scene Instantiate(const SceneSpec& spec, std::mt19937_64& rng, std::optional<double> distance_m) {
+Scene EmptyScene(const SceneSpec& spec) {
   Scene sc;
   sc.name = spec.name;
   sc.noise_class = spec.noise_class;
   sc.head = spec.head;
   sc.background_grey = spec.background_grey;
   sc.sensor = spec.sensor;
+  return sc;
+}
+
+Scene Instantiate(const SceneSpec& spec, std::mt19937_64& rng, std::optional<double> distance_m) {
+  Scene sc = EmptyScene(spec);
   const double d = distance_m ? *distance_m : spec.target.distance_m.Draw(rng);
   if (!(d > 0)) throw InputError("target distance", fmt::format("must be positive, got {:g} m", d));
   sc.target_distance_m = d;

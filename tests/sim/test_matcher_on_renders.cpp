@@ -12,6 +12,7 @@
 #include <vector>
 #include <random>
 
+#include "sim/depth_scene.h"
 #include "sim/renderer.h"
 #include "sim/scene.h"
 #include "vision/stereo_match.h"
@@ -165,6 +166,46 @@ TEST(MatcherOnRenders, ReliabilityDoesNotDropWhenThePhotographIsCentred) {
     EXPECT_GE(rate(rel, kind, 0, 1), rate(rel, kind, 2, 6) - 0.03) << kind;
     EXPECT_GE(rate(rel, kind, 0, 1), 0.95) << kind;
   }
+}
+
+// The foveal matcher on real_depth renders (the Aloe pair), fixed views
+// (seeds) at known vergence errors: the matched offset follows the true offset
+// from the ground truth at the gaze one for one (per view, p_px - true varies
+// by at most 1 px over errors of -3..3 deg: the homography renders move the
+// images as the truth says), and lies within 3 px of it in >= 80 % of the
+// cases. The rest are views whose fovea is dominated by another depth than
+// the gaze point's (the matcher reports the fovea's, e.g. 5.6 px off at view 2).
+TEST(MatcherOnRenders, RealDepthRendersGiveTheTrueOffsetAtKnownVergenceErrors) {
+  const std::string dir = DefaultTextureDir();
+  if (!std::filesystem::exists(dir + "/aloeGT.png")) GTEST_SKIP() << "no aloeGT.png in " << dir << " (tools/setup.sh)";
+  const auto photo = LoadDepthPhoto(RealDepthSpec{}, dir, StereoHead().baseline_m(), "aloe");
+  const SceneSpec base = DefaultSceneSpec();
+  const StereoHead head(base.head);
+  StereoRenderer renderer(head, 7);
+  const FovealMatcher matcher;
+  cv::Mat left, right;
+  int n = 0, within = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    std::mt19937_64 rng(seed);
+    const Scene s = DrawRealDepthScene(base, photo, RealDepthSpec{}, rng);
+    double lo = 1e9, hi = -1e9;
+    for (double err : {-3.0, -1.0, 0.0, 1.0, 3.0}) {
+      HeadPose pose;
+      pose.vergence_deg = head.VergenceForDistance(s.target_distance_m) - err;
+      renderer.Render(s, pose, 0, &left, &right);
+      const auto t = s.Truth(head, pose);
+      ASSERT_TRUE(t);
+      const MatchResult m = matcher.Match(left, right);
+      std::printf("[real_depth] view %d error %+.1f deg: true offset %+7.2f px, p_px %+7.2f, reliable %d\n",
+                  int(seed), err, t->offset_px, m.p_px, int(m.reliable));
+      ++n;
+      within += std::abs(m.p_px - t->offset_px) <= 3.0;
+      lo = std::min(lo, m.p_px - t->offset_px), hi = std::max(hi, m.p_px - t->offset_px);
+    }
+    EXPECT_LE(hi - lo, 1.0) << "view " << seed;
+  }
+  std::printf("[real_depth] |p_px - true| <= 3 px in %d of %d\n", within, n);
+  EXPECT_GE(within, n * 8 / 10);
 }
 
 }  // namespace verge
