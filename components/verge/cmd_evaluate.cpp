@@ -78,8 +78,6 @@ struct EvalArgs {
   std::string policies;
 };
 
-std::string Fmt(double v) { return std::isnan(v) ? "nan" : fmt::format("{:.4f}", v); }
-
 void RunEvaluate(EvalArgs& a) {
   if (a.opt.trials < 1 || a.opt.trials > 10'000'000) throw InputError("--trials", "must be in 1..10000000");
   if (!a.policies.empty()) {
@@ -119,19 +117,15 @@ void RunEvaluate(EvalArgs& a) {
   const double wall = progress.elapsed_s();
 
   // trials.csv and cycles.csv
-  std::string tcsv = "policy,budget,executed,dropped,final_valid,success,final_p_col,final_p_px,true_error_deg,true_offset_px,scene_class\n";
   std::string ccsv = "policy,budget,index,action_deg,duration_s,dropped\n";
   for (const auto& t : trials) {
-    tcsv += fmt::format("{},{},{},{},{},{},{},{:.3f},{},{},{}\n", t.policy, t.budget, t.executed, t.dropped,
-                        t.final_valid ? 1 : 0, t.success ? 1 : 0, t.final_p_col, t.final_p_px, Fmt(t.true_error_deg),
-                        Fmt(t.true_offset_px), t.scene_class);
     if (t.policy == a.opt.policies.front()) {
       for (size_t i = 0; i < t.cycle_durations_s.size(); ++i) {
         ccsv += fmt::format("{},{},{},{:g},{:.4f},0\n", t.policy, t.budget, i, t.cycle_actions_deg[i], t.cycle_durations_s[i]);
       }
     }
   }
-  WriteFileAtomic(a.out + "/trials.csv", tcsv);
+  WriteFileAtomic(a.out + "/trials.csv", TrialsCsv(trials));
   WriteFileAtomic(a.out + "/cycles.csv", ccsv);
 
   // Profiles and the summary table.

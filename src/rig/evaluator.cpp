@@ -1,7 +1,10 @@
 #include "rig/evaluator.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -182,6 +185,18 @@ std::vector<PerformanceProfile> ProfilesFromTrials(const std::vector<TrialRecord
     p.computed_at_unix_s = computed_at_unix_s;
     for (int k = 1; k <= max_cycles; ++k) p.budgets.push_back(ComputeBudgetStats(by_k[static_cast<size_t>(k - 1)], k, 31 + k));
     out.push_back(std::move(p));
+  }
+  return out;
+}
+
+std::string TrialsCsv(const std::vector<TrialRecord>& trials) {
+  auto num = [](double v) { return std::isnan(v) ? std::string("nan") : fmt::format("{:.4f}", v); };
+  std::string out =
+      "policy,budget,executed,dropped,final_valid,success,final_p_col,final_p_px,true_error_deg,true_offset_px,scene_class\n";
+  for (const auto& t : trials) {
+    out += fmt::format("{},{},{},{},{},{},{},{:.3f},{},{},{}\n", t.policy, t.budget, t.executed, t.dropped,
+                       t.final_valid ? 1 : 0, t.success ? 1 : 0, t.final_p_col, t.final_p_px, num(t.true_error_deg),
+                       num(t.true_offset_px), t.scene_class);
   }
   return out;
 }

@@ -64,6 +64,10 @@ class Evaluator {
 TrialRecord RunTrial(SimRig& rig, VergencePolicy& policy, const std::string& policy_name, int budget,
                      uint64_t trial_seed);
 
+// trials.csv: one row per trial record, in the order given (the columns are
+// those of TrialRecord; NaN ground truth is written "nan").
+std::string TrialsCsv(const std::vector<TrialRecord>& trials);
+
 // The condition of a conditional profile: "pbin=<|p| bin>,nb=<0|1>".
 std::string ConditionLabel(int p_bin, bool neighbours);
 

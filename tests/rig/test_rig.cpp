@@ -2,6 +2,7 @@
 // -> policy -> CiA 402 set-points on the in-memory CAN bus -> drive emulator.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -163,6 +164,48 @@ TEST(Evaluator, ThreadsRunEveryPolicyOnTheSameBudgets) {
     EXPECT_EQ(a[i].budget, b[i].budget) << i;
     EXPECT_EQ(b[i].budget, EvalBudget(one.seed, static_cast<int64_t>(i % 8), 3)) << i;
     EXPECT_LE(b[i].executed + b[i].dropped, b[i].budget) << i;
+  }
+}
+
+// The rows of trials.csv of one policy, in their order.
+std::string RowsOf(const std::string& csv, const std::string& policy) {
+  std::string out;
+  size_t at = csv.find('\n') + 1;  // past the header
+  while (at < csv.size()) {
+    const size_t end = csv.find('\n', at);
+    const std::string row = csv.substr(at, end - at + 1);
+    if (row.compare(0, policy.size() + 1, policy + ",") == 0) out += row;
+    at = end + 1;
+  }
+  return out;
+}
+
+// A trial is a pure function of (policy, budget, trial seed): trials.csv is
+// the same byte for byte with 1 or 2 threads, and each policy's rows are the
+// same whatever the order of the policies (which decides which rig, on which
+// thread, runs a trial, and after which other trials).
+TEST(Evaluator, TrialsCsvIsTheSameWhateverTheThreadsAndThePolicyOrder) {
+  const Scenario sc = ProceduralScenario(true);
+  LearningConfig cfg;
+  cfg.max_cycles = 3;
+  const QTable table(cfg);
+  Baselines b;
+  b.theta_m = {{0, 0}, {10, 1}, {40, 5}};
+  Evaluator ev(sc, TestRig(7), &table, b, 3);
+  EvalOptions one;
+  one.trials = 12;
+  one.threads = 1;
+  one.policies = {"pd", "theta-m", "shortcut-5"};
+  EvalOptions two = one;
+  two.threads = 2;
+  EvalOptions reordered = two;
+  reordered.policies = {"shortcut-5", "theta-m", "pd"};
+  const std::string a = TrialsCsv(ev.Run(one)), c = TrialsCsv(ev.Run(two)), d = TrialsCsv(ev.Run(reordered));
+  EXPECT_EQ(a, c) << "1 thread against 2 threads";
+  for (const std::string p : {"pd", "theta-m", "shortcut-5"}) {
+    ASSERT_EQ(std::count(a.begin(), a.end(), '\n'), 1 + 3 * 12);
+    EXPECT_FALSE(RowsOf(a, p).empty()) << p;
+    EXPECT_EQ(RowsOf(a, p), RowsOf(d, p)) << p << ": policies in another order";
   }
 }
 
