@@ -142,7 +142,7 @@ void SimHeadApp::NextScene() {
     spec = scenario_->classes[static_cast<size_t>(c)].spec;
     const auto& photos = scenario_->classes[static_cast<size_t>(c)].photos;
     if (!photos.empty()) spec.target.texture.file = photos[rng_() % photos.size()];
-    distance = std::uniform_real_distribution<double>(scenario_->distance_min_m, scenario_->distance_max_m)(rng_);
+    distance = scenario_->DrawDistance(rng_);
   } else {
     spec = *scene_spec_;
   }

@@ -13,6 +13,7 @@
 #include "common/atomic_file.h"
 #include "common/clock.h"
 #include "common/error.h"
+#include "common/log.h"
 #include "learning/qtable_file.h"
 #include "profiles/profile_file.h"
 #include "profiles/statistics.h"
@@ -72,6 +73,33 @@ Registrar reg_cal("calibrate", [](CLI::App& app) {
   });
 });
 
+// The calibration of the theta-m, theta-s and pd baselines: `given` if set;
+// else out/calibrate/calibration.yaml (verge calibrate's default output);
+// else the one an earlier evaluation made in `out_dir`; else a new one, made
+// here (said on stderr and in the log) and written to `out_dir` for the next
+// call. Which one is used is always said.
+Calibration EvaluationCalibration(const std::string& given, const std::string& out_dir) {
+  static auto log = log::Get("evaluate");
+  std::string path = given, why = "--calibration";
+  if (path.empty() && std::filesystem::exists("out/calibrate/calibration.yaml")) {
+    path = "out/calibrate/calibration.yaml", why = "verge calibrate's default output";
+  } else if (path.empty() && std::filesystem::exists(out_dir + "/calibration.yaml")) {
+    path = out_dir + "/calibration.yaml", why = "made by an earlier verge evaluate in --out";
+  }
+  if (!path.empty()) {
+    if (!std::filesystem::exists(path)) throw InputError(path, "no such calibration file (--calibration)");
+    log->info("baselines' calibration: {} ({})", path, why);
+    std::cerr << "[evaluate] baselines' calibration: " << path << " (" << why << ")\n";
+    return LoadCalibration(path);
+  }
+  log->info("calibrating the baselines: no --calibration given and no out/calibrate/calibration.yaml; writing {}/calibration.yaml",
+            out_dir);
+  std::cerr << "[evaluate] calibrating the baselines (no --calibration given, no out/calibrate/calibration.yaml); "
+               "the calibration goes to "
+            << out_dir << "/calibration.yaml and is reused by the next evaluation into " << out_dir << "\n";
+  return RunCalibration(LoadScenario(CalibrationScenarioPath(), DefaultTextureDir()), CalibrationOptions{}, out_dir);
+}
+
 struct EvalArgs {
   std::string scenario, qtable = "out/train/qtable.yaml", calibration, out = "out/evaluate";
   EvalOptions opt;
@@ -100,17 +128,13 @@ void RunEvaluate(EvalArgs& a) {
   // an unreadable one (issue 9); LoadProfiles throws InputError naming it.
   if (std::filesystem::exists(a.out + "/profiles.yaml")) LoadProfiles(a.out + "/profiles.yaml");
   std::filesystem::create_directories(a.out);
+  if (a.opt.budget != 0 && (a.opt.budget < 1 || a.opt.budget > K)) {
+    throw InputError("--budget", fmt::format("must be in 1..{} (K of {}), got {}", K, a.qtable, a.opt.budget));
+  }
   Baselines baselines;
   const bool needs_cal = std::any_of(a.opt.policies.begin(), a.opt.policies.end(),
                                      [](const std::string& p) { return p == "theta-m" || p == "theta-s" || p == "pd"; });
-  if (needs_cal) {
-    std::string cal_path = a.calibration;
-    if (cal_path.empty() && std::filesystem::exists("out/calibrate/calibration.yaml")) cal_path = "out/calibrate/calibration.yaml";
-    baselines = cal_path.empty()
-                    ? RunCalibration(LoadScenario(CalibrationScenarioPath(), DefaultTextureDir()), CalibrationOptions{}, a.out)
-                          .baselines
-                    : LoadCalibration(cal_path).baselines;
-  }
+  if (needs_cal) baselines = EvaluationCalibration(a.calibration, a.out).baselines;
   Evaluator ev(scenario, DefaultRig(a.opt.seed), &learner.table, baselines, K);
   Progress progress("evaluate", "trials");
   const auto trials = ev.Run(a.opt, [&](int64_t d, int64_t t) { progress.Update(d, t); });
@@ -141,6 +165,7 @@ void RunEvaluate(EvalArgs& a) {
     // profiles.yaml only (their ground-truth columns would be the policy's).
     if (!p.condition.empty()) continue;
     for (const auto& b : p.budgets) {
+      if (b.trials == 0) continue;  // --budget: the other budgets were not evaluated
       std::vector<double> err, off;
       int centred = 0, valid = 0;
       for (const TrialRecord* t : groups[{p.policy, b.k}]) {
@@ -188,6 +213,7 @@ void RunEvaluate(EvalArgs& a) {
       for (int k = 2; k <= K; ++k) {
         const BudgetStats& x = s->budgets[static_cast<size_t>(k - 1)];
         const BudgetStats& y = b->budgets[static_cast<size_t>(k - 1)];
+        if (x.trials == 0 || y.trials == 0) continue;
         const double pv = TwoProportionPValue(std::llround(x.success_rate * x.trials), x.trials,
                                               std::llround(y.success_rate * y.trials), y.trials);
         const bool overlap = !(x.sigma_c_ci_high < y.sigma_c_ci_low || y.sigma_c_ci_high < x.sigma_c_ci_low);
@@ -228,8 +254,10 @@ void RunEvaluate(EvalArgs& a) {
     std::cout << fmt::format("  {:>4g}  {:>5}  {:.3f}  {:.3f}  ({:.3f} {:.3f})\n", row.adjustment_deg, it->second.size(), *mn,
                              *mx, row.min_s, row.max_s);
   }
-  std::cout << fmt::format("\nevaluated {} trials ({} policies x {}) in {:.1f} s -> {}\n", trials.size(),
-                           a.opt.policies.size(), a.opt.trials, wall, a.out);
+  std::cout << fmt::format("\nevaluated {} trials ({} policies x {}{}) on {} threads in {:.1f} s -> {}\n", trials.size(),
+                           a.opt.policies.size(), a.opt.trials,
+                           a.opt.budget ? fmt::format(", budget {}", a.opt.budget) : std::string(), a.opt.threads, wall,
+                           a.out);
 }
 
 Registrar reg_eval("evaluate", [](CLI::App& app) {
@@ -237,12 +265,17 @@ Registrar reg_eval("evaluate", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("evaluate", "Evaluate every policy on the same trials; write profiles and statistics (paper 5)");
   cmd->add_option("--scenario", a->scenario, "scenario YAML (default deploy/scenarios/default.yaml)");
   cmd->add_option("--qtable", a->qtable, "Q-table from verge train")->capture_default_str();
-  cmd->add_option("--calibration", a->calibration, "calibration.yaml from verge calibrate (default: out/calibrate/, else run it)");
+  cmd->add_option("--calibration", a->calibration,
+                  "calibration.yaml from verge calibrate (default: out/calibrate/calibration.yaml, else OUT/calibration.yaml "
+                  "of an earlier evaluation, else one made now and written there)");
   cmd->add_option("--out", a->out, "output folder")->capture_default_str();
   cmd->add_option("--trials", a->opt.trials, "trials per policy (the paper: 8715)")->capture_default_str();
   cmd->add_option("--seed", a->opt.seed, "seed of the evaluation trials")->capture_default_str();
   cmd->add_option("--threads", a->opt.threads, "worker threads")->capture_default_str()->check(CLI::Range(1, 64));
   cmd->add_option("--policies", a->policies, "comma-separated subset of: specialised,iterated-1,shortcut-5,theta-m,theta-s,pd");
+  cmd->add_option("--budget", a->opt.budget,
+                  "evaluate at this budget only (every trial gets k cycles; shortcut-5: the length-K policy cut at k); "
+                  "default: the protocol's random budgets 1..K");
   cmd->callback([a] { RunEvaluate(*a); });
 });
 

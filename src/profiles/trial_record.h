@@ -20,6 +20,16 @@ struct TrialRecord {
   double true_error_deg = 0.0; // ground truth: total vergence error at the end
   double true_offset_px = 0.0; // ground truth: per-image offset of the target at the end
   std::string scene_class;
+  // The trial's world (everything in it derives from `seed`): its index in
+  // the policy's trials, the seed, the texture in the class' pool and the
+  // photograph of a photo class (else ""), the target's distance and the
+  // starting error as commanded (deg of total vergence).
+  int64_t trial = 0;
+  uint64_t seed = 0;
+  int texture_index = 0;
+  std::string photo;
+  double distance_m = 0.0;
+  double start_error_deg = 0.0;
   // The state the trial started in (its first valid observation): the |p|
   // bin of learning/q_learning.h's default quantiser and the neighbour bit;
   // -1 when no cycle saw a valid frame. Conditional profiles group by it.

@@ -1,7 +1,12 @@
 // Evaluation on the rig (paper section 5): the paper's protocol (8715 trials
 // of random length 1..K, greedy actions) for every policy, every policy on
-// the same trials (same seeds), cycle drops always simulated. Policies run in
-// parallel threads, each with its own rig.
+// the same trials (same seeds), cycle drops always simulated.
+//
+// Parallel over trials: `threads` workers, one rig each (sharing one scene
+// pool), take the next (policy, trial) pair from a shared counter; records are
+// placed by index. A trial is a pure function of (policy, budget, trial seed)
+// (rig/sim_rig.h), so the records do not depend on the number of threads,
+// the order of the policies or which worker ran a trial.
 #pragma once
 
 #include <functional>
@@ -29,6 +34,10 @@ struct EvalOptions {
   int64_t trials = 8715;      // per policy
   uint64_t seed = 1001;       // different from training seeds
   int threads = 2;
+  // 0: the protocol's budgets (EvalBudget). k in 1..K: every trial of every
+  // policy has budget k (shortcut-5: the length-K policy cut after k cycles,
+  // on the same worlds as the others).
+  int budget = 0;
   std::vector<std::string> policies{"specialised", "iterated-1", "shortcut-5", "theta-m", "theta-s", "pd"};
 };
 
@@ -58,14 +67,19 @@ class Evaluator {
   const QTable* table_;
   Baselines baselines_;
   int max_cycles_;
+  std::shared_ptr<ScenePool> pool_;  // shared by the workers' rigs and by every Run
 };
 
-// Runs one trial of `policy` with `budget` on `rig` and records it.
+// Runs one trial of `policy` with `budget` on `rig` and records it (its
+// world's description included; `trial` is stored as the record's index).
 TrialRecord RunTrial(SimRig& rig, VergencePolicy& policy, const std::string& policy_name, int budget,
-                     uint64_t trial_seed);
+                     uint64_t trial_seed, int64_t trial = 0);
 
-// trials.csv: one row per trial record, in the order given (the columns are
-// those of TrialRecord; NaN ground truth is written "nan").
+// trials.csv: one row per trial record, in the order given: policy, budget,
+// executed, dropped, final_valid, success, final_p_col, final_p_px,
+// true_error_deg, true_offset_px (NaN written "nan"), scene_class, then the
+// trial's world: trial (index), seed, texture (index in the class' pool),
+// photo, distance_m, start_error_deg.
 std::string TrialsCsv(const std::vector<TrialRecord>& trials);
 
 // The condition of a conditional profile: "pbin=<|p| bin>,nb=<0|1>".

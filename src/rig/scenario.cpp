@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 
@@ -49,6 +51,21 @@ int Scenario::DrawClass(std::mt19937_64& rng) const {
   return static_cast<int>(classes.size()) - 1;
 }
 
+namespace {
+double DrawFrom(double lo, double hi, const std::vector<double>& values, std::mt19937_64& rng) {
+  if (values.empty()) return std::uniform_real_distribution<double>(lo, hi)(rng);
+  return values[std::uniform_int_distribution<size_t>(0, values.size() - 1)(rng)];
+}
+}  // namespace
+
+double Scenario::DrawDistance(std::mt19937_64& rng) const {
+  return DrawFrom(distance_min_m, distance_max_m, distance_values_m, rng);
+}
+
+double Scenario::DrawStartError(std::mt19937_64& rng) const {
+  return DrawFrom(start_error_min_deg, start_error_max_deg, start_error_values_deg, rng);
+}
+
 Scenario ParseScenario(const std::string& text, const std::string& name, const std::string& texture_dir,
                        const std::string& base_dir) {
   const YAML::Node doc = ParseYaml(text, name);
@@ -59,26 +76,42 @@ Scenario ParseScenario(const std::string& text, const std::string& name, const s
   Scenario s;
   s.name = YamlGet<std::string>(doc, "name", name, std::filesystem::path(name).stem().string());
   s.seed = YamlGet<uint64_t>(doc, "seed", name, uint64_t{1});
-  auto pair = [&](const char* key, double lo, double hi) {
+  // [min, max], or {values: [v, ...]} (exact values; min and max become their extremes).
+  auto range = [&](const char* key, double* lo, double* hi, std::vector<double>* values) {
     const YAML::Node n = doc[key];
-    if (!n) return std::make_pair(lo, hi);
-    if (!n.IsSequence() || n.size() != 2) throw InputError(name, std::string("'") + key + "' must be [min, max]");
+    if (!n) return;
+    const std::string what = std::string("'") + key + "'";
+    const std::string form = " must be [min, max] or {values: [v, ...]}";
     try {
-      return std::make_pair(n[0].as<double>(), n[1].as<double>());
+      if (n.IsSequence() && n.size() == 2) {
+        *lo = n[0].as<double>(), *hi = n[1].as<double>();
+        if (!std::isfinite(*lo) || !std::isfinite(*hi)) throw InputError(name, what + " holds a non-finite number");
+        return;
+      }
+      if (!n.IsMap()) throw InputError(name, what + form);
+      RejectUnknownKeys(n, {"values"}, name + ": " + key);
+      const YAML::Node v = n["values"];
+      if (!v || !v.IsSequence() || v.size() == 0) throw InputError(name, what + ": 'values' must be a non-empty list");
+      for (const auto& x : v) {
+        values->push_back(x.as<double>());
+        if (!std::isfinite(values->back())) throw InputError(name, what + ": 'values' holds a non-finite number");
+      }
+      *lo = *std::min_element(values->begin(), values->end());
+      *hi = *std::max_element(values->begin(), values->end());
     } catch (const YAML::Exception&) {
-      throw InputError(name, std::string("'") + key + "' must hold two numbers");
+      throw InputError(name, what + " must hold numbers");
     }
   };
-  std::tie(s.distance_min_m, s.distance_max_m) = pair("distance_m", s.distance_min_m, s.distance_max_m);
+  range("distance_m", &s.distance_min_m, &s.distance_max_m, &s.distance_values_m);
   if (!(s.distance_min_m > 0.05 && s.distance_max_m >= s.distance_min_m && s.distance_max_m <= 1000)) {
     throw InputError(name, fmt::format("distance_m must satisfy 0.05 < min <= max <= 1000, got [{:g}, {:g}]",
                                        s.distance_min_m, s.distance_max_m));
   }
-  std::tie(s.start_error_min_deg, s.start_error_max_deg) =
-      pair("start_error_deg", s.start_error_min_deg, s.start_error_max_deg);
+  range("start_error_deg", &s.start_error_min_deg, &s.start_error_max_deg, &s.start_error_values_deg);
   if (!(s.start_error_min_deg <= s.start_error_max_deg) || std::abs(s.start_error_min_deg) > 30 ||
       std::abs(s.start_error_max_deg) > 30) {
-    throw InputError(name, "start_error_deg must be [min, max] within [-30, 30]");
+    throw InputError(name, fmt::format("start_error_deg must lie within [-30, 30] with min <= max, got [{:g}, {:g}]",
+                                       s.start_error_min_deg, s.start_error_max_deg));
   }
   const std::string start = YamlGet<std::string>(doc, "start_vergence", name, "error");
   if (start == "error") {

@@ -5,8 +5,11 @@
 //
 //   name: default
 //   seed: 1
-//   distance_m: [0.3, 6.0]
+//   distance_m: [0.3, 6.0]          # target distance, uniform in [min, max]
 //   start_error_deg: [-8, 8]        # total vergence error at trial start, uniform
+//                                   # either key may instead list exact values,
+//                                   # one drawn per trial with equal chances:
+//                                   #   start_error_deg: {values: [-4, -1, 1, 4]}
 //   start_vergence: error           # or 'fixation': the head starts verged on a
 //                                   # point at an independent random distance
 //   fixation_spread_deg: 6          # gaze lands up to 6 deg off the target's centre
@@ -58,8 +61,12 @@ enum class StartVergence {
 struct Scenario {
   std::string name = "default";
   uint64_t seed = 1;
+  // A range (uniform), or, when the list is not empty, exact values (each
+  // with equal chances; min and max are then the list's extremes).
   double distance_min_m = 0.3, distance_max_m = 6.0;
+  std::vector<double> distance_values_m;
   double start_error_min_deg = -8.0, start_error_max_deg = 8.0;
+  std::vector<double> start_error_values_deg;
   StartVergence start_vergence = StartVergence::kError;
   // The gaze lands on a random point of the target, up to this many degrees
   // off its centre in x and y (uniform): the paper's head was pointed at a
@@ -74,6 +81,10 @@ struct Scenario {
   double hard_share() const;
   // Picks a class index by share.
   int DrawClass(std::mt19937_64& rng) const;
+  // A target distance (m) and a starting error (deg of total vergence), from
+  // the range or the list (one draw of `rng` for a range).
+  double DrawDistance(std::mt19937_64& rng) const;
+  double DrawStartError(std::mt19937_64& rng) const;
 };
 
 // Throws InputError naming the file and key on any bad field (unknown class,

@@ -55,73 +55,90 @@ can::AxisConfig WithSimulatorVergenceDynamics(can::AxisConfig axis) {
   return axis;
 }
 
-SimRig::SimRig(const Scenario& scenario, RigConfig config)
-    : scenario_(scenario), config_(std::move(config)), head_(), matcher_(config_.fovea) {
+ScenePool::ScenePool(const Scenario& scenario) : scenario_(scenario) {
+  const size_t n = scenario_.classes.size() * static_cast<size_t>(scenario_.textures_per_class);
+  slots_.reserve(n);
+  for (size_t i = 0; i < n; ++i) slots_.push_back(std::make_unique<Slot>());
+}
+
+const Scene& ScenePool::Get(int class_index, int texture_index) {
+  Slot& slot = *slots_[static_cast<size_t>(class_index) * static_cast<size_t>(scenario_.textures_per_class) +
+                       static_cast<size_t>(texture_index)];
+  std::call_once(slot.made, [&] {
+    const ScenarioClass& c = scenario_.classes[static_cast<size_t>(class_index)];
+    SceneSpec spec = c.spec;
+    if (!c.photos.empty()) spec.target.texture.file = c.photos[static_cast<size_t>(texture_index) % c.photos.size()];
+    std::mt19937_64 rng(scenario_.seed * 7919 + static_cast<uint64_t>(class_index) * 104729 + texture_index);
+    slot.scene = Instantiate(spec, rng, 1.0);
+  });
+  return *slot.scene;
+}
+
+SimRig::SimRig(const Scenario& scenario, RigConfig config, std::shared_ptr<ScenePool> pool)
+    : scenario_(scenario), config_(std::move(config)), head_(), matcher_(config_.fovea), pool_(std::move(pool)) {
   if (scenario_.classes.empty()) throw std::runtime_error("scenario '" + scenario_.name + "' has no classes");
   // The scenario's transmission imperfection (docs/SIMULATOR.md "Drive imperfection").
   config_.vergence_axis.settling.backlash_deg = scenario_.drive.backlash_deg;
   config_.vergence_axis.settling.gain_error_sd = scenario_.drive.gain_error_sd;
   head_ = StereoHead(scenario_.classes.front().spec.head);
-  loop_ = EventLoop::MakeVirtual();
-  hub_ = std::make_unique<can::MemoryBusHub>(*loop_, 1000000, "rig");
-  drive_port_ = hub_->Connect();
-  master_port_ = hub_->Connect();
-  drive_ = std::make_unique<can::DriveEmulator>(*loop_, *drive_port_, config_.vergence_axis, config_.seed);
-  can::MasterConfig mc;
-  mc.sync_period_s = 0;  // event-driven PDOs are enough in-process; SYNC would only cost events
-  master_ = std::make_unique<can::CanOpenMaster>(*loop_, *master_port_, mc);
-  axis_ = std::make_unique<can::Cia402Axis>(*master_, config_.vergence_axis);
-  if (axis_->Boot() != AxisResult::kOk) throw std::runtime_error("vergence drive did not boot on the in-memory bus");
-  if (axis_->Enable(1.0) != AxisResult::kOk) throw std::runtime_error("vergence drive did not enable");
-  pool_.resize(scenario_.classes.size());
-  for (auto& p : pool_) p.resize(static_cast<size_t>(scenario_.textures_per_class));
-  scene_ = PoolScene(0, 0);
-  camera_ = std::make_unique<SimStereoCamera>(
-      *loop_, scene_, CameraTiming(config_.camera),
-      [this](double t_s) {
-        HeadPose pose;
-        pose.vergence_deg = drive_->model().LoadPosition(t_s);  // the camera is on the load side
-        return pose;
-      },
-      config_.seed ^ 0x5bd1e995ULL);
-  executor_ = std::make_unique<BudgetExecutor>(
-      *loop_, *camera_, *axis_,
-      [this](const cv::Mat& l, const cv::Mat& r) { return matcher_.Match(l, r); }, config_.executor);
+  if (!pool_) pool_ = std::make_shared<ScenePool>(scenario_);
+  scene_ = pool_->Get(0, 0);
+  // Until the first BeginTrial: a world from the rig's own seed.
+  world_ = MakeWorld(config_.seed, config_.camera, config_.seed ^ 0x5bd1e995ULL);
 }
 
 SimRig::~SimRig() = default;
 
-Scene& SimRig::PoolScene(int class_index, int texture_index) {
-  auto& slot = pool_[static_cast<size_t>(class_index)][static_cast<size_t>(texture_index)];
-  if (!slot) {
-    const ScenarioClass& c = scenario_.classes[static_cast<size_t>(class_index)];
-    SceneSpec spec = c.spec;
-    if (!c.photos.empty()) spec.target.texture.file = c.photos[static_cast<size_t>(texture_index) % c.photos.size()];
-    std::mt19937_64 rng(scenario_.seed * 7919 + static_cast<uint64_t>(class_index) * 104729 + texture_index);
-    slot = Instantiate(spec, rng, 1.0);
-  }
-  return *slot;
+std::unique_ptr<SimRig::World> SimRig::MakeWorld(uint64_t drive_seed, const CameraTimingConfig& timing,
+                                                 uint64_t noise_seed) {
+  auto w = std::make_unique<World>();
+  w->loop = EventLoop::MakeVirtual();
+  w->hub = std::make_unique<can::MemoryBusHub>(*w->loop, 1000000, "rig");
+  w->drive_port = w->hub->Connect();
+  w->master_port = w->hub->Connect();
+  w->drive = std::make_unique<can::DriveEmulator>(*w->loop, *w->drive_port, config_.vergence_axis, drive_seed);
+  can::MasterConfig mc;
+  mc.sync_period_s = 0;  // event-driven PDOs are enough in-process; SYNC would only cost events
+  w->master = std::make_unique<can::CanOpenMaster>(*w->loop, *w->master_port, mc);
+  w->axis = std::make_unique<can::Cia402Axis>(*w->master, config_.vergence_axis);
+  if (w->axis->Boot() != AxisResult::kOk) throw std::runtime_error("vergence drive did not boot on the in-memory bus");
+  if (w->axis->Enable(1.0) != AxisResult::kOk) throw std::runtime_error("vergence drive did not enable");
+  can::DriveEmulator* drive = w->drive.get();
+  w->camera = std::make_unique<SimStereoCamera>(
+      *w->loop, scene_, CameraTiming(timing),
+      [drive](double t_s) {
+        HeadPose pose;
+        pose.vergence_deg = drive->model().LoadPosition(t_s);  // the camera is on the load side
+        return pose;
+      },
+      noise_seed);
+  w->executor = std::make_unique<BudgetExecutor>(
+      *w->loop, *w->camera, *w->axis, [this](const cv::Mat& l, const cv::Mat& r) { return matcher_.Match(l, r); },
+      config_.executor);
+  return w;
 }
 
 bool SimRig::MoveVergenceTo(double vergence_deg) {
-  if (axis_->MoveTo(vergence_deg, false, 0.1) != AxisResult::kOk) return false;
-  return axis_->WaitTargetReached(5.0) == AxisResult::kOk;
+  can::Cia402Axis& axis = *world_->axis;
+  if (axis.MoveTo(vergence_deg, false, 0.1) != AxisResult::kOk) return false;
+  return axis.WaitTargetReached(5.0) == AxisResult::kOk;
 }
 
 TrialSetup SimRig::BeginTrial(uint64_t trial_seed) {
   std::mt19937_64 rng(trial_seed);
   TrialSetup t;
   t.class_index = scenario_.DrawClass(rng);
-  t.scene_class = scenario_.classes[static_cast<size_t>(t.class_index)].label;
-  const int tex = std::uniform_int_distribution<int>(0, scenario_.textures_per_class - 1)(rng);
-  t.distance_m = std::uniform_real_distribution<double>(scenario_.distance_min_m, scenario_.distance_max_m)(rng);
-  const double err = std::uniform_real_distribution<double>(scenario_.start_error_min_deg, scenario_.start_error_max_deg)(rng);
+  const ScenarioClass& cls = scenario_.classes[static_cast<size_t>(t.class_index)];
+  t.scene_class = cls.label;
+  t.texture_index = std::uniform_int_distribution<int>(0, scenario_.textures_per_class - 1)(rng);
+  if (!cls.photos.empty()) t.photo = cls.photos[static_cast<size_t>(t.texture_index) % cls.photos.size()];
+  t.distance_m = scenario_.DrawDistance(rng);
+  const double err = scenario_.DrawStartError(rng);
   const double fixating = head_.VergenceForDistance(t.distance_m);
   double start = fixating - err;
   if (scenario_.start_vergence == StartVergence::kFixation) {
     // Drawn after every other quantity so that the rest of the trial is the same in both modes.
-    const double other = std::uniform_real_distribution<double>(scenario_.distance_min_m, scenario_.distance_max_m)(rng);
-    start = head_.VergenceForDistance(other);
+    start = head_.VergenceForDistance(scenario_.DrawDistance(rng));
   }
   const auto& cfg = head_.config();
   // Where on the target the gaze lands (drawn last, like the start above).
@@ -131,20 +148,36 @@ TrialSetup SimRig::BeginTrial(uint64_t trial_seed) {
   // This trial's effective transmission gain error (a property of the trial, like its scene).
   const double gsd = scenario_.drive.gain_error_sd;
   const double gain_error = gsd > 0 ? std::clamp(std::normal_distribution<double>(0, gsd)(rng), -3 * gsd, 3 * gsd) : 0.0;
+  // The state of the machinery, from the same seed: the side the head comes
+  // from (which side of the backlash the load rests on), the frame clock's
+  // phase, and the seeds of the drive's, the camera's and the noise's draws.
+  const bool from_above = std::bernoulli_distribution(0.5)(rng);
+  CameraTimingConfig timing = config_.camera;
+  timing.phase_s += std::uniform_real_distribution<double>(0, timing.frame_period_s)(rng);
+  const uint64_t drive_seed = rng(), noise_seed = rng();
+  timing.seed = rng();
+
   t.start_vergence_deg = std::clamp(start, cfg.vergence_min_deg + 0.2, cfg.vergence_max_deg - 0.2);
-  if (axis_->fault()) axis_->FaultReset(0.5), axis_->Enable(1.0);
-  MoveVergenceTo(t.start_vergence_deg);
-  drive_->model().SetTransmissionGain(loop_->Now(), gain_error);  // anchored where the head now is
   t.start_error_deg = fixating - t.start_vergence_deg;  // as commanded (the camera is within the play of it)
-  scene_ = PoolScene(t.class_index, tex);
-  PlaceTarget(scene_, 1.0, t.distance_m, loop_->Now(), ax, ay);
-  camera_->SetScene(scene_);
+  world_.reset();  // the previous trial's world is gone before this one boots
+  world_ = MakeWorld(drive_seed, timing, noise_seed);
+  double approach = t.start_vergence_deg + (from_above ? kApproachDeg : -kApproachDeg);
+  if (approach > cfg.vergence_max_deg || approach < cfg.vergence_min_deg) {
+    approach = t.start_vergence_deg + (from_above ? -kApproachDeg : kApproachDeg);
+  }
+  MoveVergenceTo(approach);
+  MoveVergenceTo(t.start_vergence_deg);
+  EventLoop& loop = *world_->loop;
+  world_->drive->model().SetTransmissionGain(loop.Now(), gain_error);  // anchored where the head now is
+  scene_ = pool_->Get(t.class_index, t.texture_index);
+  PlaceTarget(scene_, 1.0, t.distance_m, loop.Now(), ax, ay);
+  world_->camera->SetScene(scene_);
   return t;
 }
 
 BudgetOutcome SimRig::RunBudget(int budget, VergencePolicy& policy, const CycleObserver& observer) {
-  const double now = loop_->Now();
-  return executor_->Run(budget, policy, now, now, observer);
+  const double now = world_->loop->Now();
+  return world_->executor->Run(budget, policy, now, now, observer);
 }
 
 }  // namespace verge

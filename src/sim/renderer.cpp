@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <random>
 
 namespace verge {
 namespace {
 constexpr int kNoiseTableSize = 1 << 16;
+constexpr uint64_t kNoiseTableSeed = 0x6E6F697365ULL;
 
 // Intersects [lo, hi] with {u : a + b u >= 0}.
 void ClipHalfLine(double a, double b, double* lo, double* hi) {
@@ -35,11 +38,21 @@ uint64_t StereoRenderer::NextRandom() {
 void StereoRenderer::EnsureNoiseTable(double sd_grey) {
   if (sd_grey == noise_sd_) return;
   noise_sd_ = sd_grey;
-  noise16_.assign(kNoiseTableSize + head_.camera().width_px, 0);
-  if (sd_grey <= 0) return;
-  std::mt19937_64 rng(NextRandom());
-  std::normal_distribution<double> n(0.0, 16.0 * sd_grey);
-  for (auto& v : noise16_) v = static_cast<int32_t>(std::lround(n(rng)));
+  static std::mutex mutex;
+  static std::map<std::pair<double, int>, std::shared_ptr<const std::vector<int32_t>>> tables;
+  const int width = head_.camera().width_px;
+  std::lock_guard lock(mutex);
+  auto& table = tables[{sd_grey, width}];
+  if (!table) {
+    auto t = std::make_shared<std::vector<int32_t>>(kNoiseTableSize + width, 0);
+    if (sd_grey > 0) {
+      std::mt19937_64 rng(kNoiseTableSeed);
+      std::normal_distribution<double> n(0.0, 16.0 * sd_grey);
+      for (auto& v : *t) v = static_cast<int32_t>(std::lround(n(rng)));
+    }
+    table = std::move(t);
+  }
+  noise16_ = table;
 }
 
 bool StereoRenderer::SetUpView(const Plane& plane, const CameraPose& cam, double t_s, bool use_mips,
@@ -132,7 +145,7 @@ void StereoRenderer::RenderEye(const Scene& scene, const HeadPose& pose, Eye eye
 
   for (int v = 0; v < height; ++v) {
     uint8_t* dst = out->ptr<uint8_t>(v);
-    const int32_t* noise = noisy ? noise16_.data() + (NextRandom() % kNoiseTableSize) : nullptr;
+    const int32_t* noise = noisy ? noise16_->data() + (NextRandom() % kNoiseTableSize) : nullptr;
     // Where each plane's rectangle is seen on this row: one interval, from five
     // linear inequalities in u.
     breaks.clear();

@@ -15,12 +15,16 @@
 //    interpolation from the mip level whose texels are about pixel-sized;
 //  - sensor noise comes from a precomputed Gaussian table read at a random
 //    offset per row, gain/offset through a 256-entry table, in fixed point
-//    with 4 fractional bits.
+//    with 4 fractional bits. The table is a fixed function of the noise sd
+//    and the image width, made once per process and shared by every renderer
+//    (making it costs about as much as rendering a pair); a renderer's seed
+//    decides the row offsets, i.e. its noise stream.
 #pragma once
 
 #include <opencv2/core.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "head/stereo_geometry.h"
@@ -64,7 +68,7 @@ class StereoRenderer {
   StereoHead head_;
   uint64_t rng_state_;
   double noise_sd_ = -1.0;
-  std::vector<int32_t> noise16_;  // round(16 * N(0, sd)), cycled with random offsets
+  std::shared_ptr<const std::vector<int32_t>> noise16_;  // round(16 * N(0, sd)), read at random offsets
   // Row scratch.
   std::vector<int32_t> xi_, yi_;
   std::vector<double> span_lo_, span_hi_, row_w0_;

@@ -55,9 +55,12 @@ TEST(Rig, ABudgetRunsThroughTheCanStackAndConverges) {
   SimRig rig(ProceduralScenario(false), TestRig());
   PdPolicy pd(1.0, 0.0, rig.head().camera().focal_px);
   int converged = 0;
+  uint64_t setpoints = 0;  // each trial has its own bus and axis
   for (int i = 0; i < 20; ++i) {
     rig.BeginTrial(TrialSeed(1, i));
+    const uint64_t before = rig.axis().counters().setpoints;  // the set-up moves
     const BudgetOutcome out = rig.RunBudget(3, pd);
+    setpoints += rig.axis().counters().setpoints - before;
     EXPECT_EQ(out.executed + out.dropped + out.invalid, static_cast<int>(out.cycles.size()));
     ASSERT_TRUE(out.final_valid);
     const auto truth = rig.last_truth();
@@ -65,7 +68,7 @@ TEST(Rig, ABudgetRunsThroughTheCanStackAndConverges) {
     converged += std::abs(truth->vergence_error_deg) < 0.3;
   }
   EXPECT_GE(converged, 17);
-  EXPECT_GT(rig.axis().counters().setpoints, 20u);  // the moves really went over the bus
+  EXPECT_GT(setpoints, 20u);  // the budgets' moves really went over the bus
 }
 
 TEST(Rig, WholePathCycleDurationsMatchTable1Minima) {
@@ -137,13 +140,21 @@ TEST(Rig, CheckpointResumesExactlyWhereItStopped) {
   uint64_t updates = 0;
   for (auto v : loaded.table.raw_visits_sa()) updates += v;
   EXPECT_GT(updates, 80u);
+  // Every trial's world derives from its seed alone, so the resumed run
+  // learned exactly what one uninterrupted run of 80 trials (on another rig) learns.
+  SimRig other(sc, TestRig(9));
+  LearnerState straight{QTable(cfg)};
+  opt.checkpoint_path.clear();
+  Trainer(other, straight, opt).Run();
+  EXPECT_EQ(straight.table.raw_q(), loaded.table.raw_q());
+  EXPECT_EQ(straight.table.raw_visits_sa(), loaded.table.raw_visits_sa());
   std::filesystem::remove(path);
 }
 
 // The evaluator's worker threads (one rig each): every policy gets its
 // trials, in order, with the budgets of one thread (the records themselves
-// depend on each rig's history, so they are not compared). Also the TSan test
-// of those threads (tools/sanitize.sh thread).
+// are compared by the next test). Also the TSan test of those threads
+// (tools/sanitize.sh thread).
 TEST(Evaluator, ThreadsRunEveryPolicyOnTheSameBudgets) {
   const Scenario sc = ProceduralScenario(false);
   Evaluator ev(sc, TestRig(7), nullptr, Baselines{}, 3);
@@ -209,6 +220,37 @@ TEST(Evaluator, TrialsCsvIsTheSameWhateverTheThreadsAndThePolicyOrder) {
   }
 }
 
+// --budget K: every trial of every policy has budget K; shortcut-5 then runs
+// on the same worlds as the others (cut at K), and each record names its world.
+TEST(Evaluator, OneBudgetRunsEveryTrialAtThatBudgetOnTheSameWorlds) {
+  const Scenario sc = ProceduralScenario(true);
+  LearningConfig cfg;
+  cfg.max_cycles = 3;
+  const QTable table(cfg);
+  Evaluator ev(sc, TestRig(7), &table, Baselines{}, 3);
+  EvalOptions o;
+  o.trials = 6;
+  o.budget = 2;
+  o.policies = {"pd", "shortcut-5"};
+  const auto r = ev.Run(o);
+  ASSERT_EQ(r.size(), 12u);
+  SimRig rig(sc, TestRig(1));
+  for (size_t i = 0; i < r.size(); ++i) {
+    EXPECT_EQ(r[i].budget, 2) << i;
+    EXPECT_EQ(r[i].trial, static_cast<int64_t>(i % 6)) << i;
+    EXPECT_EQ(r[i].seed, TrialSeed(o.seed, r[i].trial)) << i;
+    const TrialSetup s = rig.BeginTrial(r[i].seed);
+    EXPECT_EQ(r[i].scene_class, s.scene_class) << i;
+    EXPECT_EQ(r[i].texture_index, s.texture_index) << i;
+    EXPECT_DOUBLE_EQ(r[i].distance_m, s.distance_m) << i;
+    EXPECT_DOUBLE_EQ(r[i].start_error_deg, s.start_error_deg) << i;
+  }
+  for (int bad : {-1, 4}) {
+    o.budget = bad;
+    EXPECT_THROW(ev.Run(o), InputError) << bad;
+  }
+}
+
 TEST(Scenario, BadFilesAreRefusedWithTheKey) {
   auto bad = [](const std::string& yaml, const std::string& needle) {
     try {
@@ -240,6 +282,29 @@ TEST(Scenario, BadFilesAreRefusedWithTheKey) {
   EXPECT_EQ(exact.drive.gain_error_sd, 0);
   EXPECT_EQ(exact.start_vergence, StartVergence::kFixation);
   EXPECT_EQ(exact.fixation_spread_deg, 5);
+  // Exact values instead of a range: one of them per trial, each drawn.
+  bad("start_error_deg: {values: []}\nclasses:\n  - {class: natural, share: 1}\n", "start_error_deg");
+  bad("start_error_deg: {values: [1, x]}\nclasses:\n  - {class: natural, share: 1}\n", "start_error_deg");
+  bad("start_error_deg: {values: [1, 40]}\nclasses:\n  - {class: natural, share: 1}\n", "start_error_deg");
+  bad("start_error_deg: {value: [1]}\nclasses:\n  - {class: natural, share: 1}\n", "value");
+  bad("distance_m: {values: [1, 0.01]}\nclasses:\n  - {class: natural, share: 1}\n", "distance_m");
+  bad("distance_m: [1, 2, 3]\nclasses:\n  - {class: natural, share: 1}\n", "distance_m");
+  const Scenario listed = ParseScenario(
+      "distance_m: {values: [0.5, 2]}\nstart_error_deg: {values: [-4, -1, 1, 4]}\nclasses:\n  - {class: natural, share: 1}\n",
+      "s.yaml", ".", ".");
+  EXPECT_EQ(listed.distance_min_m, 0.5);
+  EXPECT_EQ(listed.distance_max_m, 2);
+  std::mt19937_64 rng(3);
+  std::map<double, int> errors, distances;
+  for (int i = 0; i < 400; ++i) ++errors[listed.DrawStartError(rng)], ++distances[listed.DrawDistance(rng)];
+  EXPECT_EQ(errors.size(), 4u);
+  for (const double e : {-4.0, -1.0, 1.0, 4.0}) EXPECT_GT(errors[e], 60) << e;
+  EXPECT_EQ(distances.size(), 2u);
+  EXPECT_GT(distances[0.5], 150);
+  // A range stays a range.
+  const Scenario ranged = ParseScenario("start_error_deg: [-8, 8]\nclasses:\n  - {class: natural, share: 1}\n", "s.yaml", ".", ".");
+  EXPECT_TRUE(ranged.start_error_values_deg.empty());
+  EXPECT_EQ(ranged.start_error_min_deg, -8);
 }
 
 TEST(Scenario, DefaultMixIsAtLeast30PercentHard) {
