@@ -15,7 +15,10 @@
 //    interpolation from the mip level whose texels are about pixel-sized;
 //  - sensor noise comes from a precomputed Gaussian table read at a random
 //    offset per row, gain/offset through a 256-entry table, in fixed point
-//    with 4 fractional bits.
+//    with 4 fractional bits. The table is a fixed function of the noise sd
+//    and the image width, made once per process and shared by every renderer
+//    (making it costs about as much as rendering a pair); a renderer's seed
+//    decides the row offsets, i.e. its noise stream.
 // A real_depth scene (Scene::depth_photo) is drawn instead by warping each
 // photo with its camera's homography K_photo R K_out^-1 (cv::warpPerspective,
 // bilinear, from the photo's mip level whose texels are about pixel-sized;
@@ -25,6 +28,7 @@
 #include <opencv2/core.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "head/stereo_geometry.h"
@@ -72,7 +76,7 @@ class StereoRenderer {
   StereoHead head_;
   uint64_t rng_state_;
   double noise_sd_ = -1.0;
-  std::vector<int32_t> noise16_;  // round(16 * N(0, sd)), cycled with random offsets
+  std::shared_ptr<const std::vector<int32_t>> noise16_;  // round(16 * N(0, sd)), read at random offsets
   // Row scratch.
   std::vector<int32_t> xi_, yi_;
   std::vector<double> span_lo_, span_hi_, row_w0_;
