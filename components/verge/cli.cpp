@@ -24,6 +24,16 @@ void RegisterAll(CLI::App& app) {
   for (auto& [key, fn] : Registry()) fn(app);
 }
 
+void AddMatcherOption(CLI::App* cmd, std::string* value) {
+  cmd->add_option("--matcher", *value,
+                  "stereo matcher: fixed (the paper's fixed foveal cells) or dense (blocks re-centred per offset); "
+                  "default: the scenario's `matcher:` (dense when it has none)");
+}
+
+MatcherKind MatcherFlag(const std::string& value, MatcherKind fallback) {
+  return value.empty() ? fallback : ParseMatcherKind(value, "--matcher");
+}
+
 std::string SourceDir() {
   if (const char* env = std::getenv("VERGE_SOURCE_DIR"); env && *env) return env;
   return VERGE_SOURCE_DIR;

@@ -12,6 +12,8 @@
 #include <functional>
 #include <string>
 
+#include "vision/fovea.h"
+
 namespace verge::cli {
 
 using RegisterFn = std::function<void(CLI::App& app)>;
@@ -22,6 +24,12 @@ struct Registrar {
 
 // Adds every registered subcommand to `app`, in order of their keys.
 void RegisterAll(CLI::App& app);
+
+// Adds `--matcher fixed|dense` to `cmd`, stored as text in `value` ("" when
+// absent); MatcherFlag parses it (InputError "--matcher: ..." on a bad name),
+// or returns `fallback` (the scenario's matcher) when the flag was not given.
+void AddMatcherOption(CLI::App* cmd, std::string* value);
+MatcherKind MatcherFlag(const std::string& value, MatcherKind fallback);
 
 // The project's source folder (for default configuration files and scripts).
 std::string SourceDir();

@@ -52,6 +52,7 @@ Calibration RunCalibration(const Scenario& scenario, const CalibrationOptions& o
 
 struct CalArgs {
   std::string scenario, out = "out/calibrate";
+  std::string matcher;  // --matcher ("" = the scenario's)
   CalibrationOptions opt;
 };
 
@@ -59,12 +60,14 @@ Registrar reg_cal("calibrate", [](CLI::App& app) {
   auto a = std::make_shared<CalArgs>();
   auto* cmd = app.add_subcommand("calibrate", "Hand-calibrate Theta_m and Theta_s (paper 5.2) and tune the PD baseline");
   cmd->add_option("--scenario", a->scenario, "scenario YAML (default deploy/scenarios/textured.yaml: a calibration is made on a well-textured scene)");
+  AddMatcherOption(cmd, &a->matcher);
   cmd->add_option("--out", a->out, "output folder: calibration.yaml, calibration.csv")->capture_default_str();
   cmd->add_option("--runs", a->opt.runs, "reference scenes")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_option("--max-delta", a->opt.max_delta_deg, "largest increment (deg of total vergence)")->capture_default_str()->check(CLI::Range(0.5, 25.0));
   cmd->add_option("--seed", a->opt.seed, "seed")->capture_default_str();
   cmd->callback([a] {
-    const Scenario s = LoadScenario(a->scenario.empty() ? CalibrationScenarioPath() : a->scenario, DefaultTextureDir());
+    Scenario s = LoadScenario(a->scenario.empty() ? CalibrationScenarioPath() : a->scenario, DefaultTextureDir());
+    s.matcher = MatcherFlag(a->matcher, s.matcher);
     const Calibration cal = RunCalibration(s, a->opt, a->out);
     std::cout << "Theta_m: " << cal.baselines.theta_m.size() << " points, Theta_s: " << cal.baselines.theta_s.size()
               << " points, PD kp=" << cal.baselines.pd_kp << " kd=" << cal.baselines.pd_kd << " -> " << a->out
@@ -74,6 +77,7 @@ Registrar reg_cal("calibrate", [](CLI::App& app) {
 
 struct EvalArgs {
   std::string scenario, qtable = "out/train/qtable.yaml", calibration, out = "out/evaluate";
+  std::string matcher;  // --matcher ("" = the scenario's)
   EvalOptions opt;
   std::string policies;
 };
@@ -95,8 +99,10 @@ void RunEvaluate(EvalArgs& a) {
     }
   }
   const std::string scenario_path = a.scenario.empty() ? DefaultScenarioPath() : a.scenario;
-  const Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
+  Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
+  scenario.matcher = MatcherFlag(a.matcher, scenario.matcher);
   const LearnerState learner = LoadLearnerState(a.qtable);
+  RequireMatcher(learner, scenario.matcher, a.qtable);
   const int K = learner.table.config().max_cycles;
   // Like `train --fresh`: a new profiles file replaces only a valid one, never
   // an unreadable one (issue 9); LoadProfiles throws InputError naming it.
@@ -108,10 +114,10 @@ void RunEvaluate(EvalArgs& a) {
   if (needs_cal) {
     std::string cal_path = a.calibration;
     if (cal_path.empty() && std::filesystem::exists("out/calibrate/calibration.yaml")) cal_path = "out/calibrate/calibration.yaml";
-    baselines = cal_path.empty()
-                    ? RunCalibration(LoadScenario(CalibrationScenarioPath(), DefaultTextureDir()), CalibrationOptions{}, a.out)
-                          .baselines
-                    : LoadCalibration(cal_path).baselines;
+    Scenario cal_scenario = LoadScenario(CalibrationScenarioPath(), DefaultTextureDir());
+    cal_scenario.matcher = scenario.matcher;  // Theta_m, Theta_s are maps of this matcher's p
+    baselines = cal_path.empty() ? RunCalibration(cal_scenario, CalibrationOptions{}, a.out).baselines
+                                 : LoadCalibration(cal_path).baselines;
   }
   Evaluator ev(scenario, DefaultRig(a.opt.seed), &learner.table, baselines, K);
   Progress progress("evaluate", "trials");
@@ -243,6 +249,7 @@ Registrar reg_eval("evaluate", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("evaluate", "Evaluate every policy on the same trials; write profiles and statistics (paper 5)");
   cmd->add_option("--scenario", a->scenario, "scenario YAML (default deploy/scenarios/default.yaml)");
   cmd->add_option("--qtable", a->qtable, "Q-table from verge train")->capture_default_str();
+  AddMatcherOption(cmd, &a->matcher);
   cmd->add_option("--calibration", a->calibration, "calibration.yaml from verge calibrate (default: out/calibrate/, else run it)");
   cmd->add_option("--out", a->out, "output folder")->capture_default_str();
   cmd->add_option("--trials", a->opt.trials, "trials per policy (the paper: 8715)")->capture_default_str();

@@ -21,6 +21,7 @@ namespace {
 
 struct TrainArgs {
   std::string scenario;
+  std::string matcher;  // --matcher ("" = the scenario's)
   std::string out = "out/train";
   int64_t trials = 9667;
   uint64_t seed = 1;
@@ -36,7 +37,8 @@ void RunTrain(const TrainArgs& a) {
   if (a.trials < 1 || a.trials > 10'000'000) throw InputError("--trials", "must be in 1..10000000");
   if (a.exploration != "softmax" && a.exploration != "epsilon") throw InputError("--exploration", "must be softmax or epsilon");
   const std::string scenario_path = a.scenario.empty() ? DefaultScenarioPath() : a.scenario;
-  const Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
+  Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
+  scenario.matcher = cli::MatcherFlag(a.matcher, scenario.matcher);
 
   LearningConfig cfg;
   cfg.max_cycles = a.max_cycles;
@@ -53,12 +55,14 @@ void RunTrain(const TrainArgs& a) {
   if (std::filesystem::exists(qpath) && !a.fresh) {
     LearnerState loaded = LoadLearnerState(qpath);  // refuses corrupt files; they are never overwritten
     RequireCompatible(loaded.table.config(), cfg, qpath);
+    RequireMatcher(loaded, scenario.matcher, qpath);
     state = std::move(loaded);
     std::cerr << "[train] resuming " << qpath << " at trial " << state.trials_done << "\n";
   } else if (std::filesystem::exists(qpath) && a.fresh) {
     LoadLearnerState(qpath);  // --fresh replaces only a valid table, never an unreadable one
   }
   state.scenario = scenario.name;
+  state.matcher = scenario.matcher;
 
   RigConfig rc;
   rc.vergence_axis = DefaultRigAxis();
@@ -82,6 +86,7 @@ Registrar reg("train", [](CLI::App& app) {
   auto a = std::make_shared<TrainArgs>();
   auto* cmd = app.add_subcommand("train", "Learn vergence strategies on the simulated head (paper section 4)");
   cmd->add_option("--scenario", a->scenario, "scenario YAML (default deploy/scenarios/default.yaml)");
+  cli::AddMatcherOption(cmd, &a->matcher);
   cmd->add_option("--out", a->out, "output folder: qtable.yaml, learning_curve.csv, policy.csv")->capture_default_str();
   cmd->add_option("--trials", a->trials, "training trials (the paper: 9667)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "seed of the trials")->capture_default_str();

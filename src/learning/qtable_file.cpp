@@ -69,6 +69,7 @@ void SaveLearnerState(const std::string& path, const LearnerState& st) {
   b += fmt::format("shaping_trials_per_length: {}\ntraining_trials: {}\n", c.shaping_trials_per_length, c.training_trials);
   b += fmt::format("trials_done: {}\nseed: {}\n", st.trials_done, st.seed);
   b += "scenario: " + Quote(st.scenario) + "\n";
+  b += fmt::format("matcher: {}\n", ToString(st.matcher));
   b += "explorer_rng: " + Quote(st.explorer_rng) + "\n";
   b += fmt::format("num_states: {}\nnum_actions: {}\n", st.table.num_states(), st.table.num_actions());
   b += "q: " + FlowList(st.table.raw_q()) + "\n";
@@ -108,6 +109,7 @@ LearnerState LoadLearnerState(const std::string& path) {
   if (st.trials_done < 0) throw InputError(path, "trials_done is negative");
   st.seed = YamlGet<uint64_t>(doc, "seed", path);
   st.scenario = YamlGet<std::string>(doc, "scenario", path, std::string());
+  st.matcher = ParseMatcherKind(YamlGet<std::string>(doc, "matcher", path, "dense"), path + ": matcher");
   st.explorer_rng = YamlGet<std::string>(doc, "explorer_rng", path);
   const size_t ns = st.table.num_states(), na = st.table.num_actions();
   if (YamlGet<size_t>(doc, "num_states", path) != ns || YamlGet<size_t>(doc, "num_actions", path) != na) {
@@ -117,6 +119,13 @@ LearnerState LoadLearnerState(const std::string& path) {
   st.table.raw_visits_sa() = ReadList<uint32_t>(doc, "visits_sa", path, ns * na);
   st.table.raw_visits_s() = ReadList<uint32_t>(doc, "visits_s", path, ns);
   return st;
+}
+
+void RequireMatcher(const LearnerState& state, MatcherKind wanted, const std::string& path) {
+  if (state.matcher == wanted) return;
+  throw InputError(path, fmt::format("was learned with matcher '{}', refusing to use it with matcher '{}' (train a table "
+                                     "with --matcher {}, or select matcher '{}')",
+                                     ToString(state.matcher), ToString(wanted), ToString(wanted), ToString(state.matcher)));
 }
 
 void RequireCompatible(const LearningConfig& file, const LearningConfig& wanted, const std::string& path) {

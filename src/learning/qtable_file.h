@@ -9,6 +9,7 @@
 #include <string>
 
 #include "learning/q_learning.h"
+#include "vision/fovea.h"
 
 namespace verge {
 
@@ -18,6 +19,9 @@ struct LearnerState {
   uint64_t seed = 0;           // base seed: trial i's scene and length derive from (seed, i)
   std::string explorer_rng;    // Explorer::SaveRng()
   std::string scenario;        // name of the scenario trained on (informational)
+  // The matcher the table was learned with (key `matcher`; files without it
+  // were written before there was a choice and are read as dense).
+  MatcherKind matcher = MatcherKind::kDense;
 };
 
 inline constexpr int kQTableFileVersion = 1;
@@ -29,6 +33,10 @@ LearnerState LoadLearnerState(const std::string& path);
 // Throws InputError naming `path` if `file` was made with a configuration that
 // differs from `wanted` in anything that shapes the table (K, actions, bins,
 // state variables).
+// Throws InputError naming `path` and both matchers unless `state` was
+// learned with `wanted` (a policy learned on one matcher's p, p' is not a
+// policy for the other's).
+void RequireMatcher(const LearnerState& state, MatcherKind wanted, const std::string& path);
 void RequireCompatible(const LearningConfig& file, const LearningConfig& wanted, const std::string& path);
 
 }  // namespace verge

@@ -54,7 +54,7 @@ Scenario ParseScenario(const std::string& text, const std::string& name, const s
   const YAML::Node doc = ParseYaml(text, name);
   if (!doc.IsMap()) throw InputError(name, "a scenario must be a YAML mapping");
   RejectUnknownKeys(doc, {"name", "seed", "distance_m", "start_error_deg", "start_vergence", "fixation_spread_deg", "drive",
-                          "sensor_noise_sd", "textures_per_class", "classes", "description"},
+                          "sensor_noise_sd", "textures_per_class", "classes", "description", "matcher"},
                     name);
   Scenario s;
   s.name = YamlGet<std::string>(doc, "name", name, std::filesystem::path(name).stem().string());
@@ -98,6 +98,7 @@ Scenario ParseScenario(const std::string& text, const std::string& name, const s
     s.drive.gain_error_sd = RequireInRange(YamlGet<double>(d, "gain_error_sd", w, s.drive.gain_error_sd), 0, 0.3, w + ".gain_error_sd");
   }
   s.sensor_noise_sd = RequireInRange(YamlGet<double>(doc, "sensor_noise_sd", name, 2.0), 0, 50, name + ": sensor_noise_sd");
+  s.matcher = ParseMatcherKind(YamlGet<std::string>(doc, "matcher", name, "dense"), name + ": matcher");
   s.textures_per_class = YamlGet<int>(doc, "textures_per_class", name, 16);
   if (s.textures_per_class < 1 || s.textures_per_class > 1000) throw InputError(name, "textures_per_class must be 1..1000");
   const YAML::Node classes = doc["classes"];

@@ -12,6 +12,7 @@
 //   fixation_spread_deg: 6          # gaze lands up to 6 deg off the target's centre
 //   drive: {backlash_deg: 0.2, gain_error_sd: 0.03}   # transmission imperfection
 //   sensor_noise_sd: 2.0            # grey levels, every scene
+//   matcher: dense                  # or fixed: the stereo matcher (vision/fovea.h MatcherKind)
 //   textures_per_class: 16          # distinct textures drawn per class (a pool)
 //   classes:
 //     - {class: natural, share: 0.40}
@@ -28,6 +29,7 @@
 #include <vector>
 
 #include "sim/scene.h"
+#include "vision/fovea.h"
 
 namespace verge {
 
@@ -68,6 +70,9 @@ struct Scenario {
   double fixation_spread_deg = 0.0;
   DriveImperfection drive;
   double sensor_noise_sd = 2.0;
+  // The stereo matcher the rig runs (SimRig sets RigConfig::fovea.matcher
+  // from it); tools' --matcher flags override it.
+  MatcherKind matcher = MatcherKind::kDense;
   int textures_per_class = 16;
   std::vector<ScenarioClass> classes;
 

@@ -58,6 +58,9 @@ can::AxisConfig WithSimulatorVergenceDynamics(can::AxisConfig axis) {
 SimRig::SimRig(const Scenario& scenario, RigConfig config)
     : scenario_(scenario), config_(std::move(config)), head_(), matcher_(config_.fovea) {
   if (scenario_.classes.empty()) throw std::runtime_error("scenario '" + scenario_.name + "' has no classes");
+  // The scenario's matcher (Scenario::matcher, a tool's --matcher already applied to it).
+  config_.fovea.matcher = scenario_.matcher;
+  matcher_ = FovealMatcher(config_.fovea);
   // The scenario's transmission imperfection (docs/SIMULATOR.md "Drive imperfection").
   config_.vergence_axis.settling.backlash_deg = scenario_.drive.backlash_deg;
   config_.vergence_axis.settling.gain_error_sd = scenario_.drive.gain_error_sd;

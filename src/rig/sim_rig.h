@@ -30,7 +30,7 @@
 namespace verge {
 
 struct RigConfig {
-  FoveaConfig fovea;
+  FoveaConfig fovea;  // .matcher is set from the scenario (Scenario::matcher) by SimRig
   ExecutorConfig executor;
   CameraTimingConfig camera;
   can::AxisConfig vergence_axis;  // DefaultRigAxis(): deploy/axes/vergence.yaml with the simulator's dynamics

@@ -9,14 +9,13 @@
 #include <stdexcept>
 
 #include "common/error.h"
+#include "vision/filters.h"
 
 namespace verge {
 
 namespace {
 
 constexpr double kEps = 1e-9;
-// Kernels are cut at 2.5 sigma (the Gaussian envelope there is 4 % of its peak).
-constexpr double kRadiusSigmas = 2.5;
 constexpr const char* kConfigInput = "fovea configuration";
 
 // Half extent, in full-resolution pixels from the image centre, of what one
@@ -40,7 +39,7 @@ std::vector<LevelGeometry> Geometry(const FoveaConfig& c) {
     LevelGeometry g;
     g.scale = 1 << l;
     g.sigma = c.sigma_cells * c.cell_px;
-    g.radius = static_cast<int>(std::ceil(kRadiusSigmas * g.sigma));
+    g.radius = static_cast<int>(std::ceil(kKernelRadiusSigmas * g.sigma));
     const double side = double(c.cell_px) * g.scale;  // full-resolution pixels
     const double half_col = c.cell_px / 2.0;
     for (int j = 0; j < c.block; ++j) {
@@ -81,12 +80,9 @@ bool AxisRegion(int n, double half, int factor, int* origin, int* length) {
   return lo >= 0 && lo + len <= n;
 }
 
-// Sampled, scale-normalised Gaussian-derivative kernel k(t - phase),
-// t = -radius..radius, of order 0..3, such that correlating with it gives the
-// order-th derivative of the Gaussian-smoothed signal times sigma^order. The
-// order-0 kernel sums to 1; higher orders have zero moments below their
-// order (no response to offsets, ramps, ...), corrected on the sampled grid.
-std::vector<float> Kernel(int order, double sigma, int radius, double phase) {
+}  // namespace
+
+std::vector<float> GaussianDerivativeKernel(int order, double sigma, int radius, double phase) {
   const int n = 2 * radius + 1;
   std::vector<double> x(n), g(n), k(n);
   double sum = 0;
@@ -135,8 +131,6 @@ std::vector<float> Kernel(int order, double sigma, int radius, double phase) {
   return std::vector<float>(k.begin(), k.end());
 }
 
-}  // namespace
-
 struct FoveaLayout::Level {
   int scale = 1;
   int width = 0, height = 0;  // this level's image of the pyramid region
@@ -180,6 +174,40 @@ void ValidateFoveaConfig(const FoveaConfig& c) {
     bad("level_gain must be in 0.25..4, got " + std::to_string(c.level_gain));
   if (!(c.min_feature_rms >= 0.0) || !std::isfinite(c.min_feature_rms))
     bad("min_feature_rms must be a finite value >= 0");
+  if (c.matcher != MatcherKind::kDense && c.matcher != MatcherKind::kFixed) bad("matcher must be dense or fixed");
+  if (c.fixed_layout != FixedLayout::kFrame && c.fixed_layout != FixedLayout::kCells)
+    bad("fixed_layout must be frame or cells");
+  if (c.fixed_ties != FixedTies::kGroup && c.fixed_ties != FixedTies::kCentre) bad("fixed_ties must be group or centre");
+  if (!(c.fixed_sigma_cells >= 0.25 && c.fixed_sigma_cells <= 2.0))
+    bad("fixed_sigma_cells must be in 0.25..2 cell widths, got " + std::to_string(c.fixed_sigma_cells));
+}
+
+namespace {
+
+template <typename E, size_t N>
+E ParseName(std::string_view text, const std::string& input, const std::array<E, N>& values) {
+  std::string names;
+  for (E v : values) {
+    if (text == ToString(v)) return v;
+    names += (names.empty() ? "" : " or ") + std::string(ToString(v));
+  }
+  throw InputError(input, "must be " + names + ", got '" + std::string(text) + "'");
+}
+
+}  // namespace
+
+const char* ToString(MatcherKind kind) { return kind == MatcherKind::kFixed ? "fixed" : "dense"; }
+const char* ToString(FixedLayout layout) { return layout == FixedLayout::kCells ? "cells" : "frame"; }
+const char* ToString(FixedTies ties) { return ties == FixedTies::kCentre ? "centre" : "group"; }
+
+MatcherKind ParseMatcherKind(std::string_view text, const std::string& input) {
+  return ParseName(text, input, std::array{MatcherKind::kFixed, MatcherKind::kDense});
+}
+FixedLayout ParseFixedLayout(std::string_view text, const std::string& input) {
+  return ParseName(text, input, std::array{FixedLayout::kFrame, FixedLayout::kCells});
+}
+FixedTies ParseFixedTies(std::string_view text, const std::string& input) {
+  return ParseName(text, input, std::array{FixedTies::kGroup, FixedTies::kCentre});
 }
 
 cv::Size FoveaLayout::MinImageSize(const FoveaConfig& config) {
@@ -242,13 +270,13 @@ std::shared_ptr<const FoveaLayout> FoveaLayout::Create(const FoveaConfig& config
     lv.count = static_cast<int>(std::floor(ux(cx + max_off + dx_max) - lv.u_first + kEps)) + 2;
     lv.q_first = static_cast<int>(std::floor(lv.u_first + 0.5));
     const double phase_x = lv.u_first - lv.q_first;
-    for (int o = 0; o < 4; ++o) lv.h[o] = Kernel(o, g.sigma, g.radius, phase_x);
+    for (int o = 0; o < 4; ++o) lv.h[o] = GaussianDerivativeKernel(o, g.sigma, g.radius, phase_x);
     for (double dy : g.row_dy) {
       const double vy = uy(cy + dy);
       const int q = static_cast<int>(std::floor(vy + 0.5));
       lv.row_q.push_back(q);
       std::array<std::vector<float>, 3> k;
-      for (int o = 0; o < 3; ++o) k[o] = Kernel(o, g.sigma, g.radius, vy - q);
+      for (int o = 0; o < 3; ++o) k[o] = GaussianDerivativeKernel(o, g.sigma, g.radius, vy - q);
       lv.v.push_back(std::move(k));
       if (q - g.radius < 0 || q + g.radius >= lv.height) throw std::logic_error("fovea: row support outside region");
     }
@@ -323,11 +351,7 @@ std::vector<FovealCell> FoveaLayout::Cells(double grid_offset_px) const {
   return cells;
 }
 
-namespace {
-
-// One pyramid step: each output pixel is the mean of a 2 x 2 block. (Pairs
-// are loaded as one 16-bit word so that the loop vectorises.)
-cv::Mat Halve(const cv::Mat& src, cv::Mat& dst) {
+cv::Mat HalveImage(const cv::Mat& src, cv::Mat& dst) {
   dst.create(src.rows / 2, src.cols / 2, CV_32F);
   if (src.depth() == CV_8U) {
     for (int y = 0; y < dst.rows; ++y) {
@@ -351,6 +375,8 @@ cv::Mat Halve(const cv::Mat& src, cv::Mat& dst) {
   }
   return dst;
 }
+
+namespace {
 
 // out[x] += a * in[x] (separate, non-aliasing arrays so that it vectorises).
 inline void Accumulate(const float* __restrict in, float a, int n, float* __restrict out) {
@@ -433,7 +459,7 @@ FovealImage::FovealImage(const cv::Mat& gray, std::shared_ptr<const FoveaLayout>
     if (l == 0) {
       FilterLevel<uint8_t>(base, levels[0], out);
     } else {
-      Halve(l == 1 ? base : level[(l + 1) % 2], level[l % 2]);
+      HalveImage(l == 1 ? base : level[(l + 1) % 2], level[l % 2]);
       FilterLevel<float>(level[l % 2], levels[l], out);
     }
   }

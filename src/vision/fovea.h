@@ -32,11 +32,56 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace verge {
 
+// Which symmetric matcher FovealMatcher runs (docs/VISION.md):
+//   kDense: the blocks of both images re-centred on every candidate offset
+//           (this file's FovealImage; every level registered at every offset);
+//   kFixed: the paper's literal reading (fixed_fovea.h): one representation
+//           per image on the image-centred grid, columns of its fixed cells.
+enum class MatcherKind { kDense, kFixed };
+// Where the fixed matcher's levels lie (fixed_fovea.h):
+//   kFrame: the coarsest B x B block covers the whole frame (Figure 4's
+//           "logarithmic subdivision of an image"): finest cell
+//           W / (B 2^(L-1)) x H / (B 2^(L-1)), 16 x 15 px at 512 x 480;
+//   kCells: square finest cells of cell_px (8 px: coarsest block 256 px).
+enum class FixedLayout { kFrame, kCells };
+// How the fixed matcher treats columns that overlap exactly the same cells
+// (and so score exactly alike):
+//   kGroup:  such a run of columns is one candidate (one measurement),
+//            reported as its middle column; p' is the best other run and
+//            "adjacent" means the neighbouring run;
+//   kCentre: every column is a candidate; of equal scores the column nearer
+//            the image centre (then the negative one) ranks first.
+enum class FixedTies { kGroup, kCentre };
+
+// "dense" / "fixed", "frame" / "cells", "group" / "centre".
+const char* ToString(MatcherKind kind);
+const char* ToString(FixedLayout layout);
+const char* ToString(FixedTies ties);
+// Parse the names above; throw InputError(input, "must be one of ..., got '...'").
+// The one parser of the `matcher:` key and the `--matcher` flag.
+MatcherKind ParseMatcherKind(std::string_view text, const std::string& input);
+FixedLayout ParseFixedLayout(std::string_view text, const std::string& input);
+FixedTies ParseFixedTies(std::string_view text, const std::string& input);
+
 struct FoveaConfig {
+  MatcherKind matcher = MatcherKind::kDense;
+  // The fixed matcher only (docs/VISION.md "The fixed matcher"): level
+  // layout, filter sigma as a fraction of a cell's width (the paper's "wide
+  // spatial support of the convolution kernels": a feature varies little
+  // when the column moves by one cell), and the tie rule. It ignores
+  // search_px (every column pair inside the coarsest block is matched, as
+  // Figure 5's "all symmetric pairs of columns"), sigma_cells, level_gain
+  // (plain concatenation), peak_aligned_columns, column_samples and
+  // image_centred_levels; cell_px only with fixed_layout = kCells.
+  FixedLayout fixed_layout = FixedLayout::kFrame;
+  double fixed_sigma_cells = 1.0;
+  FixedTies fixed_ties = FixedTies::kGroup;
+
   int levels = 4;        // L: number of resolution levels
   int block = 4;         // B: each level is a B x B block of cells
   int cell_px = 8;       // side of a finest-level cell in full-resolution pixels

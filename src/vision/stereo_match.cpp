@@ -133,12 +133,122 @@ MatchResult MatchPeakAligned(const FoveaLayout& lay, ScoreAt& score_at, MatchTra
 
 }  // namespace
 
+MatchResult MatchFixed(const FixedFovealImage& left, const FixedFovealImage& right, MatchTrace* trace) {
+  const FixedFoveaLayout& lay = left.layout();
+  if (&lay != &right.layout() && lay.image_size() != right.layout().image_size())
+    throw InputError("right image", "foveated with a different layout than the left image");
+  const FoveaConfig& cfg = lay.config();
+  const int k_max = lay.max_column();
+  const double w = lay.cell_width_px();
+  const bool group = cfg.fixed_ties == FixedTies::kGroup;
+
+  // Candidates in column order: one per run (its middle column, the one
+  // nearer the centre of an even run) or one per column. Each run is scored
+  // once, so the columns of a run score exactly alike.
+  struct Candidate {
+    int column = 0;
+    double score = kNaN;
+  };
+  std::vector<Candidate> cands;
+  std::vector<double> column_score(size_t(2 * k_max + 1), kNaN);
+  std::vector<float> a, b;
+  for (int k = -k_max; k <= k_max;) {
+    const auto [first, last] = lay.Run(k);
+    const int n = lay.ColumnDims(k);
+    a.resize(size_t(n));
+    b.resize(size_t(n));
+    left.Column(k, a.data());
+    right.Column(-k, b.data());
+    double s = kNaN;
+    if (Normalise(a.data(), n, cfg.min_feature_rms) && Normalise(b.data(), n, cfg.min_feature_rms))
+      s = Dot(a.data(), b.data(), n);
+    for (int j = first; j <= last; ++j) column_score[size_t(j + k_max)] = s;
+    if (group) {
+      const int mid = first >= 0 ? first + (last - first) / 2 : last - (last - first) / 2;
+      cands.push_back({mid, s});
+    } else {
+      for (int j = first; j <= last; ++j) cands.push_back({j, s});
+    }
+    k = last + 1;
+  }
+  // Rank: higher score; of equal scores the column nearer the centre, then the negative one.
+  auto better = [&](size_t i, size_t j) {
+    const Candidate &x = cands[i], &y = cands[j];
+    if (x.score != y.score) return x.score > y.score;
+    if (std::abs(x.column) != std::abs(y.column)) return std::abs(x.column) < std::abs(y.column);
+    return x.column < y.column;
+  };
+  const size_t none = cands.size();
+  size_t best = none, second = none;
+  for (size_t i = 0; i < cands.size(); ++i) {
+    if (std::isnan(cands[i].score)) continue;
+    if (best == none || better(i, best)) {
+      second = best;
+      best = i;
+    } else if (second == none || better(i, second)) {
+      second = i;
+    }
+  }
+  if (trace) {
+    *trace = MatchTrace{};
+    for (int k = -k_max; k <= k_max; ++k) {
+      trace->columns.push_back(k);
+      trace->scores.push_back(column_score[size_t(k + k_max)]);
+      trace->sample_offsets_px.push_back(static_cast<int>(std::lround(k * w)));
+      trace->sample_scores.push_back(column_score[size_t(k + k_max)]);
+    }
+  }
+  MatchResult r;
+  r.column_px = w;
+  if (best == none || second == none) return r;  // fewer than two defined candidates: no texture
+  r.textured = true;
+  r.p_col = cands[best].column;
+  r.p2_col = cands[second].column;
+  r.score = cands[best].score;
+  r.score2 = cands[second].score;
+  r.reliable = (best > second ? best - second : second - best) == 1;
+  // Refinement: the vertex of the parabola through the best candidate and
+  // its two neighbours at their column centres, within half way to each.
+  const double x0 = r.p_col * w;
+  r.p_px = x0;
+  if (best > 0 && best + 1 < cands.size()) {
+    const double xm = cands[best - 1].column * w, xp = cands[best + 1].column * w;
+    const double sm = cands[best - 1].score, sp = cands[best + 1].score, s0 = r.score;
+    if (!std::isnan(sm) && !std::isnan(sp)) {
+      // Newton form: s(x) = sm + d_m (x - xm) + d2 (x - xm)(x - x0).
+      const double d_m = (s0 - sm) / (x0 - xm), d_p = (sp - s0) / (xp - x0);
+      const double d2 = (d_p - d_m) / (xp - xm);
+      if (d2 < 0) {
+        const double vertex = 0.5 * (x0 + xm) - d_m / (2 * d2);
+        r.p_px = std::clamp(vertex, 0.5 * (xm + x0), 0.5 * (x0 + xp));
+      }
+    }
+  }
+  return r;
+}
+
 FovealMatcher::FovealMatcher(const FoveaConfig& config) : config_(config) { ValidateFoveaConfig(config_); }
 
 std::shared_ptr<const FoveaLayout> FovealMatcher::Layout(cv::Size image) const {
   std::lock_guard<std::mutex> lock(cache_->mutex);
   if (!cache_->layout || cache_->layout->image_size() != image) cache_->layout = FoveaLayout::Create(config_, image);
   return cache_->layout;
+}
+
+std::shared_ptr<const FixedFoveaLayout> FovealMatcher::FixedLayoutFor(cv::Size image) const {
+  std::lock_guard<std::mutex> lock(cache_->mutex);
+  if (!cache_->fixed || cache_->fixed->image_size() != image) cache_->fixed = FixedFoveaLayout::Create(config_, image);
+  return cache_->fixed;
+}
+
+cv::Size FovealMatcher::MinImageSize() const {
+  return config_.matcher == MatcherKind::kFixed ? FixedFoveaLayout::MinImageSize(config_)
+                                                : FoveaLayout::MinImageSize(config_);
+}
+
+FixedFovealImage FovealMatcher::FoveateFixed(const cv::Mat& gray) const {
+  CheckImage(gray, "image");
+  return FixedFovealImage(gray, FixedLayoutFor(gray.size()));
 }
 
 FovealImage FovealMatcher::Foveate(const cv::Mat& gray) const {
@@ -151,13 +261,17 @@ MatchResult FovealMatcher::Match(const cv::Mat& left_gray, const cv::Mat& right_
   CheckImage(right_gray, "right image");
   if (left_gray.size() != right_gray.size())
     throw InputError("right image", "is " + SizeText(right_gray) + " but the left image is " + SizeText(left_gray));
-  std::shared_ptr<const FoveaLayout> layout;
   try {
-    layout = Layout(left_gray.size());
+    if (config_.matcher == MatcherKind::kFixed) {
+      const auto fixed = FixedLayoutFor(left_gray.size());
+      return MatchFixed(FixedFovealImage(left_gray, fixed), FixedFovealImage(right_gray, fixed), trace);
+    }
+    const auto layout = Layout(left_gray.size());
+    return Match(FovealImage(left_gray, layout), FovealImage(right_gray, layout), trace);
   } catch (const InputError& e) {
+    if (e.input() != "image") throw;
     throw InputError("left image", e.problem());
   }
-  return Match(FovealImage(left_gray, layout), FovealImage(right_gray, layout), trace);
 }
 
 MatchResult FovealMatcher::Match(const FovealImage& left, const FovealImage& right, MatchTrace* trace) const {

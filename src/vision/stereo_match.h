@@ -45,6 +45,12 @@
 // they are adjacent; the fine search scores every integer c within
 // cell_px - 1 of the best sample offset of column p_col and fits the parabola.
 //
+// With FoveaConfig::matcher = kFixed the match is the paper's literal one
+// (fixed_fovea.h): both results come as the same MatchResult, p_col and
+// p2_col then counted in columns of column_px = the fixed layout's finest
+// cell width, and the trace holding one score per column (its run's) and
+// no fine search.
+//
 // A column vector whose RMS (mean removed) is below min_feature_rms (grey
 // levels, scale-normalised derivative units) is flat: its NCC is undefined and
 // the column is left out. With fewer than two defined columns the image pair
@@ -58,6 +64,7 @@
 #include <string>
 #include <vector>
 
+#include "vision/fixed_fovea.h"
 #include "vision/fovea.h"
 
 namespace verge {
@@ -67,7 +74,8 @@ struct MatchResult {
   int p2_col = 0;         // second-best column index
   double p_px = 0.0;      // p refined to signed full-resolution pixels from the image centre
   double column_px = 0;   // width of one column in pixels (= cell_px)
-  bool reliable = false;  // the paper's success bit: p and p' adjacent (|p_col - p2_col| == 1)
+  bool reliable = false;  // the paper's success bit: p and p' adjacent (|p_col - p2_col| == 1;
+                          // fixed matcher with FixedTies::kGroup: adjacent runs of columns)
   double score = 0.0;     // NCC of the best pair
   double score2 = 0.0;    // NCC of the second-best pair
   // Added by the vision part of issue 2:
@@ -95,23 +103,31 @@ class FovealMatcher {
   // this matcher), built on first use of a size.
   // Throws InputError ("image: is WxH, too small ...") below MinImageSize().
   std::shared_ptr<const FoveaLayout> Layout(cv::Size image) const;
-  cv::Size MinImageSize() const { return FoveaLayout::MinImageSize(config_); }
+  // The same for the fixed representation (used whatever config().matcher says).
+  std::shared_ptr<const FixedFoveaLayout> FixedLayoutFor(cv::Size image) const;
+  // The smallest image the configured matcher works on.
+  cv::Size MinImageSize() const;
 
-  // The foveal representation of one CV_8UC1 image.
+  // The dense / fixed foveal representation of one CV_8UC1 image.
   FovealImage Foveate(const cv::Mat& gray) const;
+  FixedFovealImage FoveateFixed(const cv::Mat& gray) const;
 
-  // Foveates both images and matches them. Both CV_8UC1, the same size, at
+  // Foveates both images with the configured matcher and matches them. Both CV_8UC1, the same size, at
   // least MinImageSize(). Throws InputError naming "left image" or
   // "right image" on an empty image, a wrong type, a size mismatch or a size
   // too small. Thread-safe.
   MatchResult Match(const cv::Mat& left_gray, const cv::Mat& right_gray, MatchTrace* trace = nullptr) const;
-  // Matches two foveated images of the same layout.
+  // Matches two foveated images of the same layout (dense; fixed: MatchFixed).
   MatchResult Match(const FovealImage& left, const FovealImage& right, MatchTrace* trace = nullptr) const;
+  MatchResult Match(const FixedFovealImage& left, const FixedFovealImage& right, MatchTrace* trace = nullptr) const {
+    return MatchFixed(left, right, trace);
+  }
 
  private:
   struct LayoutCache {
     std::mutex mutex;
     std::shared_ptr<const FoveaLayout> layout;
+    std::shared_ptr<const FixedFoveaLayout> fixed;
   };
   FoveaConfig config_;
   std::shared_ptr<LayoutCache> cache_ = std::make_shared<LayoutCache>();  // copies share it
