@@ -4,6 +4,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "common/error.h"
+
 namespace verge::cli {
 namespace {
 std::multimap<std::string, RegisterFn>& Registry() {
@@ -27,7 +29,17 @@ void RegisterAll(CLI::App& app) {
 void AddMatcherOption(CLI::App* cmd, std::string* value) {
   cmd->add_option("--matcher", *value,
                   "stereo matcher: fixed (the paper's fixed foveal cells) or dense (blocks re-centred per offset); "
-                  "default: the scenario's `matcher:` (dense when it has none)");
+                  "default: the scenario's `matcher:` (dense when it has none)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              ParseMatcherKind(text, "--matcher");
+              return std::string();
+            } catch (const InputError& e) {
+              return std::string(e.what());
+            }
+          },
+          "fixed|dense", "matcher"));
 }
 
 MatcherKind MatcherFlag(const std::string& value, MatcherKind fallback) {

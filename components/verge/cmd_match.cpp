@@ -1,9 +1,11 @@
-// `verge match LEFT RIGHT [--json] [--draw OUT.png]`: the foveal symmetric
+// `verge match LEFT RIGHT [--json] [--draw OUT.png] [--matcher fixed|dense]`: the foveal symmetric
 // stereo match (paper section 2) on two image files (docs/VISION.md).
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,11 +23,30 @@ struct MatchArgs {
   bool json = false;
   bool native = false;
   verge::FoveaConfig fovea;
+  std::string matcher = "dense", fixed_layout = "frame", fixed_ties = "group";
+  std::optional<int> column;  // --column: the fixed pair --draw shows (default p)
 };
 
 std::string SizeText(const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); }
 
-void RunMatch(const MatchArgs& a) {
+void WritePicture(const std::string& path, const cv::Mat& picture) {
+  std::vector<uint8_t> buf;
+  std::string ext = ".png";
+  if (const auto dot = path.rfind('.'); dot != std::string::npos) ext = path.substr(dot);
+  bool ok = false;
+  try {
+    ok = cv::imencode(ext, picture, buf);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw verge::InputError(path, "cannot encode a picture with the extension '" + ext + "'");
+  verge::WriteFileAtomic(path, std::string_view(reinterpret_cast<const char*>(buf.data()), buf.size()));
+}
+
+void RunMatch(MatchArgs a) {
+  a.fovea.matcher = verge::ParseMatcherKind(a.matcher, "--matcher");
+  a.fovea.fixed_layout = verge::ParseFixedLayout(a.fixed_layout, "--fixed-layout");
+  a.fovea.fixed_ties = verge::ParseFixedTies(a.fixed_ties, "--fixed-ties");
   cv::Mat left = verge::ReadGrayImage(a.left);
   cv::Mat right = verge::ReadGrayImage(a.right);
   if (left.size() != right.size())
@@ -37,28 +58,28 @@ void RunMatch(const MatchArgs& a) {
     right = verge::FitInsideFrame(right, verge::kPaperFrame, nullptr);
   }
   const verge::FovealMatcher matcher(a.fovea);
-  std::shared_ptr<const verge::FoveaLayout> layout;
-  try {
-    layout = matcher.Layout(left.size());
-  } catch (const verge::InputError& e) {
-    throw verge::InputError(a.left, e.problem() + (scale < 1.0 ? " (after scaling to fit 512x480)" : ""));
-  }
-  verge::MatchTrace trace;
-  const verge::MatchResult r = matcher.Match(verge::FovealImage(left, layout), verge::FovealImage(right, layout), &trace);
-
-  if (!a.draw.empty()) {
-    const cv::Mat picture = verge::DrawMatch(left, right, *layout, r, trace);
-    std::vector<uint8_t> buf;
-    std::string ext = ".png";
-    if (const auto dot = a.draw.rfind('.'); dot != std::string::npos) ext = a.draw.substr(dot);
-    bool ok = false;
+  auto fit = [&](auto layout_for) {
     try {
-      ok = cv::imencode(ext, picture, buf);
-    } catch (const cv::Exception&) {
-      ok = false;
+      return layout_for(left.size());
+    } catch (const verge::InputError& e) {
+      throw verge::InputError(a.left, e.problem() + (scale < 1.0 ? " (after scaling to fit 512x480)" : ""));
     }
-    if (!ok) throw verge::InputError(a.draw, "cannot encode a picture with the extension '" + ext + "'");
-    verge::WriteFileAtomic(a.draw, std::string_view(reinterpret_cast<const char*>(buf.data()), buf.size()));
+  };
+  verge::MatchTrace trace;
+  verge::MatchResult r;
+  if (a.fovea.matcher == verge::MatcherKind::kFixed) {
+    const auto layout = fit([&](cv::Size s) { return matcher.FixedLayoutFor(s); });
+    r = matcher.Match(verge::FixedFovealImage(left, layout), verge::FixedFovealImage(right, layout), &trace);
+    const int column = a.column.value_or(r.p_col);
+    if (std::abs(column) > layout->max_column())
+      throw verge::InputError("--column", "must be within +-" + std::to_string(layout->max_column()) + ", got " +
+                                              std::to_string(column));
+    if (!a.draw.empty()) WritePicture(a.draw, verge::DrawFixedMatch(left, right, *layout, r, trace, column));
+  } else {
+    if (a.column) throw verge::InputError("--column", "is for --matcher fixed (the dense picture shows p)");
+    const auto layout = fit([&](cv::Size s) { return matcher.Layout(s); });
+    r = matcher.Match(verge::FovealImage(left, layout), verge::FovealImage(right, layout), &trace);
+    if (!a.draw.empty()) WritePicture(a.draw, verge::DrawMatch(left, right, *layout, r, trace));
   }
   if (a.json) {
     std::cout << fmt::format(
@@ -98,6 +119,15 @@ verge::cli::Registrar reg("match", [](CLI::App& app) {
   cmd->add_option("--cell-px", args->fovea.cell_px, "Finest cell side = column width, pixels")->capture_default_str();
   cmd->add_option("--search-px", args->fovea.search_px, "Symmetric search range +-pixels (a multiple of the cell)")
       ->capture_default_str();
+  cmd->add_option("--matcher", args->matcher, "fixed (the paper's fixed foveal cells) or dense")->capture_default_str();
+  cmd->add_option("--fixed-layout", args->fixed_layout,
+                  "fixed matcher: frame (coarsest block = the frame) or cells (finest cell --cell-px)")
+      ->capture_default_str();
+  cmd->add_option("--fixed-sigma", args->fovea.fixed_sigma_cells, "fixed matcher: filter sigma in cell widths")
+      ->capture_default_str();
+  cmd->add_option("--fixed-ties", args->fixed_ties, "fixed matcher: group (a run of identical columns is one) or centre")
+      ->capture_default_str();
+  cmd->add_option("--column", args->column, "fixed matcher: the column pair --draw shows (default p)");
   cmd->callback([args] { RunMatch(*args); });
 });
 

@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
     log::Init("vergence_component", c.log_level);
     component::ValidateVergenceConfig(c, config_path + " (with the command line)");
     if (train_only) {
-      component::TrainAndEvaluate(c.train, c.task);
+      component::TrainAndEvaluate(c.train, c.task, c.matcher);
       return kExitOk;
     }
     component::VergenceApp vergence(std::move(c));

@@ -52,17 +52,26 @@ QTable WithMinAlpha(const QTable& table, double min_alpha) {
   return out;
 }
 
+FoveaConfig FoveaConfigFor(MatcherKind matcher) {
+  FoveaConfig f;
+  f.matcher = matcher;
+  return f;
+}
+
 }  // namespace
 
-Learned TrainAndEvaluate(const TrainConfig& t, const std::string& task) {
-  Log()->warn("training trials={} then evaluating trials={} out={}", t.trials, t.eval_trials, t.out);
-  const Scenario scenario = t.scenario.empty() ? ProceduralScenario(true) : LoadScenario(t.scenario, DefaultTextureDir());
+Learned TrainAndEvaluate(const TrainConfig& t, const std::string& task, MatcherKind matcher) {
+  Log()->warn("training trials={} then evaluating trials={} out={} matcher={}", t.trials, t.eval_trials, t.out,
+              ToString(matcher));
+  Scenario scenario = t.scenario.empty() ? ProceduralScenario(true) : LoadScenario(t.scenario, DefaultTextureDir());
+  scenario.matcher = matcher;  // the component serves with its own matcher, so it learns with it
   LearningConfig lc;
   lc.training_trials = static_cast<int>(t.trials);
   lc.Validate("train");
   std::filesystem::create_directories(t.out);
   LearnerState state{QTable(lc)};
   state.scenario = scenario.name;
+  state.matcher = matcher;
   RigConfig rc;
   rc.vergence_axis = DefaultRigAxis();
   rc.seed = t.seed;
@@ -89,7 +98,7 @@ Learned TrainAndEvaluate(const TrainConfig& t, const std::string& task) {
 }
 
 VergenceApp::VergenceApp(VergenceConfig config)
-    : config_(std::move(config)), matcher_(FoveaConfig{}), tracker_(config_.task) {
+    : config_(std::move(config)), matcher_(FoveaConfigFor(config_.matcher)), tracker_(config_.task) {
   ValidateVergenceConfig(config_, "vergence_component configuration");
   LoadOrTrain();
   // After training (its evaluator threads must not run SCHED_FIFO), before
@@ -137,11 +146,12 @@ VergenceApp::~VergenceApp() {
 
 void VergenceApp::LoadOrTrain() {
   if (config_.train.enabled) {
-    Learned learned = TrainAndEvaluate(config_.train, config_.task);
+    Learned learned = TrainAndEvaluate(config_.train, config_.task, config_.matcher);
     learner_ = std::move(learned.learner);
     profiles_ = std::move(learned.profiles);
   } else {
     learner_ = std::make_unique<LearnerState>(LoadLearnerState(config_.qtable));
+    RequireMatcher(*learner_, config_.matcher, config_.qtable);
     profiles_ = LoadProfiles(config_.profiles);
   }
   max_k_ = learner_->table.config().max_cycles;
@@ -161,6 +171,7 @@ void VergenceApp::LoadOrTrain() {
     if (!config_.train.enabled && std::filesystem::exists(config_.online.checkpoint)) {
       LearnerState resumed = LoadLearnerState(config_.online.checkpoint);
       RequireCompatible(resumed.table.config(), learner_->table.config(), config_.online.checkpoint);
+      RequireMatcher(resumed, config_.matcher, config_.online.checkpoint);
       Log()->warn("online learning resumes from {} at trial {} (the Q-table file {} is at trial {})",
                   config_.online.checkpoint, resumed.trials_done, config_.qtable, learner_->trials_done);
       *learner_ = std::move(resumed);

@@ -76,6 +76,9 @@ struct VergenceConfig {
   double boot_wait_s = 15.0;  // wall seconds to wait for the drives to appear on the bus
   double sync_period_s = 0.05;
   std::string qtable, profiles;
+  // The stereo matcher served (key `matcher`: fixed | dense); the Q-table
+  // must have been learned with it, and --train learns with it.
+  MatcherKind matcher = MatcherKind::kDense;
   TrainConfig train;
   std::string camera_source = "dds";  // dds | video
   double sync_tolerance_s = 0.005;
@@ -99,7 +102,7 @@ struct Learned {
   std::unique_ptr<LearnerState> learner;
   std::vector<PerformanceProfile> profiles;
 };
-Learned TrainAndEvaluate(const TrainConfig& train, const std::string& task);
+Learned TrainAndEvaluate(const TrainConfig& train, const std::string& task, MatcherKind matcher);
 
 // Counters, for logs and tests.
 struct VergenceStats {

@@ -57,7 +57,7 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
   const std::string dir = fs::path(path).parent_path().string();
   RejectUnknownKeys(root, {"task", "bus", "time_scale", "domain", "axes", "vergence_dynamics", "boot_wait_s", "clock_skew_tolerance_s",
                            "sync_period_s", "qtable", "profiles", "train", "camera", "executor", "online_learning",
-                           "realtime", "opencv_threads", "log_level"},
+                           "realtime", "opencv_threads", "log_level", "matcher"},
                     path);
   VergenceConfig c;
   c.task = YamlGet<std::string>(root, "task", path, c.task);
@@ -71,6 +71,7 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
   c.clock_skew_tolerance_s = YamlGet<double>(root, "clock_skew_tolerance_s", path, c.clock_skew_tolerance_s);
   c.qtable = ResolvePath(dir, YamlGet<std::string>(root, "qtable", path, std::string()));
   c.profiles = ResolvePath(dir, YamlGet<std::string>(root, "profiles", path, std::string()));
+  c.matcher = ParseMatcherKind(YamlGet<std::string>(root, "matcher", path, "dense"), path + ": matcher");
   if (const auto t = root["train"]) {
     const std::string w = path + ": train";
     RejectUnknownKeys(t, {"enabled", "scenario", "trials", "eval_trials", "seed", "out"}, w);

@@ -7,6 +7,7 @@ domain: 0
 axes: [../axes/pan.yaml, ../axes/tilt.yaml, ../axes/vergence.yaml]
 vergence_dynamics: simulator      # same profile as sim_head's vergence drive
 clock_skew_tolerance_s: 0.02      # warn when grants' issued_at or frames' exposure show a peer clock off by more (0: off)
+matcher: dense                    # stereo matcher: dense or fixed (docs/VISION.md); the Q-table must be learned with it
 qtable: ../../out/train/qtable.yaml
 profiles: ../../out/evaluate/profiles.yaml
 train:                            # used only with --train (or train.enabled: true)

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -49,20 +50,10 @@ void DrawView(cv::Mat& view, const FoveaLayout& lay, const MatchResult& r, int s
   cv::line(view, P(xr, cy - half - 10, zoom), P(xr, cy + half + 10, zoom), kRefined, 2);
 }
 
-}  // namespace
-
-cv::Mat DrawMatch(const cv::Mat& left, const cv::Mat& right, const FoveaLayout& lay, const MatchResult& r,
-                  const MatchTrace& trace, int zoom) {
-  zoom = std::max(1, zoom);
-  auto view = [&](const cv::Mat& gray, int sign) {
-    cv::Mat big, bgr;
-    cv::resize(gray, big, {}, zoom, zoom, cv::INTER_NEAREST);
-    cv::cvtColor(big, bgr, cv::COLOR_GRAY2BGR);
-    DrawView(bgr, lay, r, sign, zoom);
-    return bgr;
-  };
-  const cv::Mat lv = view(left, +1), rv = view(right, -1);
-  const int gap = 8, banner = 70, chart = 220;
+// Both views side by side under a banner, the score curve over the columns underneath.
+cv::Mat Compose(const cv::Mat& lv, const cv::Mat& rv, const MatchResult& r, const MatchTrace& trace, int levels,
+                const std::string& legend, double column_px) {
+  const int gap = 8, banner = 96, chart = 220;
   const int width = lv.cols + gap + rv.cols;
   cv::Mat canvas(banner + lv.rows + chart, width, CV_8UC3, cv::Scalar(30, 30, 30));
   lv.copyTo(canvas(cv::Rect(0, banner, lv.cols, lv.rows)));
@@ -73,19 +64,15 @@ cv::Mat DrawMatch(const cv::Mat& left, const cv::Mat& right, const FoveaLayout& 
                 r.p2_col, r.score, r.score2, r.reliable ? "RELIABLE (p, p' adjacent)" : "not reliable",
                 r.textured ? "" : " (no texture)");
   cv::putText(canvas, line, {12, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {255, 255, 255}, 2, cv::LINE_AA);
-  std::snprintf(line, sizeof line,
-                "left (block at +c) | right (block at -c)   green: best column pair   orange: second best   "
-                "magenta: refined p_px   cells: %d levels x %dx%d",
-                lay.config().levels, lay.config().block, lay.config().block);
-  cv::putText(canvas, line, {12, 58}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {200, 200, 200}, 1, cv::LINE_AA);
-  for (int l = 0; l < lay.config().levels; ++l) {  // level colour legend, thick: cells in the matched column
-    const int x = width - 90 * (lay.config().levels - l) - 10;
-    cv::rectangle(canvas, {x, 14}, {x + 18, 32}, kLevelColour[l % 6], cv::FILLED);
-    cv::putText(canvas, "level " + std::to_string(l), {x + 22, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {220, 220, 220}, 1,
+  cv::putText(canvas, legend, {12, 58}, cv::FONT_HERSHEY_SIMPLEX, 0.55, {200, 200, 200}, 1, cv::LINE_AA);
+  for (int l = 0; l < levels; ++l) {  // level colour legend, third line
+    const int x = 12 + 90 * l;
+    cv::rectangle(canvas, {x, 70}, {x + 18, 88}, kLevelColour[l % 6], cv::FILLED);
+    cv::putText(canvas, "level " + std::to_string(l), {x + 22, 86}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {220, 220, 220}, 1,
                 cv::LINE_AA);
   }
 
-  // The coarse score curve: NCC against column index.
+  // The score curve: NCC against column index.
   const int top = banner + lv.rows + 20, bottom = top + chart - 50, left_x = 60, right_x = width - 30;
   cv::rectangle(canvas, {left_x, top}, {right_x, bottom}, {90, 90, 90}, 1);
   auto sy = [&](double s) { return static_cast<int>(std::lround(bottom - (s + 1.0) / 2.0 * (bottom - top))); };
@@ -113,10 +100,83 @@ cv::Mat DrawMatch(const cv::Mat& left, const cv::Mat& right, const FoveaLayout& 
       cv::circle(canvas, pt, 5, c, cv::FILLED, cv::LINE_AA);
       prev = pt;
     }
-    cv::putText(canvas, "NCC per column (column index, one column = " + std::to_string(lay.config().cell_px) + " px)",
+    char unit[32];
+    std::snprintf(unit, sizeof unit, "%g", column_px);
+    cv::putText(canvas, std::string("NCC per column (column index, one column = ") + unit + " px)",
                 {left_x, bottom + 42}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {200, 200, 200}, 1, cv::LINE_AA);
   }
   return canvas;
+}
+
+cv::Mat GrayView(const cv::Mat& gray, int zoom) {
+  cv::Mat big, bgr;
+  cv::resize(gray, big, {}, zoom, zoom, cv::INTER_NEAREST);
+  cv::cvtColor(big, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
+
+// The fixed representation on one view: every cell thin; the cells of
+// column k filled in their level's colour and outlined thick, those of row 0
+// numbered in vector order; the column strip outlined in green.
+void DrawFixedView(cv::Mat& view, const FixedFoveaLayout& lay, int k, int zoom) {
+  const double w = lay.cell_width_px();
+  const double cx = lay.centre().x + 0.5, cy = lay.centre().y + 0.5;  // pixel-edge coordinates
+  const std::vector<int>& used = lay.ColumnCells(k);
+  cv::Mat overlay = view.clone();
+  for (int c : used) {
+    const cv::Rect2d& q = lay.cell(c).rect;
+    cv::rectangle(overlay, P(q.x, q.y, zoom), P(q.x + q.width, q.y + q.height, zoom),
+                  kLevelColour[lay.cell(c).level % 6], cv::FILLED);
+  }
+  cv::addWeighted(overlay, 0.3, view, 0.7, 0, view);
+  for (int c = 0; c < lay.num_cells(); ++c) {
+    const FixedCell& cell = lay.cell(c);
+    const bool in = std::find(used.begin(), used.end(), c) != used.end();
+    cv::rectangle(view, P(cell.rect.x, cell.rect.y, zoom), P(cell.rect.br().x, cell.rect.br().y, zoom),
+                  kLevelColour[cell.level % 6], in ? 2 : 1);
+  }
+  int order = 0;
+  for (int c : used) {
+    const FixedCell& cell = lay.cell(c);
+    if (cell.row != 0) continue;
+    const cv::Rect2d& q = cell.rect;
+    cv::putText(view, std::to_string(++order), P(q.x + 2, q.y + q.height * (0.25 + 0.18 * cell.level), zoom),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45 * zoom, kLevelColour[cell.level % 6], 1 + zoom / 2, cv::LINE_AA);
+  }
+  const double half_h = 0.5 * lay.config().block * lay.cell_height_px() * (1 << (lay.config().levels - 1));
+  cv::rectangle(view, P(cx + k * w - w / 2, cy - half_h, zoom), P(cx + k * w + w / 2, cy + half_h, zoom), kBest, 2);
+  cv::line(view, P(cx - 6, cy, zoom), P(cx + 6, cy, zoom), {255, 255, 255}, 1);
+  cv::line(view, P(cx, cy - 6, zoom), P(cx, cy + 6, zoom), {255, 255, 255}, 1);
+}
+
+}  // namespace
+
+cv::Mat DrawMatch(const cv::Mat& left, const cv::Mat& right, const FoveaLayout& lay, const MatchResult& r,
+                  const MatchTrace& trace, int zoom) {
+  zoom = std::max(1, zoom);
+  cv::Mat lv = GrayView(left, zoom), rv = GrayView(right, zoom);
+  DrawView(lv, lay, r, +1, zoom);
+  DrawView(rv, lay, r, -1, zoom);
+  char legend[256];
+  std::snprintf(legend, sizeof legend,
+                "left (block at +c) | right (block at -c)   green: best column pair   orange: second best   "
+                "magenta: refined p_px   cells: %d levels x %dx%d",
+                lay.config().levels, lay.config().block, lay.config().block);
+  return Compose(lv, rv, r, trace, lay.config().levels, legend, lay.config().cell_px);
+}
+
+cv::Mat DrawFixedMatch(const cv::Mat& left, const cv::Mat& right, const FixedFoveaLayout& lay, const MatchResult& r,
+                       const MatchTrace& trace, int column, int zoom) {
+  zoom = std::max(1, zoom);
+  cv::Mat lv = GrayView(left, zoom), rv = GrayView(right, zoom);
+  DrawFixedView(lv, lay, column, zoom);
+  DrawFixedView(rv, lay, -column, zoom);
+  char legend[256];
+  std::snprintf(legend, sizeof legend,
+                "column pair %+d: left column %+d | right column %+d (green)   filled: its %d cells x 6 features, "
+                "row 0 numbered in vector order",
+                column, column, -column, static_cast<int>(lay.ColumnCells(column).size()));
+  return Compose(lv, rv, r, trace, lay.config().levels, legend, lay.cell_width_px());
 }
 
 }  // namespace verge

@@ -15,4 +15,11 @@ namespace verge {
 cv::Mat DrawMatch(const cv::Mat& left, const cv::Mat& right, const FoveaLayout& layout, const MatchResult& result,
                   const MatchTrace& trace, int zoom = 2);
 
+// The fixed matcher's picture: on both images every cell of the fixed
+// representation, the cells that feed column pair `column` (left column
+// +column, right column -column) filled, row 0's numbered in vector order
+// (both left to right), the column strips; the score curve underneath.
+cv::Mat DrawFixedMatch(const cv::Mat& left, const cv::Mat& right, const FixedFoveaLayout& layout,
+                       const MatchResult& result, const MatchTrace& trace, int column, int zoom = 1);
+
 }  // namespace verge

@@ -36,6 +36,21 @@ void BM_Vision_FoveateBothAndMatch(benchmark::State& state) {
 }
 BENCHMARK(BM_Vision_FoveateBothAndMatch)->Unit(benchmark::kMicrosecond);
 
+// The paper's fixed matcher (matcher: fixed, default layout and filters):
+// one representation per image, 31 column pairs.
+void BM_Vision_FoveateBothAndMatchFixed(benchmark::State& state) {
+  const Pair& p = TestPair();
+  verge::FoveaConfig config;
+  config.matcher = verge::MatcherKind::kFixed;
+  verge::FovealMatcher matcher(config);
+  matcher.Match(p.left, p.right);  // builds the cached layout for 512 x 480
+  for (auto _ : state) {
+    verge::MatchResult r = matcher.Match(p.left, p.right);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_Vision_FoveateBothAndMatchFixed)->Unit(benchmark::kMicrosecond);
+
 void BM_Vision_FoveateOne(benchmark::State& state) {
   const Pair& p = TestPair();
   verge::FovealMatcher matcher;

@@ -472,6 +472,7 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
   std::ofstream(dir / "bad_dynamics.yaml") << "vergence_dynamics: fast\n";
   std::ofstream(dir / "bad_sched.yaml") << "grant_reader_report_s: -1\n";
   std::ofstream(dir / "bad_settle.yaml") << "grant_reader_settle_s: 11\n";
+  std::ofstream(dir / "bad_matcher.yaml") << "matcher: sparse\n";
   const std::vector<Case> cases = {
       {{Bin("sim_head"), "--time-scale", "0"}, "time_scale"},
       {{Bin("sim_head"), "--config", (dir / "bad.yaml").string()}, "bogus_key"},
@@ -490,6 +491,8 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
       {{Bin("scheduler"), "--no-such-flag"}, "--no-such-flag"},
       {{Bin("scheduler"), "--config", (dir / "bad_settle.yaml").string()}, "grant_reader_settle_s"},
       {{Bin("verge_reliability_study"), "--pairs", "0"}, "--pairs"},
+      {{Bin("vergence_component"), "--config", (dir / "bad_matcher.yaml").string()}, "matcher: must be fixed or dense"},
+      {{Bin("verge_reliability_study"), "--matcher", "sparse"}, "--matcher"},
       {{Bin("anytime_task"), "--time-scale", "-1"}, "--time-scale"},
   };
   for (const auto& c : cases) {

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "common/atomic_file.h"
+#include "common/checksummed_file.h"
 #include "common/error.h"
 #include "learning/qtable_file.h"
 
@@ -86,6 +87,48 @@ TEST_F(QTableFile, MismatchedConfigurationIsRefused) {
   other.actions_deg = {0.5, 1.0};
   EXPECT_THROW(RequireCompatible(LearningConfig{}, other, path_), InputError);
   EXPECT_NO_THROW(RequireCompatible(LearningConfig{}, LearningConfig{}, path_));
+}
+
+// The file records the matcher the table was learned with; a table is
+// refused for another matcher (the message names the file and both); a file
+// without the key (written before there was a choice) reads as dense.
+TEST_F(QTableFile, MatcherIsRecordedAndAMismatchIsRefused) {
+  LearnerState a = MakeState();
+  a.matcher = MatcherKind::kFixed;
+  SaveLearnerState(path_, a);
+  const LearnerState b = LoadLearnerState(path_);
+  EXPECT_EQ(b.matcher, MatcherKind::kFixed);
+  EXPECT_NO_THROW(RequireMatcher(b, MatcherKind::kFixed, path_));
+  try {
+    RequireMatcher(b, MatcherKind::kDense, path_);
+    ADD_FAILURE() << "a fixed-matcher table was accepted for the dense matcher";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.input(), path_);
+    EXPECT_NE(e.problem().find("'fixed'"), std::string::npos) << e.what();
+    EXPECT_NE(e.problem().find("'dense'"), std::string::npos) << e.what();
+  }
+  // An older file: the same body without the matcher line.
+  std::ifstream in(path_);
+  std::string line, body;
+  while (std::getline(in, line))
+    if (line.rfind("format:", 0) != 0 && line.rfind("version:", 0) != 0 && line.rfind("crc32:", 0) != 0 &&
+        line.rfind("matcher:", 0) != 0)
+      body += line + "\n";
+  in.close();
+  WriteChecksummedYaml(path_, "verge-qtable", kQTableFileVersion, body);
+  const LearnerState old = LoadLearnerState(path_);
+  EXPECT_EQ(old.matcher, MatcherKind::kDense);
+  EXPECT_EQ(old.table.raw_q(), a.table.raw_q());
+  EXPECT_THROW(RequireMatcher(old, MatcherKind::kFixed, path_), InputError);
+  // A bad value names the file and the key.
+  WriteChecksummedYaml(path_, "verge-qtable", kQTableFileVersion, body + "matcher: sparse\n");
+  try {
+    LoadLearnerState(path_);
+    ADD_FAILURE() << "accepted matcher: sparse";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.input(), path_ + ": matcher");
+    EXPECT_NE(e.problem().find("sparse"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

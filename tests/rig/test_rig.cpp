@@ -199,6 +199,22 @@ TEST(Scenario, BadFilesAreRefusedWithTheKey) {
   EXPECT_EQ(exact.fixation_spread_deg, 5);
 }
 
+// `matcher:` selects the rig's matcher (default dense); a bad value names the key.
+TEST(Scenario, MatcherKeyReachesTheRig) {
+  try {
+    ParseScenario("matcher: sparse\nclasses:\n  - {class: natural, share: 1}\n", "s.yaml", ".", ".");
+    ADD_FAILURE() << "accepted matcher: sparse";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.input(), "s.yaml: matcher");
+    EXPECT_NE(e.problem().find("fixed or dense"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ParseScenario("classes:\n  - {class: natural, share: 1}\n", "s.yaml", ".", ".").matcher, MatcherKind::kDense);
+  const Scenario fixed = ParseScenario("matcher: fixed\nclasses:\n  - {class: natural, share: 1}\n", "s.yaml", ".", ".");
+  EXPECT_EQ(fixed.matcher, MatcherKind::kFixed);
+  const SimRig rig(fixed, TestRig());
+  EXPECT_EQ(rig.matcher().config().matcher, MatcherKind::kFixed);
+}
+
 TEST(Scenario, DefaultMixIsAtLeast30PercentHard) {
   const Scenario s = LoadScenario(std::string(VERGE_SOURCE_DIR) + "/deploy/scenarios/hard.yaml", ".");
   EXPECT_NEAR(s.hard_share(), 1.0, 1e-12);

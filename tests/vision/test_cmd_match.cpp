@@ -77,6 +77,31 @@ TEST_F(CmdMatch, JsonHasTheKeysAndThePictureIsWritten) {
   EXPECT_GT(pic.cols, 2 * 512);
 }
 
+// --matcher fixed: the same JSON keys, columns of the fixed layout (16 px at
+// 512 x 480), and the picture of the cells that feed one column pair.
+TEST_F(CmdMatch, FixedMatcherReportsItsColumnsAndDrawsThem) {
+  WritePair({512, 480}, 20.0, "l.png", "r.png");
+  const CmdResult r = Verge("match " + Path("l.png") + " " + Path("r.png") + " --matcher fixed --json --column 3 --draw " +
+                            Path("f.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"column_px\": 16"), std::string::npos) << r.out;
+  EXPECT_FALSE(cv::imread(Path("f.png")).empty());
+}
+
+// A bad matcher name exits 2 naming the flag, in every command that takes it.
+TEST_F(CmdMatch, BadMatcherFlagExitsTwoNamingTheFlag) {
+  WritePair({512, 480}, 0.0, "l.png", "r.png");
+  for (const std::string cmd : {"match " + Path("l.png") + " " + Path("r.png"), "train --out " + Path("out"),
+                                "evaluate --out " + Path("out"), "calibrate --out " + Path("out")}) {
+    const CmdResult r = Verge(cmd + " --matcher sparse");
+    EXPECT_EQ(r.status, 2) << cmd << ": " << r.err;
+    EXPECT_NE(r.err.find("--matcher"), std::string::npos) << cmd << ": " << r.err;
+  }
+  const CmdResult col = Verge("match " + Path("l.png") + " " + Path("r.png") + " --matcher fixed --column 40");
+  EXPECT_EQ(col.status, 2);
+  EXPECT_NE(col.err.find("--column"), std::string::npos) << col.err;
+}
+
 TEST_F(CmdMatch, LargerImagesAreScaledToFitTheFrame) {
   WritePair({1024, 960}, 40.0, "l.png", "r.png");  // 40 px there is 20 px at 512 x 480
   const CmdResult r = Verge("match " + Path("l.png") + " " + Path("r.png") + " --json");
