@@ -15,6 +15,7 @@
 //   rel      fraction reliable
 //   correct  fraction with |p_px - offset| <= 4 px
 //   ok       reliable and correct
+//   col      |p_px - offset| <= one column (column_px: 8 px dense, 16 px fixed frame)
 //   P(c|rel), P(c|not)  P(|p_col| <= 1 | reliable), P(|p_col| <= 1 | not reliable)
 //            (the form of the paper's 0.782 / 0.095, here open loop: |p_col| <= 1
 //            is what the matcher reports, whatever the truth)
@@ -75,7 +76,11 @@ std::vector<Variant> FixedVariants() {
 }
 
 struct Tally {
-  int n = 0, rel = 0, correct = 0, ok = 0, centred_rel = 0, centred_not = 0;
+  int n = 0, rel = 0, correct = 0, ok = 0, col = 0, centred_rel = 0, centred_not = 0;
+  void Add(const Tally& o) {
+    n += o.n, rel += o.rel, correct += o.correct, ok += o.ok, col += o.col;
+    centred_rel += o.centred_rel, centred_not += o.centred_not;
+  }
 };
 
 }  // namespace
@@ -130,23 +135,32 @@ int main(int argc, char** argv) {
       t.rel += m.reliable;
       t.correct += correct;
       t.ok += m.reliable && correct;
+      t.col += m.textured && std::abs(m.p_px - o) <= m.column_px;
       (m.reliable ? t.centred_rel : t.centred_not) += centred;
     }
     if ((i + 1) % 1000 == 0) std::fprintf(stderr, "[study] %d/%d pairs\n", i + 1, pairs);
   }
   auto frac = [](int k, int n) { return n > 0 ? double(k) / n : std::nan(""); };
   for (int kind = 0; kind < 2; ++kind) {
-    std::printf("\n%s\n\n| variant | \\|offset\\| (px) | n | rel | correct | ok | P(c\\|rel) | P(c\\|not) |\n"
-                "|---|---|---|---|---|---|---|---|\n",
+    std::printf("\n%s\n\n| variant | \\|offset\\| (px) | n | rel | correct | ok | col | P(c\\|rel) | P(c\\|not) |\n"
+                "|---|---|---|---|---|---|---|---|---|\n",
                 kind == 0 ? "photographs" : "natural 1/f textures");
+    auto row = [&](const std::string& name, const std::string& bin, const Tally& t) {
+      std::printf("| %s | %s | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", name.c_str(), bin.c_str(), t.n,
+                  frac(t.rel, t.n), frac(t.correct, t.n), frac(t.ok, t.n), frac(t.col, t.n), frac(t.centred_rel, t.rel),
+                  frac(t.centred_not, t.n - t.rel));
+    };
     for (size_t v = 0; v < nv; ++v) {
+      Tally all;
       for (size_t b = 0; b < bins; ++b) {
         const Tally& t = table[kind][b][v];
         if (t.n == 0) continue;
-        std::printf("| %s | %.0f-%.0f | %d | %.2f | %.2f | %.2f | %.2f | %.2f |\n", variants[v].name.c_str(), edges[b],
-                    edges[b + 1], t.n, frac(t.rel, t.n), frac(t.correct, t.n), frac(t.ok, t.n),
-                    frac(t.centred_rel, t.rel), frac(t.centred_not, t.n - t.rel));
+        all.Add(t);
+        char bin[32];
+        std::snprintf(bin, sizeof bin, "%.0f-%.0f", edges[b], edges[b + 1]);
+        row(variants[v].name, bin, t);
       }
+      row(variants[v].name, "all", all);
     }
   }
   return 0;
