@@ -4,6 +4,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "common/error.h"
+
 namespace verge::cli {
 namespace {
 std::multimap<std::string, RegisterFn>& Registry() {
@@ -22,6 +24,26 @@ Registrar::Registrar(const std::string& order_key, RegisterFn fn) { Registry().e
 
 void RegisterAll(CLI::App& app) {
   for (auto& [key, fn] : Registry()) fn(app);
+}
+
+void AddMatcherOption(CLI::App* cmd, std::string* value) {
+  cmd->add_option("--matcher", *value,
+                  "stereo matcher: fixed (the paper's fixed foveal cells) or dense (blocks re-centred per offset); "
+                  "default: the scenario's `matcher:` (dense when it has none)")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              ParseMatcherKind(text, "--matcher");
+              return std::string();
+            } catch (const InputError& e) {
+              return std::string(e.what());
+            }
+          },
+          "fixed|dense", "matcher"));
+}
+
+MatcherKind MatcherFlag(const std::string& value, MatcherKind fallback) {
+  return value.empty() ? fallback : ParseMatcherKind(value, "--matcher");
 }
 
 std::string SourceDir() {

@@ -53,6 +53,7 @@ Calibration RunCalibration(const Scenario& scenario, const CalibrationOptions& o
 
 struct CalArgs {
   std::string scenario, out = "out/calibrate";
+  std::string matcher;  // --matcher ("" = the scenario's)
   CalibrationOptions opt;
 };
 
@@ -60,12 +61,14 @@ Registrar reg_cal("calibrate", [](CLI::App& app) {
   auto a = std::make_shared<CalArgs>();
   auto* cmd = app.add_subcommand("calibrate", "Hand-calibrate Theta_m and Theta_s (paper 5.2) and tune the PD baseline");
   cmd->add_option("--scenario", a->scenario, "scenario YAML (default deploy/scenarios/textured.yaml: a calibration is made on a well-textured scene)");
+  AddMatcherOption(cmd, &a->matcher);
   cmd->add_option("--out", a->out, "output folder: calibration.yaml, calibration.csv")->capture_default_str();
   cmd->add_option("--runs", a->opt.runs, "reference scenes")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_option("--max-delta", a->opt.max_delta_deg, "largest increment (deg of total vergence)")->capture_default_str()->check(CLI::Range(0.5, 25.0));
   cmd->add_option("--seed", a->opt.seed, "seed")->capture_default_str();
   cmd->callback([a] {
-    const Scenario s = LoadScenario(a->scenario.empty() ? CalibrationScenarioPath() : a->scenario, DefaultTextureDir());
+    Scenario s = LoadScenario(a->scenario.empty() ? CalibrationScenarioPath() : a->scenario, DefaultTextureDir());
+    s.matcher = MatcherFlag(a->matcher, s.matcher);
     const Calibration cal = RunCalibration(s, a->opt, a->out);
     std::cout << "Theta_m: " << cal.baselines.theta_m.size() << " points, Theta_s: " << cal.baselines.theta_s.size()
               << " points, PD kp=" << cal.baselines.pd_kp << " kd=" << cal.baselines.pd_kd << " -> " << a->out
@@ -78,7 +81,8 @@ Registrar reg_cal("calibrate", [](CLI::App& app) {
 // else the one an earlier evaluation made in `out_dir`; else a new one, made
 // here (said on stderr and in the log) and written to `out_dir` for the next
 // call. Which one is used is always said.
-Calibration EvaluationCalibration(const std::string& given, const std::string& out_dir) {
+// Theta_m and Theta_s are maps of one matcher's p: a new calibration uses `matcher`.
+Calibration EvaluationCalibration(const std::string& given, const std::string& out_dir, MatcherKind matcher) {
   static auto log = log::Get("evaluate");
   std::string path = given, why = "--calibration";
   if (path.empty() && std::filesystem::exists("out/calibrate/calibration.yaml")) {
@@ -97,11 +101,14 @@ Calibration EvaluationCalibration(const std::string& given, const std::string& o
   std::cerr << "[evaluate] calibrating the baselines (no --calibration given, no out/calibrate/calibration.yaml); "
                "the calibration goes to "
             << out_dir << "/calibration.yaml and is reused by the next evaluation into " << out_dir << "\n";
-  return RunCalibration(LoadScenario(CalibrationScenarioPath(), DefaultTextureDir()), CalibrationOptions{}, out_dir);
+  Scenario cal_scenario = LoadScenario(CalibrationScenarioPath(), DefaultTextureDir());
+  cal_scenario.matcher = matcher;
+  return RunCalibration(cal_scenario, CalibrationOptions{}, out_dir);
 }
 
 struct EvalArgs {
   std::string scenario, qtable = "out/train/qtable.yaml", calibration, out = "out/evaluate";
+  std::string matcher;  // --matcher ("" = the scenario's)
   EvalOptions opt;
   std::string policies;
 };
@@ -121,8 +128,10 @@ void RunEvaluate(EvalArgs& a) {
     }
   }
   const std::string scenario_path = a.scenario.empty() ? DefaultScenarioPath() : a.scenario;
-  const Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
+  Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
+  scenario.matcher = MatcherFlag(a.matcher, scenario.matcher);
   const LearnerState learner = LoadLearnerState(a.qtable);
+  RequireMatcher(learner, scenario.matcher, a.qtable);
   const int K = learner.table.config().max_cycles;
   // Like `train --fresh`: a new profiles file replaces only a valid one, never
   // an unreadable one (issue 9); LoadProfiles throws InputError naming it.
@@ -134,7 +143,7 @@ void RunEvaluate(EvalArgs& a) {
   Baselines baselines;
   const bool needs_cal = std::any_of(a.opt.policies.begin(), a.opt.policies.end(),
                                      [](const std::string& p) { return p == "theta-m" || p == "theta-s" || p == "pd"; });
-  if (needs_cal) baselines = EvaluationCalibration(a.calibration, a.out).baselines;
+  if (needs_cal) baselines = EvaluationCalibration(a.calibration, a.out, scenario.matcher).baselines;
   Evaluator ev(scenario, DefaultRig(a.opt.seed), &learner.table, baselines, K);
   Progress progress("evaluate", "trials");
   const auto trials = ev.Run(a.opt, [&](int64_t d, int64_t t) { progress.Update(d, t); });
@@ -265,6 +274,7 @@ Registrar reg_eval("evaluate", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("evaluate", "Evaluate every policy on the same trials; write profiles and statistics (paper 5)");
   cmd->add_option("--scenario", a->scenario, "scenario YAML (default deploy/scenarios/default.yaml)");
   cmd->add_option("--qtable", a->qtable, "Q-table from verge train")->capture_default_str();
+  AddMatcherOption(cmd, &a->matcher);
   cmd->add_option("--calibration", a->calibration,
                   "calibration.yaml from verge calibrate (default: out/calibrate/calibration.yaml, else OUT/calibration.yaml "
                   "of an earlier evaluation, else one made now and written there)");
