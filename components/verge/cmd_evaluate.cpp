@@ -98,6 +98,7 @@ void RunEvaluate(EvalArgs& a) {
   const Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
   const LearnerState learner = LoadLearnerState(a.qtable);
   const int K = learner.table.config().max_cycles;
+  std::cerr << "[evaluate] " << a.qtable << ": " << learner.table.config().actions.Describe() << "\n";
   // Like `train --fresh`: a new profiles file replaces only a valid one, never
   // an unreadable one (issue 9); LoadProfiles throws InputError naming it.
   if (std::filesystem::exists(a.out + "/profiles.yaml")) LoadProfiles(a.out + "/profiles.yaml");

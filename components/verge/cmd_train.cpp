@@ -24,6 +24,7 @@ struct TrainArgs {
   std::string out = "out/train";
   int64_t trials = 9667;
   uint64_t seed = 1;
+  std::string actions = "paper";
   std::string exploration = "softmax";
   double min_alpha = 0.0;
   bool with_executed = false;
@@ -38,7 +39,12 @@ void RunTrain(const TrainArgs& a) {
   const std::string scenario_path = a.scenario.empty() ? DefaultScenarioPath() : a.scenario;
   const Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
 
-  LearningConfig cfg;
+  RigConfig rc;
+  rc.vergence_axis = DefaultRigAxis();
+  rc.seed = a.seed;
+  SimRig rig(scenario, rc);
+
+  LearningConfig cfg = LearningConfigForActions(a.actions, rig.head().camera().focal_px, "--actions");
   cfg.max_cycles = a.max_cycles;
   cfg.exploration = a.exploration == "softmax" ? LearningConfig::Exploration::kSoftmax
                                                 : LearningConfig::Exploration::kEpsilonGreedy;
@@ -59,11 +65,6 @@ void RunTrain(const TrainArgs& a) {
     LoadLearnerState(qpath);  // --fresh replaces only a valid table, never an unreadable one
   }
   state.scenario = scenario.name;
-
-  RigConfig rc;
-  rc.vergence_axis = DefaultRigAxis();
-  rc.seed = a.seed;
-  SimRig rig(scenario, rc);
   TrainOptions opt;
   opt.trials = a.trials;
   opt.seed = a.seed;
@@ -75,7 +76,8 @@ void RunTrain(const TrainArgs& a) {
   WriteLearningCurveCsv(a.out + "/learning_curve.csv", curve);
   WritePolicyCsv(a.out + "/policy.csv", state.table);
   std::cout << "trained " << curve.size() << " trials in " << progress.elapsed_s() << " s (scenario " << scenario.name
-            << ", " << scenario.hard_share() * 100 << " % hard); Q-table: " << qpath << "\n";
+            << ", " << scenario.hard_share() * 100 << " % hard, " << cfg.actions.Describe() << "); Q-table: " << qpath
+            << "\n";
 }
 
 Registrar reg("train", [](CLI::App& app) {
@@ -85,6 +87,9 @@ Registrar reg("train", [](CLI::App& app) {
   cmd->add_option("--out", a->out, "output folder: qtable.yaml, learning_curve.csv, policy.csv")->capture_default_str();
   cmd->add_option("--trials", a->trials, "training trials (the paper: 9667)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "seed of the trials")->capture_default_str();
+  cmd->add_option("--actions", a->actions,
+                  "action set: paper (steps 0.1..5 deg, section 4.1) or gain (gains 0..1.25 on 2 atan(|p|/f))")
+      ->capture_default_str();
   cmd->add_option("--exploration", a->exploration, "softmax (tau = 1000 * 0.99^k_s) or epsilon (10 % random)")->capture_default_str();
   cmd->add_option("--min-alpha", a->min_alpha, "fixed minimum step size (0: alpha = 1/k)")->capture_default_str();
   cmd->add_flag("--with-executed", a->with_executed, "state also holds the cycles already executed (paper 5.2)");

@@ -57,25 +57,26 @@ QTable WithMinAlpha(const QTable& table, double min_alpha) {
 Learned TrainAndEvaluate(const TrainConfig& t, const std::string& task) {
   Log()->warn("training trials={} then evaluating trials={} out={}", t.trials, t.eval_trials, t.out);
   const Scenario scenario = t.scenario.empty() ? ProceduralScenario(true) : LoadScenario(t.scenario, DefaultTextureDir());
-  LearningConfig lc;
-  lc.training_trials = static_cast<int>(t.trials);
-  lc.Validate("train");
-  std::filesystem::create_directories(t.out);
-  LearnerState state{QTable(lc)};
-  state.scenario = scenario.name;
   RigConfig rc;
   rc.vergence_axis = DefaultRigAxis();
   rc.seed = t.seed;
+  std::filesystem::create_directories(t.out);
+  std::unique_ptr<LearnerState> state;
   {
     SimRig rig(scenario, rc);
+    LearningConfig lc = LearningConfigForActions(t.actions, rig.head().camera().focal_px, "train.actions");
+    lc.training_trials = static_cast<int>(t.trials);
+    lc.Validate("train");
+    state = std::make_unique<LearnerState>(LearnerState{QTable(lc)});
+    state->scenario = scenario.name;
     TrainOptions opt;
     opt.trials = t.trials;
     opt.seed = t.seed;
     opt.checkpoint_path = t.out + "/qtable.yaml";  // atomic checkpoints, resumed if present
-    Trainer(rig, state, opt).Run();
+    Trainer(rig, *state, opt).Run();
   }
-  const int K = state.table.config().max_cycles;
-  Evaluator ev(scenario, rc, &state.table, Baselines{}, K);
+  const int K = state->table.config().max_cycles;
+  Evaluator ev(scenario, rc, &state->table, Baselines{}, K);
   EvalOptions eo;
   eo.trials = t.eval_trials;
   eo.threads = 2;
@@ -83,7 +84,7 @@ Learned TrainAndEvaluate(const TrainConfig& t, const std::string& task) {
   Learned out;
   out.profiles = ProfilesFromTrials(ev.Run(eo), task, K, UnixTimeNow());
   SaveProfiles(t.out + "/profiles.yaml", out.profiles);
-  out.learner = std::make_unique<LearnerState>(std::move(state));
+  out.learner = std::move(state);
   Log()->warn("trained: {}/qtable.yaml, {}/profiles.yaml", t.out, t.out);
   return out;
 }

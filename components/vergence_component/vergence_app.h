@@ -53,6 +53,7 @@ struct TrainConfig {
   int64_t trials = 9667;
   int64_t eval_trials = 2000;
   uint64_t seed = 1;
+  std::string actions = "paper";  // the action set learned: paper | gain (LearningConfigForActions)
   std::string out;       // qtable.yaml and profiles.yaml go here
 };
 

@@ -3,6 +3,7 @@
 
 #include "common/error.h"
 #include "common/yaml_util.h"
+#include "learning/q_learning.h"
 #include "dds/validate.h"
 #include "vergence_component/vergence_app.h"
 
@@ -73,12 +74,14 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
   c.profiles = ResolvePath(dir, YamlGet<std::string>(root, "profiles", path, std::string()));
   if (const auto t = root["train"]) {
     const std::string w = path + ": train";
-    RejectUnknownKeys(t, {"enabled", "scenario", "trials", "eval_trials", "seed", "out"}, w);
+    RejectUnknownKeys(t, {"enabled", "scenario", "trials", "eval_trials", "seed", "actions", "out"}, w);
     c.train.enabled = YamlGet<bool>(t, "enabled", w, false);
     c.train.scenario = ResolvePath(dir, YamlGet<std::string>(t, "scenario", w, std::string()));
     c.train.trials = YamlGet<int64_t>(t, "trials", w, c.train.trials);
     c.train.eval_trials = YamlGet<int64_t>(t, "eval_trials", w, c.train.eval_trials);
     c.train.seed = YamlGet<uint64_t>(t, "seed", w, c.train.seed);
+    c.train.actions = YamlGet<std::string>(t, "actions", w, c.train.actions);
+    ActionSetByName(c.train.actions, 1.0, w + ".actions");  // refuses an unknown name here
     c.train.out = ResolvePath(dir, YamlGet<std::string>(t, "out", w, std::string()));
   }
   if (const auto cam = root["camera"]) {

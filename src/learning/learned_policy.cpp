@@ -17,7 +17,7 @@ double GreedyQPolicy::Adjustment(const Observation& obs) {
   }
   const QState s = table_.MakeState(obs.p_px, obs.reliable, s_r, obs.executed);
   last_action_ = table_.GreedyAction(s);
-  return AdjustmentDirection(obs.p_px) * table_.config().actions_deg[static_cast<size_t>(last_action_)];
+  return AdjustmentDirection(obs.p_px) * table_.config().actions.Magnitude(last_action_, obs.p_px);
 }
 
 LearningPolicy::LearningPolicy(QTable& table, Explorer& explorer) : table_(table), explorer_(explorer) {}
@@ -28,7 +28,7 @@ double LearningPolicy::Adjustment(const Observation& obs) {
   table_.CountStateVisit(s);
   const int a = explorer_.Select(s);
   pending_ = Pending{s, a};
-  return AdjustmentDirection(obs.p_px) * table_.config().actions_deg[static_cast<size_t>(a)];
+  return AdjustmentDirection(obs.p_px) * table_.config().actions.Magnitude(a, obs.p_px);
 }
 
 void LearningPolicy::EndTrial(const Observation& final_obs, bool final_valid) {

@@ -12,6 +12,39 @@ namespace verge {
 
 PQuantizer PQuantizer::Default() { return PQuantizer{{0, 0.75, 1.5, 2.5, 4, 6, 9, 13, 18, 25, 34, 46}}; }
 
+PQuantizer PQuantizer::FineCentre() {
+  PQuantizer q = Default();
+  q.edges_px.insert(q.edges_px.begin() + 1, {0.25, 0.5});
+  return q;
+}
+
+ActionSet ActionSet::Paper() { return ActionSet{}; }
+
+ActionSet ActionSet::Gains(double focal_px) {
+  return ActionSet{Kind::kMapGains, {0.0, 0.25, 0.5, 0.75, 1.0, 1.25}, focal_px};
+}
+
+std::string ActionSet::name() const { return kind == Kind::kPaperSteps ? "paper" : "gain"; }
+
+double ActionSet::Magnitude(int a, double abs_p_px) const {
+  const double v = values[static_cast<size_t>(a)];
+  if (kind == Kind::kPaperSteps) return v;
+  return v * 2.0 * std::atan(std::abs(abs_p_px) / focal_px) * 180.0 / M_PI;
+}
+
+std::string ActionSet::Describe() const {
+  std::string list;
+  for (double v : values) list += fmt::format("{}{:g}", list.empty() ? "" : ", ", v);
+  if (kind == Kind::kPaperSteps) return fmt::format("action set 'paper' (steps [{}] deg)", list);
+  return fmt::format("action set 'gain' (gains [{}] on 2 atan(|p|/f), f = {:g} px)", list, focal_px);
+}
+
+ActionSet ActionSetByName(const std::string& name, double focal_px, const std::string& where) {
+  if (name == "paper") return ActionSet::Paper();
+  if (name == "gain") return ActionSet::Gains(focal_px);
+  throw InputError(where, "action set must be 'paper' or 'gain', got '" + name + "'");
+}
+
 int PQuantizer::Bin(double abs_p_px) const {
   const double v = std::abs(abs_p_px);
   auto it = std::upper_bound(edges_px.begin(), edges_px.end(), v);
@@ -25,9 +58,18 @@ std::string PQuantizer::Label(int bin) const {
 
 void LearningConfig::Validate(const std::string& where) const {
   if (max_cycles < 1 || max_cycles > 64) throw InputError(where, fmt::format("max_cycles must be 1..64, got {}", max_cycles));
-  if (actions_deg.empty() || actions_deg.size() > 32) throw InputError(where, "actions_deg must hold 1..32 actions");
-  for (double a : actions_deg) {
-    if (!(a > 0 && a <= 30)) throw InputError(where, fmt::format("action {:g} deg is not in (0, 30]", a));
+  const auto& av = actions.values;
+  if (av.empty() || av.size() > 32) throw InputError(where, "the action set must hold 1..32 actions");
+  for (double a : av) {
+    if (actions.kind == ActionSet::Kind::kPaperSteps && !(a > 0 && a <= 30)) {
+      throw InputError(where, fmt::format("action {:g} deg is not in (0, 30]", a));
+    }
+    if (actions.kind == ActionSet::Kind::kMapGains && !(a >= 0 && a <= 4)) {
+      throw InputError(where, fmt::format("gain {:g} is not in [0, 4]", a));
+    }
+  }
+  if (actions.kind == ActionSet::Kind::kMapGains && !(actions.focal_px > 0 && std::isfinite(actions.focal_px))) {
+    throw InputError(where, fmt::format("the gain actions need a focal length > 0 px, got {:g}", actions.focal_px));
   }
   const auto& e = quantizer.edges_px;
   if (e.empty() || e[0] != 0) throw InputError(where, "quantizer edges must start at 0");
@@ -38,6 +80,14 @@ void LearningConfig::Validate(const std::string& where) const {
   if (!(epsilon >= 0 && epsilon <= 1)) throw InputError(where, "epsilon must be in [0, 1]");
   if (!(min_alpha >= 0 && min_alpha <= 1)) throw InputError(where, "min_alpha must be in [0, 1]");
   if (shaping_trials_per_length < 0 || training_trials < 0) throw InputError(where, "trial counts must be >= 0");
+}
+
+LearningConfig LearningConfigForActions(const std::string& name, double focal_px, const std::string& where) {
+  LearningConfig c;
+  c.actions = ActionSetByName(name, focal_px, where);
+  if (c.actions.kind == ActionSet::Kind::kMapGains) c.quantizer = PQuantizer::FineCentre();
+  c.Validate(where);
+  return c;
 }
 
 QTable::QTable(LearningConfig config) : config_(std::move(config)) {

@@ -3,9 +3,10 @@
 // State s = <|p_px| quantised, neighbour bit p-bar, s_r> (optionally also the
 // number of cycles already executed: the paper's suggested improvement, end of
 // section 5.2). s_r in 0..K-1 is the number of cycles remaining after the
-// current one. Actions are magnitudes of change of the total vergence angle,
-// {0.1, 0.2, 0.5, 1, 2, 5} deg; the direction is sign(p_px) (see
-// AdjustmentDirection in vergence/policy.h). Reward -|p_px| at the end of a trial, 0 within it;
+// current one. Actions are magnitudes of change of the total vergence angle
+// (ActionSet): the paper's steps {0.1, 0.2, 0.5, 1, 2, 5} deg, or gains g on
+// the head's inverse map, g * 2 atan(|p_px| / f); the direction is sign(p_px)
+// (see AdjustmentDirection in vergence/policy.h). Reward -|p_px| at the end of a trial, 0 within it;
 // non-discounted update  dQ(s,a) = alpha [r + max_a' Q(s',a') - Q(s,a)],
 // alpha = 1/k(s,a) (optionally floored at a fixed minimum alpha).
 #pragma once
@@ -25,14 +26,48 @@ struct PQuantizer {
   // Default: fine near the fovea, where the paper's accuracy is decided (one
   // 0.1 deg action moves each image by ~0.54 px here), coarse in the periphery.
   static PQuantizer Default();
+  // Default() with its central bin [0, 0.75) split at 0.25 and 0.5 px: with
+  // the gain actions, whether to hold or to move is decided at the sub-pixel
+  // noise floor of p_px, inside the paper's central bin.
+  static PQuantizer FineCentre();
   int bins() const { return static_cast<int>(edges_px.size()); }
   int Bin(double abs_p_px) const;
   std::string Label(int bin) const;  // e.g. "[1,2)"
 };
 
+// What an action index commands: the magnitude |delta theta| (deg of total
+// vergence) of action a when the match says |p_px| (the direction is sign(p)).
+//  - kPaperSteps ("paper", section 4.1): values are fixed steps in degrees,
+//    |delta theta|_a = values[a], whatever |p|.
+//  - kMapGains ("gain"): values are dimensionless gains on the head's inverse
+//    map Theta_g(p) = 2 atan(|p_px| / f) (the vergence error that shows p px
+//    per image through a pinhole of focal length f px, docs/LEARNING.md):
+//    |delta theta|_a = values[a] * Theta_g(|p_px|) * 180 / pi. The policy
+//    learns how far to trust a measurement in each state and budget.
+struct ActionSet {
+  enum class Kind { kPaperSteps, kMapGains } kind = Kind::kPaperSteps;
+  std::vector<double> values{0.1, 0.2, 0.5, 1.0, 2.0, 5.0};  // steps (deg) or gains
+  double focal_px = 0.0;                                     // f of the inverse map (kMapGains only)
+
+  static ActionSet Paper();
+  // Gains {0, 0.25, 0.5, 0.75, 1, 1.25} on 2 atan(|p|/f) (docs/LEARNING.md says why).
+  static ActionSet Gains(double focal_px);
+  // "paper" or "gain" (the `--actions` / `actions:` names).
+  std::string name() const;
+  // |delta theta| in degrees of total vergence for action `a` at |p_px|.
+  double Magnitude(int a, double abs_p_px) const;
+  // "action set 'gain' (gains [0, 0.25, ...] on 2 atan(|p|/f), f = 620 px)".
+  std::string Describe() const;
+  bool operator==(const ActionSet&) const = default;
+};
+
+// The action set called `name` ("paper" or "gain"); `focal_px` is the
+// inverse map's f (used by "gain"). Throws InputError naming `where` otherwise.
+ActionSet ActionSetByName(const std::string& name, double focal_px, const std::string& where);
+
 struct LearningConfig {
   int max_cycles = 5;  // K: policies for budgets 1..K; s_r in 0..K-1
-  std::vector<double> actions_deg{0.1, 0.2, 0.5, 1.0, 2.0, 5.0};
+  ActionSet actions = ActionSet::Paper();
   PQuantizer quantizer = PQuantizer::Default();
   bool state_has_executed = false;  // the paper's suggested extra state variable
   enum class Exploration { kSoftmax, kEpsilonGreedy } exploration = Exploration::kSoftmax;
@@ -47,6 +82,11 @@ struct LearningConfig {
   void Validate(const std::string& where) const;
 };
 
+// The default learning configuration with the action set called `name`
+// ("paper": the paper's steps and bins; "gain": ActionSet::Gains(focal_px)
+// with PQuantizer::FineCentre()). Throws InputError naming `where`.
+LearningConfig LearningConfigForActions(const std::string& name, double focal_px, const std::string& where);
+
 struct QState {
   int p_bin = 0;
   bool neighbours = false;  // p and p' adjacent (the reliability bit)
@@ -60,7 +100,7 @@ class QTable {
   explicit QTable(LearningConfig config);
 
   const LearningConfig& config() const { return config_; }
-  int num_actions() const { return static_cast<int>(config_.actions_deg.size()); }
+  int num_actions() const { return static_cast<int>(config_.actions.values.size()); }
   size_t num_states() const { return visits_s_.size(); }
 
   QState MakeState(double p_px, bool neighbours, int s_r, int executed) const;

@@ -60,7 +60,14 @@ void SaveLearnerState(const std::string& path, const LearnerState& st) {
   const LearningConfig& c = st.table.config();
   std::string b;
   b += fmt::format("max_cycles: {}\n", c.max_cycles);
-  b += "actions_deg: " + FlowList(c.actions_deg) + "\n";
+  b += "action_set: " + c.actions.name() + "\n";
+  if (c.actions.kind == ActionSet::Kind::kPaperSteps) {
+    b += "actions_deg: " + FlowList(c.actions.values) + "\n";
+  } else {  // everything the action needs: gains and the inverse map's parameter
+    b += "action_gains: " + FlowList(c.actions.values) + "\n";
+    b += "action_map: geometric\n";
+    b += fmt::format("action_map_focal_px: {:.17g}\n", c.actions.focal_px);
+  }
   b += "p_edges_px: " + FlowList(c.quantizer.edges_px) + "\n";
   b += fmt::format("state_has_executed: {}\n", c.state_has_executed);
   b += fmt::format("exploration: {}\n", c.exploration == LearningConfig::Exploration::kSoftmax ? "softmax" : "epsilon");
@@ -81,10 +88,22 @@ LearnerState LoadLearnerState(const std::string& path) {
   const YAML::Node doc = ReadChecksummedYaml(path, "verge-qtable", kQTableFileVersion);
   LearningConfig c;
   c.max_cycles = YamlGet<int>(doc, "max_cycles", path);
-  const YAML::Node acts = doc["actions_deg"];
+  // Files without `action_set` predate the gain actions: the paper's steps.
+  const std::string action_set = YamlGet<std::string>(doc, "action_set", path, std::string("paper"));
+  if (action_set != "paper" && action_set != "gain") {
+    throw InputError(path, "action_set must be 'paper' or 'gain', got '" + action_set + "'");
+  }
+  const std::string acts_key = action_set == "paper" ? "actions_deg" : "action_gains";
+  const YAML::Node acts = doc[acts_key];
   const YAML::Node edges = doc["p_edges_px"];
-  if (!acts || !acts.IsSequence() || !edges || !edges.IsSequence()) throw InputError(path, "missing actions_deg or p_edges_px");
-  c.actions_deg = ReadList<double>(doc, "actions_deg", path, acts.size());
+  if (!acts || !acts.IsSequence() || !edges || !edges.IsSequence()) throw InputError(path, "missing " + acts_key + " or p_edges_px");
+  c.actions.values = ReadList<double>(doc, acts_key, path, acts.size());
+  if (action_set == "gain") {
+    c.actions.kind = ActionSet::Kind::kMapGains;
+    const std::string map = YamlGet<std::string>(doc, "action_map", path);
+    if (map != "geometric") throw InputError(path, "action_map must be 'geometric', got '" + map + "'");
+    c.actions.focal_px = YamlGet<double>(doc, "action_map_focal_px", path);
+  }
   c.quantizer.edges_px = ReadList<double>(doc, "p_edges_px", path, edges.size());
   c.state_has_executed = YamlGet<bool>(doc, "state_has_executed", path);
   const std::string expl = YamlGet<std::string>(doc, "exploration", path);
@@ -124,7 +143,10 @@ void RequireCompatible(const LearningConfig& file, const LearningConfig& wanted,
     throw InputError(path, "was made with a different " + what + " than requested; refusing to mix (use another output file)");
   };
   if (file.max_cycles != wanted.max_cycles) fail(fmt::format("K ({} vs {})", file.max_cycles, wanted.max_cycles));
-  if (file.actions_deg != wanted.actions_deg) fail("action set");
+  if (!(file.actions == wanted.actions)) {
+    throw InputError(path, "holds " + file.actions.Describe() + ", but " + wanted.actions.Describe() +
+                               " was requested; refusing to mix (use another output file, or the file's action set)");
+  }
   if (file.quantizer.edges_px != wanted.quantizer.edges_px) fail("|p| quantisation");
   if (file.state_has_executed != wanted.state_has_executed) fail("state layout (cycles-executed variable)");
 }

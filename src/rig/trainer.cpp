@@ -77,7 +77,7 @@ void WriteLearningCurveCsv(const std::string& path, const std::vector<CurvePoint
 void WritePolicyCsv(const std::string& path, const QTable& table) {
   const auto& cfg = table.config();
   const auto& e = cfg.quantizer.edges_px;
-  std::string out = "p_bin,p_mid_px,neighbours,s_r,action_deg,q,visits\n";
+  std::string out = "p_bin,p_mid_px,neighbours,s_r,action_deg,q,visits,action\n";
   for (int b = 0; b < cfg.quantizer.bins(); ++b) {
     const double mid = (b + 1 < static_cast<int>(e.size())) ? 0.5 * (e[b] + e[b + 1]) : e[b] * 1.2;
     for (int nb = 0; nb < 2; ++nb) {
@@ -86,8 +86,8 @@ void WritePolicyCsv(const std::string& path, const QTable& table) {
         const int a = table.GreedyAction(s);
         uint32_t visits = 0;
         for (int i = 0; i < table.num_actions(); ++i) visits += table.visits(s, i);
-        out += fmt::format("{},{:.3f},{},{},{:g},{:.4f},{}\n", b, mid, nb, s_r, cfg.actions_deg[static_cast<size_t>(a)],
-                           table.q(s, a), visits);
+        out += fmt::format("{},{:.3f},{},{},{:.4g},{:.4f},{},{:g}\n", b, mid, nb, s_r, cfg.actions.Magnitude(a, mid),
+                           table.q(s, a), visits, cfg.actions.values[static_cast<size_t>(a)]);
       }
     }
   }

@@ -54,7 +54,8 @@ class Trainer {
 // of the last 100 trials of the same length). Written atomically.
 void WriteLearningCurveCsv(const std::string& path, const std::vector<CurvePoint>& curve);
 // policy.csv: the greedy policy surface (Figure 11): p_bin, p_mid_px,
-// neighbours, s_r, action_deg, q, visits.
+// neighbours, s_r, action_deg (|delta theta| at p_mid_px), q, visits, action
+// (the chosen step in deg or gain, by the table's action set).
 void WritePolicyCsv(const std::string& path, const QTable& table);
 
 }  // namespace verge

@@ -4,6 +4,7 @@
 #include <map>
 #include <numeric>
 
+#include "common/error.h"
 #include "learning/q_learning.h"
 #include "vergence/policy.h"
 
@@ -116,12 +117,62 @@ TEST(EpsilonGreedy, TenPercentRandom) {
   EXPECT_NEAR(greedy / double(n), 0.9 + 0.1 / 6, 0.01);
 }
 
+TEST(ActionSet, PaperStepsAreFixedWhateverP) {
+  const ActionSet a = ActionSet::Paper();
+  EXPECT_EQ(a.name(), "paper");
+  EXPECT_EQ(a.values, (std::vector<double>{0.1, 0.2, 0.5, 1, 2, 5}));
+  for (double p : {0.0, 0.3, 7.0, 60.0}) {
+    for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(a.Magnitude(i, p), a.values[static_cast<size_t>(i)]);
+  }
+}
+
+TEST(ActionSet, GainsScaleTheGeometricInverseMap) {
+  const double f = 620.0;
+  const ActionSet a = ActionSet::Gains(f);
+  EXPECT_EQ(a.name(), "gain");
+  EXPECT_EQ(a.values, (std::vector<double>{0, 0.25, 0.5, 0.75, 1, 1.25}));
+  // g * 2 atan(|p| / f) in degrees, symmetric in p.
+  for (double p : {0.0, 0.2, 3.5, -3.5, 40.0}) {
+    for (int i = 0; i < 6; ++i) {
+      const double want = a.values[static_cast<size_t>(i)] * 2.0 * std::atan(std::abs(p) / f) * 180.0 / M_PI;
+      EXPECT_NEAR(a.Magnitude(i, p), want, 1e-12) << "p " << p << " action " << i;
+    }
+  }
+  // Gain 1 at p = f tan(1 deg) px is a 2 deg vergence change; gain 0 holds.
+  EXPECT_NEAR(a.Magnitude(4, f * std::tan(M_PI / 180.0)), 2.0, 1e-12);
+  EXPECT_EQ(a.Magnitude(0, 30.0), 0.0);
+  // One cycle can now answer an error of 3.5 deg with 3.5 deg (the paper's steps: 2 or 5).
+  EXPECT_NEAR(a.Magnitude(4, f * std::tan(1.75 * M_PI / 180.0)), 3.5, 1e-12);
+}
+
+TEST(ActionSet, ByNameAndItsQuantiser) {
+  EXPECT_EQ(LearningConfigForActions("paper", 620, "t").actions, ActionSet::Paper());
+  EXPECT_EQ(LearningConfigForActions("paper", 620, "t").quantizer.edges_px, PQuantizer::Default().edges_px);
+  const LearningConfig g = LearningConfigForActions("gain", 620, "t");
+  EXPECT_EQ(g.actions, ActionSet::Gains(620));
+  EXPECT_EQ(g.quantizer.edges_px,
+            (std::vector<double>{0, 0.25, 0.5, 0.75, 1.5, 2.5, 4, 6, 9, 13, 18, 25, 34, 46}));
+  EXPECT_EQ(g.quantizer.Bin(0.3), 1);
+  try {
+    LearningConfigForActions("finer", 620, "--actions");
+    ADD_FAILURE() << "accepted an unknown action set";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--actions"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'finer'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(LearningConfigForActions("gain", 0, "t"), InputError);  // the map needs f > 0
+}
+
 TEST(LearningConfig, InvalidConfigurationsAreRejected) {
   LearningConfig c;
   c.max_cycles = 0;
   EXPECT_ANY_THROW(QTable{c});
   c = LearningConfig{};
-  c.actions_deg = {0.1, -1};
+  c.actions.values = {0.1, -1};
+  EXPECT_ANY_THROW(QTable{c});
+  c = LearningConfig{};
+  c.actions = ActionSet::Gains(620);
+  c.actions.values = {0, -0.5};
   EXPECT_ANY_THROW(QTable{c});
   c = LearningConfig{};
   c.quantizer.edges_px = {0, 2, 1};

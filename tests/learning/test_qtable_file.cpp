@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "common/atomic_file.h"
+#include "common/checksummed_file.h"
 #include "common/error.h"
 #include "learning/qtable_file.h"
 
@@ -19,8 +20,8 @@ class QTableFile : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  LearnerState MakeState() {
-    LearnerState st{QTable(LearningConfig{})};
+  LearnerState MakeState(const LearningConfig& config = LearningConfig{}) {
+    LearnerState st{QTable(config)};
     Explorer e(st.table, 5);
     for (int i = 0; i < 200; ++i) {
       const QState s = st.table.MakeState(i % 40, i % 3 == 0, i % 5, 0);
@@ -56,6 +57,57 @@ TEST_F(QTableFile, RoundTripIsExact) {
   for (int i = 0; i < 50; ++i) EXPECT_EQ(e1.Select(s), e2.Select(s));
 }
 
+TEST_F(QTableFile, GainActionSetRoundTripsWithItsMap) {
+  const LearningConfig cfg = LearningConfigForActions("gain", 612.5, "test");
+  const LearnerState a = MakeState(cfg);
+  SaveLearnerState(path_, a);
+  const std::string text = ReadFile(path_);
+  EXPECT_NE(text.find("action_set: gain\n"), std::string::npos) << text.substr(0, 400);
+  EXPECT_NE(text.find("action_map_focal_px: 612.5\n"), std::string::npos);
+  const LearnerState b = LoadLearnerState(path_);
+  EXPECT_EQ(b.table.config().actions, cfg.actions);
+  EXPECT_EQ(b.table.config().quantizer.edges_px, cfg.quantizer.edges_px);
+  EXPECT_EQ(b.table.raw_q(), a.table.raw_q());
+  // The loaded table commands exactly what the saved one does.
+  for (double p : {0.1, 0.4, 2.0, 33.0}) {
+    for (int i = 0; i < b.table.num_actions(); ++i) {
+      EXPECT_EQ(b.table.config().actions.Magnitude(i, p), a.table.config().actions.Magnitude(i, p));
+    }
+  }
+  // The paper's set round-trips too, and is what a file without action_set means.
+  SaveLearnerState(path_, MakeState());
+  EXPECT_EQ(LoadLearnerState(path_).table.config().actions, ActionSet::Paper());
+}
+
+TEST_F(QTableFile, GainFileWithABadMapIsRefused) {
+  SaveLearnerState(path_, MakeState(LearningConfigForActions("gain", 620, "test")));
+  std::string body = ReadFile(path_);
+  body = body.substr(0, body.rfind("crc32:"));
+  auto reseal = [&](const std::string& from, const std::string& to) {
+    std::string b = body;
+    b.replace(b.find(from), from.size(), to);
+    b = b.substr(b.find('\n') + 1);  // WriteChecksummedYaml writes the header again
+    b = b.substr(b.find('\n') + 1);
+    WriteChecksummedYaml(path_, "verge-qtable", kQTableFileVersion, b);
+  };
+  auto expect_refused = [&](const std::string& needle) {
+    try {
+      LoadLearnerState(path_);
+      ADD_FAILURE() << "accepted: " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  reseal("action_map_focal_px: 620", "action_map_focal_px: -3");
+  expect_refused("focal length > 0 px, got -3");
+  reseal("action_map: geometric", "action_map: table");
+  expect_refused("action_map must be 'geometric', got 'table'");
+  reseal("action_set: gain", "action_set: finer");
+  expect_refused("action_set must be 'paper' or 'gain', got 'finer'");
+  reseal("action_gains: [0, 0.25", "action_gains: [-1, 0.25");
+  expect_refused("gain -1 is not in [0, 4]");
+}
+
 TEST_F(QTableFile, TruncatedCorruptAndForeignFilesAreRefusedAndKept) {
   SaveLearnerState(path_, MakeState());
   const std::string good = ReadFile(path_);
@@ -83,9 +135,23 @@ TEST_F(QTableFile, MismatchedConfigurationIsRefused) {
   other.max_cycles = 7;
   EXPECT_THROW(RequireCompatible(LearningConfig{}, other, path_), InputError);
   other = LearningConfig{};
-  other.actions_deg = {0.5, 1.0};
+  other.actions.values = {0.5, 1.0};
   EXPECT_THROW(RequireCompatible(LearningConfig{}, other, path_), InputError);
   EXPECT_NO_THROW(RequireCompatible(LearningConfig{}, LearningConfig{}, path_));
+  // The file's action set against the one asked for: the message names the file and both sets.
+  const LearningConfig gain = LearningConfigForActions("gain", 620, "test");
+  try {
+    RequireCompatible(gain, LearningConfigForActions("paper", 620, "test"), path_);
+    ADD_FAILURE() << "a gain table was accepted for the paper's action set";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path_), std::string::npos) << m;
+    EXPECT_NE(m.find("action set 'gain'"), std::string::npos) << m;
+    EXPECT_NE(m.find("action set 'paper'"), std::string::npos) << m;
+  }
+  LearningConfig other_f = LearningConfigForActions("gain", 600, "test");
+  EXPECT_THROW(RequireCompatible(gain, other_f, path_), InputError);  // same gains, another map
+  EXPECT_NO_THROW(RequireCompatible(gain, LearningConfigForActions("gain", 620, "test"), path_));
 }
 
 }  // namespace

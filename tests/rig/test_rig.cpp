@@ -113,6 +113,54 @@ TEST(Rig, ShortTrainingHalvesTheErrorOfARandomPolicy) {
   EXPECT_LT(sum_greedy / n, 0.5 * sum_random / n) << "greedy " << sum_greedy / n << " px, random " << sum_random / n;
 }
 
+// An action of `actions` in the direction of sign(p): always `fixed`, or uniformly random if fixed < 0.
+struct ActionSetPolicy : VergencePolicy {
+  ActionSetPolicy(ActionSet a, int fixed_action, uint64_t seed) : actions(std::move(a)), fixed(fixed_action), rng(seed) {}
+  std::string name() const override { return "action-set"; }
+  double Adjustment(const Observation& o) override {
+    const int n = static_cast<int>(actions.values.size());
+    const int a = fixed >= 0 ? fixed : std::uniform_int_distribution<int>(0, n - 1)(rng);
+    return AdjustmentDirection(o.p_px) * actions.Magnitude(a, o.p_px);
+  }
+  ActionSet actions;
+  int fixed;
+  std::mt19937_64 rng;
+};
+
+TEST(Rig, ShortTrainingWithGainActionsBeatsHoldingAndRandomGains) {
+  const Scenario sc = ProceduralScenario(false);
+  SimRig rig(sc, TestRig(7));
+  LearningConfig cfg = LearningConfigForActions("gain", rig.head().camera().focal_px, "test");
+  cfg.max_cycles = 1;
+  cfg.shaping_trials_per_length = 600;
+  LearnerState state{QTable(cfg)};
+  TrainOptions opt;
+  opt.trials = 600;
+  opt.seed = 11;
+  Trainer(rig, state, opt).Run();
+
+  GreedyQPolicy greedy(state.table, GreedyQPolicy::Mode::kSpecialised, 0, "specialised");
+  ActionSetPolicy hold(cfg.actions, 0, 1), random(cfg.actions, -1, 5);
+  std::vector<double> g, h, r;
+  for (int i = 0; i < 150; ++i) {
+    const uint64_t seed = TrialSeed(99, i);
+    g.push_back(std::abs(RunTrial(rig, greedy, "specialised", 1, seed).final_p_px));
+    h.push_back(std::abs(RunTrial(rig, hold, "hold", 1, seed).final_p_px));
+    r.push_back(std::abs(RunTrial(rig, random, "random", 1, seed).final_p_px));
+  }
+  const double mg = Quantile(g, 0.5), mh = Quantile(h, 0.5), mr = Quantile(r, 0.5);
+  EXPECT_LT(mg, 0.5 * mr) << "median final |p|: greedy " << mg << " px, random gains " << mr << " px, hold " << mh;
+  EXPECT_LT(mg, 0.2 * mh) << "median final |p|: greedy " << mg << " px, hold " << mh << " px";
+  // Away from the centre, with one cycle, the learned policy trusts a reliable
+  // measurement: gain >= 0.75 in every well-visited reliable bin from 4 px out.
+  const PQuantizer& q = cfg.quantizer;
+  for (int b = q.Bin(4.0); b < q.bins(); ++b) {
+    const QState s{b, true, 0, 0};
+    if (state.table.state_visits(s) < 30) continue;
+    EXPECT_GE(cfg.actions.values[static_cast<size_t>(state.table.GreedyAction(s))], 0.75) << q.Label(b);
+  }
+}
+
 TEST(Rig, CheckpointResumesExactlyWhereItStopped) {
   const std::string path = (std::filesystem::temp_directory_path() / "verge_rig_ckpt.yaml").string();
   const Scenario sc = ProceduralScenario(false);
