@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   component::BlockProcessSignals();
   CLI::App app{"vergence_component: executes granted budgets of vergence cycles and publishes its profiles"};
   std::string config_path = std::string(VERGE_SOURCE_DIR) + "/deploy/config/vergence_component.yaml";
-  std::optional<std::string> task, bus, qtable, profiles, camera, log_level, train_out, train_scenario;
+  std::optional<std::string> task, bus, qtable, profiles, camera, log_level, train_out, train_scenario, train_actions;
   std::vector<std::string> axes;
   std::optional<double> time_scale;
   std::optional<int> domain, realtime_priority;
@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--eval-trials", eval_trials, "evaluation trials per policy with --train");
   app.add_option("--train-out", train_out, "folder for the trained qtable.yaml and profiles.yaml");
   app.add_option("--train-scenario", train_scenario, "scenario for --train (default: the procedural one)");
+  app.add_option("--train-actions", train_actions, "action set learned with --train: paper (default) or gain");
   app.add_flag("--online-learning", online, "keep learning from the executed grants (off by default)");
   app.add_option("--camera", camera, "dds (StereoFrame topic) or video (camera.video in the configuration)");
   app.add_option("--time-scale", time_scale, "run this many times faster than real time (default 1)");
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
     if (eval_trials) c.train.eval_trials = *eval_trials;
     if (train_out) c.train.out = *train_out;
     if (train_scenario) c.train.scenario = *train_scenario;
+    if (train_actions) c.train.actions = *train_actions;
     if (online) c.online.enabled = true;
     if (camera) c.camera_source = *camera;
     if (time_scale) c.time_scale = *time_scale;

@@ -44,6 +44,7 @@ void ValidateVergenceConfig(const VergenceConfig& c, const std::string& where) {
   RequireInRange(c.executor.tick_period_s, 0.01, 60.0, where + ": executor.tick_period_s");
   RequireInRange(c.executor.move_timeout_s, 0.01, 60.0, where + ": executor.move_timeout_s");
   RequireInRange(c.executor.frame_timeout_s, 0.01, 10.0, where + ": camera.frame_timeout_s");
+  ActionSetByName(c.train.actions, 1.0, where + ": train.actions");  // an unknown name is refused here
   RequireInRange(c.online.min_alpha, 0.0, 1.0, where + ": online_learning.min_alpha");
   RequireInRange(c.online.checkpoint_every, 1, 1e6, where + ": online_learning.checkpoint_every");
   RequireInRange(c.online.window, 1, 1e6, where + ": online_learning.window");
@@ -81,7 +82,6 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
     c.train.eval_trials = YamlGet<int64_t>(t, "eval_trials", w, c.train.eval_trials);
     c.train.seed = YamlGet<uint64_t>(t, "seed", w, c.train.seed);
     c.train.actions = YamlGet<std::string>(t, "actions", w, c.train.actions);
-    ActionSetByName(c.train.actions, 1.0, w + ".actions");  // refuses an unknown name here
     c.train.out = ResolvePath(dir, YamlGet<std::string>(t, "out", w, std::string()));
   }
   if (const auto cam = root["camera"]) {

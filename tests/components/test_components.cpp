@@ -12,6 +12,7 @@
 #include "component_test_util.h"
 #include "learning/qtable_file.h"
 #include "profiles/profile_file.h"
+#include "vergence/policy.h"
 
 namespace verge::testing {
 namespace {
@@ -29,7 +30,7 @@ class Components : public ::testing::Test {
     sim_bus_ = "udp:127.0.0.1:" + std::to_string(port) + ":" + std::to_string(port + 1);
     comp_bus_ = "udp:127.0.0.1:" + std::to_string(port + 1) + ":" + std::to_string(port);
     ::setenv("VERGE_DDS_DOMAIN", std::to_string(domain_).c_str(), 1);
-    learned_ = COMPONENTS_LEARNED_DIR;
+    learned_ = served_ = COMPONENTS_LEARNED_DIR;
     ASSERT_TRUE(EnsureLearnedFiles(learned_.string(), (dir_ / "train.log").string())) << "training did not finish";
   }
   void TearDown() override {
@@ -56,8 +57,8 @@ class Components : public ::testing::Test {
     head_ = std::make_unique<Child>(h, (dir_ / "sim_head.log").string());
     std::vector<std::string> c = {Bin("vergence_component"), "--bus", comp_bus_, "--domain", std::to_string(domain_),
                                   "--task", task_, "--time-scale", scale, "--qtable",
-                                  (learned_ / "qtable.yaml").string(), "--profiles",
-                                  (learned_ / "profiles.yaml").string(), "--log-level", "debug"};
+                                  (served_ / "qtable.yaml").string(), "--profiles",
+                                  (served_ / "profiles.yaml").string(), "--log-level", "debug"};
     c.insert(c.end(), comp_args.begin(), comp_args.end());
     component_ = std::make_unique<Child>(c, (dir_ / "vergence.log").string());
   }
@@ -105,6 +106,7 @@ class Components : public ::testing::Test {
 
   int domain_ = 0;
   fs::path dir_, learned_;
+  fs::path served_;  // the folder whose qtable.yaml and profiles.yaml Start() serves (default learned_)
   std::string task_, sim_bus_, comp_bus_;
   std::unique_ptr<Child> head_, component_;
 };
@@ -175,6 +177,37 @@ TEST_F(Components, GrantOfKCyclesGivesOneOutcomeAndTelemetryPerCycle) {
   EXPECT_EQ(peer.OutcomesOf(3).size(), 1u);
   EXPECT_EQ(peer.OutcomesOf(8).size(), 1u);
   EXPECT_EQ(peer.TelemetryOf(8).size(), 5u);
+}
+
+// A Q-table of the gain action set, served: every executed cycle commands
+// exactly what the file's greedy policy says for its observation,
+// sign(p) * g * 2 atan(|p| / f) with the file's gains and f.
+TEST_F(Components, ServesAGainTableWithTheFilesActions) {
+  served_ = dir_ / "gain";
+  Child train({Bin("vergence_component"), "--train-only", "--train-trials", "300", "--eval-trials", "20",
+               "--train-actions", "gain", "--train-out", served_.string(), "--task", "vergence"},
+              (dir_ / "train_gain.log").string());
+  ASSERT_TRUE(WaitUntil([&] { return !train.Running(); }, 300.0));
+  const LearnerState gain = LoadLearnerState((served_ / "qtable.yaml").string());
+  const ActionSet& actions = gain.table.config().actions;
+  ASSERT_EQ(actions.kind, ActionSet::Kind::kMapGains);
+  Start(4.0);
+  SchedulerPeer peer(domain_);
+  WaitForService(peer);
+  const int k = 4;
+  ASSERT_TRUE(peer.grants().Write(SchedulerPeer::MakeGrant(task_, 1, k)));
+  ASSERT_EQ(AwaitOutcome(peer, 1).size(), 1u);
+  ASSERT_TRUE(WaitUntil([&] { return peer.TelemetryOf(1).size() >= static_cast<size_t>(k); }, 5.0));
+  int checked = 0;
+  for (const auto& t : peer.TelemetryOf(1)) {
+    if (t.dropped() || !t.match_valid()) continue;
+    const bool reliable = std::abs(t.p_col() - t.p2_col()) == 1;
+    const QState s = gain.table.MakeState(t.p_px(), reliable, k - 1 - t.cycle_index(), 0);
+    const double want = AdjustmentDirection(t.p_px()) * actions.Magnitude(gain.table.GreedyAction(s), t.p_px());
+    EXPECT_NEAR(t.action_deg(), want, 1e-9) << "cycle " << t.cycle_index() << " p " << t.p_px();
+    ++checked;
+  }
+  EXPECT_GE(checked, 1);
 }
 
 TEST_F(Components, ShortenedGrantStopsEarly) {
@@ -481,6 +514,7 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
        "missing.yaml"},
       {{Bin("vergence_component"), "--camera", "webcam"}, "camera.source"},
       {{Bin("vergence_component"), "--realtime-priority", "120"}, "realtime.priority"},
+      {{Bin("vergence_component"), "--train-only", "--train-actions", "finer"}, "train.actions"},
       {{Bin("vergence_component"), "--config", (dir / "bad_rt.yaml").string()}, "realtime"},
       // Every process main (RunMain) and the shared head keys.
       {{Bin("sim_head"), "--config", (dir / "bad_axes.yaml").string()}, "'axes' must be a list of files"},
