@@ -25,6 +25,7 @@ struct TrainArgs {
   std::string out = "out/train";
   int64_t trials = 9667;
   uint64_t seed = 1;
+  std::string actions = "paper";
   std::string exploration = "softmax";
   double min_alpha = 0.0;
   bool with_executed = false;
@@ -40,7 +41,12 @@ void RunTrain(const TrainArgs& a) {
   Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
   scenario.matcher = cli::MatcherFlag(a.matcher, scenario.matcher);
 
-  LearningConfig cfg;
+  RigConfig rc;
+  rc.vergence_axis = DefaultRigAxis();
+  rc.seed = a.seed;
+  SimRig rig(scenario, rc);
+
+  LearningConfig cfg = LearningConfigForActions(a.actions, rig.head().camera().focal_px, "--actions");
   cfg.max_cycles = a.max_cycles;
   cfg.exploration = a.exploration == "softmax" ? LearningConfig::Exploration::kSoftmax
                                                 : LearningConfig::Exploration::kEpsilonGreedy;
@@ -63,11 +69,6 @@ void RunTrain(const TrainArgs& a) {
   }
   state.scenario = scenario.name;
   state.matcher = scenario.matcher;
-
-  RigConfig rc;
-  rc.vergence_axis = DefaultRigAxis();
-  rc.seed = a.seed;
-  SimRig rig(scenario, rc);
   TrainOptions opt;
   opt.trials = a.trials;
   opt.seed = a.seed;
@@ -79,7 +80,8 @@ void RunTrain(const TrainArgs& a) {
   WriteLearningCurveCsv(a.out + "/learning_curve.csv", curve);
   WritePolicyCsv(a.out + "/policy.csv", state.table);
   std::cout << "trained " << curve.size() << " trials in " << progress.elapsed_s() << " s (scenario " << scenario.name
-            << ", " << scenario.hard_share() * 100 << " % hard); Q-table: " << qpath << "\n";
+            << ", " << scenario.hard_share() * 100 << " % hard, " << cfg.actions.Describe() << "); Q-table: " << qpath
+            << "\n";
 }
 
 Registrar reg("train", [](CLI::App& app) {
@@ -90,6 +92,9 @@ Registrar reg("train", [](CLI::App& app) {
   cmd->add_option("--out", a->out, "output folder: qtable.yaml, learning_curve.csv, policy.csv")->capture_default_str();
   cmd->add_option("--trials", a->trials, "training trials (the paper: 9667)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "seed of the trials")->capture_default_str();
+  cmd->add_option("--actions", a->actions,
+                  "action set: paper (steps 0.1..5 deg, section 4.1) or gain (gains 0..1.25 on 2 atan(|p|/f))")
+      ->capture_default_str();
   cmd->add_option("--exploration", a->exploration, "softmax (tau = 1000 * 0.99^k_s) or epsilon (10 % random)")->capture_default_str();
   cmd->add_option("--min-alpha", a->min_alpha, "fixed minimum step size (0: alpha = 1/k)")->capture_default_str();
   cmd->add_flag("--with-executed", a->with_executed, "state also holds the cycles already executed (paper 5.2)");
