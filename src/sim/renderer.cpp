@@ -139,7 +139,7 @@ void StereoRenderer::RenderDepthPhotoEye(const Scene& scene, const HeadPose& pos
   SetUpSensor(scene, eye, true, lut16);
   for (int v = 0; v < out->rows; ++v) {
     uint8_t* dst = out->ptr<uint8_t>(v);
-    const int32_t* noise = noise16_.data() + (NextRandom() % kNoiseTableSize);
+    const int32_t* noise = noise16_->data() + (NextRandom() % kNoiseTableSize);
     for (int u = 0; u < out->cols; ++u) dst[u] = uint8_t(std::min(255, std::max(0, (lut16[dst[u]] + noise[u]) >> 4)));
   }
 }
