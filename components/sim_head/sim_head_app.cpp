@@ -98,6 +98,14 @@ SimHeadApp::SimHeadApp(SimHeadConfig config)
     log->info("drive axis={} node=0x{:02x} file={}", axis.name, axis.node_id, file);
   }
   if (!vergence_) throw InputError("axes", "no axis named 'vergence' among the axis files");
+  if (scenario_ && (pan_ || tilt_)) {
+    for (const auto& c : scenario_->classes) {
+      if (c.depth_photo)
+        throw InputError(config_.scenario, "class '" + c.label +
+                                               "' (a photo pair) is rendered exactly only at pan = tilt = 0, and the "
+                                               "head has pan/tilt axes: remove the class or the axes");
+    }
+  }
   bridge_port_ = hub_->Connect();
   transport_ = can::MakeBus(*loop_, config_.bus);
   bridge_ = std::make_unique<can::BusBridge>(*bridge_port_, *transport_);
@@ -139,7 +147,19 @@ void SimHeadApp::NextScene() {
   std::optional<double> distance;
   if (scenario_) {
     const int c = scenario_->DrawClass(rng_);
-    spec = scenario_->classes[static_cast<size_t>(c)].spec;
+    const ScenarioClass& cls = scenario_->classes[static_cast<size_t>(c)];
+    // Scenes with depth: drawn whole (the distance is the first surface on the gaze axis).
+    if (cls.clutter || cls.depth_photo) {
+      scene_ = std::make_shared<const Scene>(
+          cls.clutter ? DrawClutterScene(MakeClutterTextures(cls.spec, *cls.clutter, cls.photos, int(rng_() % 1024), rng_),
+                                         *cls.clutter, rng_)
+                      : DrawRealDepthScene(cls.spec, cls.depth_photo, *cls.real_depth, rng_));
+      ++scene_changes_;
+      log->info("scene name={} class={} target_distance_m={:.3f} change={}", scene_->name, cls.label,
+                scene_->target_distance_m, scene_changes_);
+      return;
+    }
+    spec = cls.spec;
     const auto& photos = scenario_->classes[static_cast<size_t>(c)].photos;
     if (!photos.empty()) spec.target.texture.file = photos[rng_() % photos.size()];
     distance = std::uniform_real_distribution<double>(scenario_->distance_min_m, scenario_->distance_max_m)(rng_);

@@ -45,8 +45,9 @@ ClutterSpec ParseClutter(const YAML::Node& c, const std::string& where) {
   k.wall_pitch_deg = GetRange(c, "wall_pitch_deg", where, k.wall_pitch_deg);
   k.wall_size_rel = YamlGet<double>(c, "wall_size_rel", where, k.wall_size_rel);
   const Range n = GetRange(c, "surfaces", where, Range{double(k.surfaces_min), double(k.surfaces_max)});
-  if (n.lo != std::floor(n.lo) || n.hi != std::floor(n.hi))
-    throw InputError(where + ": surfaces", "must be whole numbers [min, max]");
+  RequireInRange(n.hi, 0, 32, where + ": surfaces");
+  if (n.lo < 0 || n.lo != std::floor(n.lo) || n.hi != std::floor(n.hi))
+    throw InputError(where + ": surfaces", "must be whole numbers [min, max] within [0, 32]");
   k.surfaces_min = int(n.lo);
   k.surfaces_max = int(n.hi);
   k.surface_distance_m = GetRange(c, "surface_distance_m", where, k.surface_distance_m);

@@ -212,6 +212,7 @@ TEST(Scenario, TheDepthClassesRefuseBadKeysNamingThem) {
   bad("class: clutter, share: 1, wobble: 2", "unknown key 'wobble'");
   bad("class: clutter, share: 1, surfaces: [5, 2]", "surfaces");
   bad("class: clutter, share: 1, surfaces: [1.5, 3]", "surfaces");
+  bad("class: clutter, share: 1, surfaces: [0, 1e30]", "surfaces");
   bad("class: clutter, share: 1, wall_distance_m: [-1, 4]", "wall_distance_m");
   bad("class: clutter, share: 1, surface_distance_m: [3, 1]", "surface_distance_m");
   bad("class: clutter, share: 1, surface_spread_deg: 90", "surface_spread_deg");
@@ -265,7 +266,8 @@ TEST(Scenario, DefaultMixIsAtLeast30PercentHardAndHasDepth) {
   auto p = Shares("paper.yaml", &hard);
   EXPECT_GE(hard, 0.30);
   for (const auto& [name, share] : p) {
-    if (name != "clutter") EXPECT_GT(p.at("clutter"), share) << name;
+    if (name == "clutter") continue;
+    EXPECT_GT(p.at("clutter"), share) << name;
   }
   for (const char* c : {"low_contrast", "periodic", "moving"}) EXPECT_GT(p[c], 0.0) << c;
 }

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 
@@ -62,6 +63,7 @@ TEST(Clutter, TruthIsTheFirstSurfaceOnTheGazeAxis) {
     on_surface += s.target_index != 0;
   }
   // Objects in front of the wall are on the axis in a fair share of the trials.
+  std::printf("[clutter] the gaze meets a surface before the wall in %d of 60 trials\n", on_surface);
   EXPECT_GT(on_surface, 10);
 }
 
