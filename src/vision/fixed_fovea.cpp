@@ -89,14 +89,15 @@ std::shared_ptr<const FixedFoveaLayout> FixedFoveaLayout::Create(const FoveaConf
     }
     lay->column_cells_.push_back(std::move(cells));
   }
-  // Runs of columns with the same cells (never across the centre: column 0
-  // meets the two middle cells of every level, no other column does).
+  // Runs of columns with the same cells, on one side of the centre (column 0
+  // is a run of its own).
   lay->runs_.resize(lay->column_cells_.size());
+  auto side = [](int x) { return (x > 0) - (x < 0); };
   for (int k = -k_max; k <= k_max; ++k) {
     int first = k, last = k;
     const auto& mine = lay->ColumnCells(k);
-    while (first - 1 >= -k_max && (first - 1 < 0) == (k < 0) && lay->ColumnCells(first - 1) == mine) --first;
-    while (last + 1 <= k_max && (last + 1 > 0) == (k > 0) && lay->ColumnCells(last + 1) == mine) ++last;
+    while (first - 1 >= -k_max && side(first - 1) == side(k) && lay->ColumnCells(first - 1) == mine) --first;
+    while (last + 1 <= k_max && side(last + 1) == side(k) && lay->ColumnCells(last + 1) == mine) ++last;
     lay->runs_[size_t(k + k_max)] = {first, last};
   }
 

@@ -8,7 +8,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -148,15 +147,12 @@ TEST(FixedMatcher, ConvergedPairIsMatchedAtColumnZero) {
   const FovealMatcher matcher(Fixed());
   int reliable = 0, centred = 0;
   const int n = 40;
-  std::mt19937_64 rng(3);
-  std::normal_distribution<double> noise(0.0, 2.0);
+  cv::RNG rng(3);
   for (int i = 0; i < n; ++i) {
     auto [left, right] = test::SymmetricPair(Texture(500 + i), kFrame, 0.0);
     for (cv::Mat* img : {&left, &right}) {  // sensor noise: the two views are not the same numbers
-      cv::Mat nz(img->size(), CV_32F);
-      for (int y = 0; y < nz.rows; ++y)
-        for (int x = 0; x < nz.cols; ++x) nz.at<float>(y, x) = static_cast<float>(noise(rng));
-      cv::Mat f;
+      cv::Mat nz(img->size(), CV_32F), f;
+      rng.fill(nz, cv::RNG::NORMAL, 0.0, 2.0);
       img->convertTo(f, CV_32F);
       cv::Mat(f + nz).convertTo(*img, CV_8U);
     }
