@@ -170,13 +170,14 @@ void RunStudy(const StudyArgs& a) {
   std::exception_ptr error;
   for (size_t ci = 0; ci < classes.size(); ++ci) {
     const Scenario one = OneClass(scenario, classes[ci], head, a.max_offset_px);
+    auto pool = std::make_shared<ScenePool>(one);  // the workers share the class' scenes
     std::atomic<int64_t> next{0};
     auto worker = [&] {
       try {
         RigConfig rc;
         rc.vergence_axis = DefaultRigAxis();
         rc.seed = a.seed;
-        SimRig rig(one, rc);
+        SimRig rig(one, rc, pool);
         std::vector<std::vector<Sample>> mine(matchers.size());
         for (int64_t i; (i = next++) < a.pairs;) {
           rig.BeginTrial(TrialSeed(a.seed * 1009 + classes[ci], i));
