@@ -14,6 +14,7 @@ train:                            # used only with --train (or train.enabled: tr
   scenario: ../scenarios/default.yaml
   trials: 9667
   eval_trials: 2000
+  actions: paper                  # action set learned: paper (steps 0.1..5 deg) or gain (docs/LEARNING.md)
   out: ../../out/component
 camera:
   source: dds                     # dds (StereoFrame from sim_head) or video
