@@ -114,7 +114,13 @@ size_t QTable::StateIndex(const QState& s) const {
 }
 
 int QTable::GreedyAction(const QState& s) const {
-  const double* row = &q_[StateIndex(s) * num_actions()];
+  const size_t base = StateIndex(s) * num_actions();
+  int best = -1;
+  for (int a = 0; a < num_actions(); ++a) {
+    if (visits_sa_[base + a] > 0 && (best < 0 || q_[base + a] > q_[base + best])) best = a;
+  }
+  if (best >= 0) return best;
+  const double* row = &q_[base];
   return static_cast<int>(std::max_element(row, row + num_actions()) - row);
 }
 
@@ -147,7 +153,8 @@ int Explorer::Select(const QState& s) {
   }
   const double tau = Temperature(s);
   if (!(tau > 1e-9)) return table_.GreedyAction(s);
-  const double qmax = table_.MaxQ(s);
+  double qmax = table_.q(s, 0);  // of every action, tried or not: keeps exp() <= 1
+  for (int a = 1; a < n; ++a) qmax = std::max(qmax, table_.q(s, a));
   std::vector<double> w(n);
   double sum = 0;
   for (int a = 0; a < n; ++a) sum += (w[a] = std::exp((table_.q(s, a) - qmax) / tau));

@@ -109,6 +109,14 @@ class QTable {
   double q(const QState& s, int a) const { return q_[StateIndex(s) * num_actions() + a]; }
   uint32_t visits(const QState& s, int a) const { return visits_sa_[StateIndex(s) * num_actions() + a]; }
   uint32_t state_visits(const QState& s) const { return visits_s_[StateIndex(s)]; }
+  // The best action among those already tried in s (visits(s, a) > 0), and
+  // its value; in a state where none has been tried, the best of all (every
+  // Q is then the initial 0). An untried action has no estimate: its initial
+  // 0 would beat every experienced reward (rewards are -|p| <= 0), so greedy
+  // evaluation would pick it and the bootstrapped target r + max Q(s') of
+  // the cycle before would take 0, the best possible outcome, for a state
+  // nothing is known about. Exploration (softmax, epsilon) still tries every
+  // action (section 4.1).
   int GreedyAction(const QState& s) const;
   double MaxQ(const QState& s) const;
 

@@ -91,6 +91,22 @@ TEST(Softmax, TemperatureFollowsThePaperAndAnneals) {
   EXPECT_NEAR(e.Temperature(s), 1000.0 * std::pow(0.99, 100), 1e-9);
 }
 
+// The greedy action is the best of the tried ones: an untried action's
+// initial 0 is no estimate (rewards are <= 0), and it must not enter the
+// bootstrapped target either.
+TEST(QLearning, GreedyAndMaxQIgnoreUntriedActions) {
+  QTable t{LearningConfig{}};
+  const QState last = t.MakeState(1.0, true, 0, 1);
+  EXPECT_EQ(t.GreedyAction(last), 0);  // nothing tried: all 0, the first
+  t.Update(last, 2, -3, std::nullopt);
+  t.Update(last, 4, -1, std::nullopt);
+  EXPECT_EQ(t.GreedyAction(last), 4);
+  EXPECT_DOUBLE_EQ(t.MaxQ(last), -1.0);
+  const QState first = t.MakeState(10.0, false, 1, 0);
+  t.Update(first, 1, 0.0, last);
+  EXPECT_NEAR(t.q(first, 1), -1.0, 1e-12);  // not 0, the untried actions' initial value
+}
+
 TEST(Softmax, UniformWhenHotGreedyWhenCold) {
   QTable t{LearningConfig{}};
   const QState s = t.MakeState(8, false, 0, 0);
