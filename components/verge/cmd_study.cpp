@@ -18,7 +18,7 @@
 // correlations ... vary smoothly with location") implies but does not
 // measure.
 //
-//   verge study reliability [--scenario FILE] [--classes a,b] [--matchers dense,fixed]
+//   verge study reliability [--scenario FILE] [--classes a,b,mix] [--matchers dense,fixed]
 //                           [--pairs N] [--max-offset PX] [--seed S] [--out DIR]
 //
 // Writes DIR/reliability.csv (one row per matcher, class and bin) and
@@ -123,11 +123,17 @@ std::string Fraction(int64_t k, int64_t n) {
   return buf;
 }
 
-// The scenario reduced to class `c`, its starting errors spanning +-max_offset px.
+// kMix: the scenario's whole mix as one cell.
+constexpr size_t kMix = static_cast<size_t>(-1);
+
+// The scenario reduced to class `c` (kMix: all of them, by share), its
+// starting errors spanning +-max_offset px.
 Scenario OneClass(const Scenario& all, size_t c, const StereoHead& head, double max_offset_px) {
   Scenario s = all;
-  s.classes = {all.classes[c]};
-  s.classes[0].share = 1.0;
+  if (c != kMix) {
+    s.classes = {all.classes[c]};
+    s.classes[0].share = 1.0;
+  }
   s.start_vergence = StartVergence::kError;
   const double e = std::abs(head.VergenceErrorForOffsetPx(max_offset_px));
   s.start_error_min_deg = -e;
@@ -146,6 +152,10 @@ void RunStudy(const StudyArgs& a) {
     for (size_t c = 0; c < scenario.classes.size(); ++c) classes.push_back(c);
   } else {
     for (const auto& name : a.classes) {
+      if (name == "mix") {
+        classes.push_back(kMix);
+        continue;
+      }
       size_t c = 0;
       while (c < scenario.classes.size() && scenario.classes[c].label != name) ++c;
       if (c == scenario.classes.size()) throw InputError("--classes", "scenario " + path + " has no class '" + name + "'");
@@ -162,7 +172,7 @@ void RunStudy(const StudyArgs& a) {
 
   std::vector<Cell> cells;  // [class][matcher]
   for (size_t c : classes)
-    for (const auto& m : a.matchers) cells.push_back(Cell{m, scenario.classes[c].label});
+    for (const auto& m : a.matchers) cells.push_back(Cell{m, c == kMix ? "mix of " + scenario.name : scenario.classes[c].label});
   Progress progress("study", "pairs");
   const int64_t total = a.pairs * static_cast<int64_t>(classes.size());
   std::atomic<int64_t> done{0};
@@ -180,7 +190,7 @@ void RunStudy(const StudyArgs& a) {
         SimRig rig(one, rc, pool);
         std::vector<std::vector<Sample>> mine(matchers.size());
         for (int64_t i; (i = next++) < a.pairs;) {
-          rig.BeginTrial(TrialSeed(a.seed * 1009 + classes[ci], i));
+          rig.BeginTrial(TrialSeed(a.seed * 1009 + (classes[ci] == kMix ? 997 : classes[ci]), i));
           const double now = rig.loop().Now();
           const auto pair = rig.camera().WaitForPairExposedAfter(now, now + 1.0);
           const auto truth = rig.last_truth();
@@ -275,7 +285,7 @@ Registrar reg("study", [](CLI::App& app) {
   auto a = std::make_shared<StudyArgs>();
   auto* cmd = study->add_subcommand("reliability", "The reliability bit against the true offset: matchers x scene classes");
   cmd->add_option("--scenario", a->scenario, "scenario YAML whose classes are studied (default deploy/scenarios/default.yaml)");
-  cmd->add_option("--classes", a->classes, "class labels of the scenario to study (default: all)")->delimiter(',');
+  cmd->add_option("--classes", a->classes, "class labels of the scenario to study, or mix (the scenario's whole mix); default: every class")->delimiter(',');
   cmd->add_option("--matchers", a->matchers, "matchers: dense, fixed")->delimiter(',')->capture_default_str();
   cmd->add_option("--pairs", a->pairs, "pairs per class")->capture_default_str();
   cmd->add_option("--max-offset", a->max_offset_px, "true offsets span +-this (px)")->capture_default_str();
