@@ -44,7 +44,8 @@ Calibration RunCalibration(const Scenario& scenario, const CalibrationOptions& o
   SimRig rig(scenario, DefaultRig(o.seed));
   std::cerr << "[calibrate] " << o.runs << " reference scenes, increments up to " << o.max_delta_deg
             << " deg; then a PD gain search\n";
-  Calibration cal = Calibrate(rig, o);
+  Progress progress("calibrate", "steps");
+  Calibration cal = Calibrate(rig, o, [&](int64_t d, int64_t t) { progress.Update(d, t); });
   std::filesystem::create_directories(out_dir);
   SaveCalibration(out_dir + "/calibration.yaml", cal);
   WriteCalibrationCsv(out_dir + "/calibration.csv", cal);

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <iterator>
 #include <numeric>
 
 #include "common/atomic_file.h"
@@ -15,12 +16,24 @@
 
 namespace verge {
 
-Calibration Calibrate(SimRig& rig, const CalibrationOptions& o) {
+namespace {
+// The grid of TunePd (docs/LEARNING.md "The PD baseline").
+constexpr double kPdKp[] = {0.5, 0.7, 0.85, 1.0, 1.15};
+constexpr double kPdKd[] = {-0.2, 0.0, 0.2};
+constexpr int kPdGainPairs = static_cast<int>(std::size(kPdKp) * std::size(kPdKd));
+}  // namespace
+
+Calibration Calibrate(SimRig& rig, const CalibrationOptions& o, const CalibrationProgress& progress) {
+  const int64_t total = o.runs + static_cast<int64_t>(kPdGainPairs) * o.pd_trials;
+  int64_t done = 0;
+  auto step = [&] {
+    if (progress) progress(++done, total);
+  };
   Calibration cal;
   for (double d = 0; d <= o.max_delta_deg + 1e-9; d += o.step_deg) cal.delta_deg.push_back(d);
   cal.p_samples.resize(cal.delta_deg.size());
   const auto& hc = rig.head().config();
-  for (int run = 0; run < o.runs; ++run) {
+  for (int run = 0; run < o.runs; ++run, step()) {
     const TrialSetup setup = rig.BeginTrial(TrialSeed(o.seed, run));
     // Reference at a vergence that leaves room for every increment.
     const double v0 = std::clamp(setup.start_vergence_deg, hc.vergence_min_deg + 0.5,
@@ -38,7 +51,7 @@ Calibration Calibrate(SimRig& rig, const CalibrationOptions& o) {
     }
   }
   BuildThetaTables(cal, o.edge_quantile);
-  std::tie(cal.baselines.pd_kp, cal.baselines.pd_kd) = TunePd(rig, o.pd_trials, o.seed + 1);
+  std::tie(cal.baselines.pd_kp, cal.baselines.pd_kd) = TunePd(rig, o.pd_trials, o.seed + 1, step);
   return cal;
 }
 
@@ -58,17 +71,18 @@ void BuildThetaTables(Calibration& cal, double edge_quantile) {
   cal.baselines.theta_s = build([&](const std::vector<double>& v) { return Quantile(v, edge_quantile); });
 }
 
-std::pair<double, double> TunePd(SimRig& rig, int trials, uint64_t seed) {
+std::pair<double, double> TunePd(SimRig& rig, int trials, uint64_t seed, const std::function<void()>& on_trial) {
   const double focal = rig.head().camera().focal_px;
   double best = 1e18, best_kp = 1.0, best_kd = 0.0;
-  for (double kp : {0.5, 0.7, 0.85, 1.0, 1.15}) {
-    for (double kd : {-0.2, 0.0, 0.2}) {
+  for (double kp : kPdKp) {
+    for (double kd : kPdKd) {
       PdPolicy pd(kp, kd, focal);
       double sum = 0;
       int n = 0;
       for (int t = 0; t < trials; ++t) {
         const int budget = 1 + t % 3;
         const TrialRecord r = RunTrial(rig, pd, "pd", budget, TrialSeed(seed, t));
+        if (on_trial) on_trial();
         if (!r.final_valid) continue;
         sum += std::abs(r.final_p_px);
         ++n;

@@ -12,6 +12,8 @@
 // The same command tunes the PD baseline's gains on the rig (grid search).
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,11 +38,15 @@ struct Calibration {
   Baselines baselines;                         // theta_m, theta_s, PD gains
 };
 
-Calibration Calibrate(SimRig& rig, const CalibrationOptions& options);
+// Progress in steps: one per reference scene, one per PD trial
+// (runs + 15 * pd_trials in all).
+using CalibrationProgress = std::function<void(int64_t done, int64_t total)>;
+Calibration Calibrate(SimRig& rig, const CalibrationOptions& options, const CalibrationProgress& progress = nullptr);
 // Builds Theta_m and Theta_s from the samples (monotone tables).
 void BuildThetaTables(Calibration& cal, double edge_quantile);
 // Grid search of (kp, kd) minimising the mean final |p_px| over budgets 1..3.
-std::pair<double, double> TunePd(SimRig& rig, int trials, uint64_t seed);
+// `on_trial` is called after every trial.
+std::pair<double, double> TunePd(SimRig& rig, int trials, uint64_t seed, const std::function<void()>& on_trial = nullptr);
 
 inline constexpr int kCalibrationFileVersion = 1;
 void SaveCalibration(const std::string& path, const Calibration& cal);
