@@ -8,6 +8,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <regex>
 #include <sys/wait.h>
 
@@ -134,6 +138,47 @@ TEST_F(CmdMatch, BadInputExitsTwoNamingTheFile) {
   }
   const CmdResult r = Verge("match " + Path("l.png"));  // RIGHT missing
   EXPECT_EQ(r.status, 2);
+}
+
+
+// `verge study reliability`: the factorial table is written for every matcher
+// and class asked for, the dense matcher's bit is set on a textured plane and
+// the literal fixed matcher's less often (docs/VISION.md "Measured"), and bad
+// flags exit 2 naming the flag.
+TEST_F(CmdMatch, StudyReliabilityWritesTheFactorialTable) {
+  {
+    std::ofstream(Path("plane.yaml")) << "name: plane\ntextures_per_class: 2\nclasses:\n  - {class: natural, share: 1}\n";
+  }
+  const std::string base = "study reliability --scenario " + Path("plane.yaml") + " --out " + Path("study");
+  const CmdResult r = Verge(base + " --classes natural --matchers dense,fixed --pairs 40 --max-offset 24");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream csv(Path("study/reliability.csv"));
+  ASSERT_TRUE(csv.good());
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("matcher,class,bin_lo_px,", 0), 0u) << line;
+  std::map<std::string, std::pair<double, double>> rel;  // matcher -> (reliable pairs, pairs)
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 11u) << line;
+    EXPECT_EQ(f[1], "natural");
+    rel[f[0]].first += std::stod(f[4]) * std::stod(f[5]);
+    rel[f[0]].second += std::stod(f[4]);
+  }
+  ASSERT_EQ(rel.size(), 2u);
+  EXPECT_EQ(rel["dense"].second, 40);
+  EXPECT_GE(rel["dense"].first / rel["dense"].second, 0.8);
+  EXPECT_LT(rel["fixed"].first, rel["dense"].first);
+  EXPECT_NE(r.out.find("Slope of the fraction reliable"), std::string::npos) << r.out;
+  for (const auto& [flag, needle] : std::vector<std::pair<std::string, std::string>>{
+           {" --pairs 0", "--pairs"}, {" --classes nothere", "nothere"}, {" --matchers sparse", "sparse"},
+           {" --max-offset 900", "--max-offset"}}) {
+    const CmdResult bad = Verge(base + flag);
+    EXPECT_EQ(bad.status, 2) << flag;
+    EXPECT_NE(bad.err.find(needle), std::string::npos) << flag << ": " << bad.err;
+  }
 }
 
 }  // namespace
