@@ -94,7 +94,9 @@ Calibration EvaluationCalibration(const std::string& given, const std::string& o
     if (!std::filesystem::exists(path)) throw InputError(path, "no such calibration file (--calibration)");
     log->info("baselines' calibration: {} ({})", path, why);
     std::cerr << "[evaluate] baselines' calibration: " << path << " (" << why << ")\n";
-    return LoadCalibration(path);
+    Calibration cal = LoadCalibration(path);
+    RequireCalibrationMatcher(cal, matcher, path);
+    return cal;
   }
   log->info("calibrating the baselines: no --calibration given and no out/calibrate/calibration.yaml; writing {}/calibration.yaml",
             out_dir);

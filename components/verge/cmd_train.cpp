@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "learning/qtable_file.h"
 #include "progress.h"
+#include "rig/calibrator.h"
 #include "rig/scenario.h"
 #include "rig/sim_rig.h"
 #include "rig/trainer.h"
@@ -26,6 +27,8 @@ struct TrainArgs {
   int64_t trials = 9667;
   uint64_t seed = 1;
   std::string actions = "paper";
+  std::string action_map = "geometric";
+  std::string calibration;  // --calibration ("" = out/calibrate/calibration.yaml)
   std::string exploration = "softmax";
   double min_alpha = 0.0;
   bool with_executed = false;
@@ -47,6 +50,16 @@ void RunTrain(const TrainArgs& a) {
   SimRig rig(scenario, rc);
 
   LearningConfig cfg = LearningConfigForActions(a.actions, rig.head().camera().focal_px, "--actions");
+  if (a.action_map != "geometric") {
+    std::vector<std::pair<double, double>> theta_m;
+    if (a.action_map == "theta_m") {
+      theta_m = LoadCalibrationFor(a.calibration, "out/calibrate/calibration.yaml", scenario.matcher, "--calibration")
+                    .baselines.theta_m;
+    }
+    cfg.actions = WithActionMap(cfg.actions, a.action_map, theta_m, "--action-map");
+  } else if (!a.calibration.empty()) {
+    throw InputError("--calibration", "is used only with --action-map theta_m");
+  }
   cfg.max_cycles = a.max_cycles;
   cfg.exploration = a.exploration == "softmax" ? LearningConfig::Exploration::kSoftmax
                                                 : LearningConfig::Exploration::kEpsilonGreedy;
@@ -95,6 +108,12 @@ Registrar reg("train", [](CLI::App& app) {
   cmd->add_option("--actions", a->actions,
                   "action set: paper (steps 0.1..5 deg, section 4.1) or gain (gains 0..1.25 on 2 atan(|p|/f))")
       ->capture_default_str();
+  cmd->add_option("--action-map", a->action_map,
+                  "inverse map of the gain actions: geometric (2 atan(|p|/f)) or theta_m (the calibrated table Theta_m)")
+      ->capture_default_str();
+  cmd->add_option("--calibration", a->calibration,
+                  "calibration.yaml of verge calibrate holding Theta_m, for --action-map theta_m (default "
+                  "out/calibrate/calibration.yaml)");
   cmd->add_option("--exploration", a->exploration, "softmax (tau = 1000 * 0.99^k_s) or epsilon (10 % random)")->capture_default_str();
   cmd->add_option("--min-alpha", a->min_alpha, "fixed minimum step size (0: alpha = 1/k)")->capture_default_str();
   cmd->add_flag("--with-executed", a->with_executed, "state also holds the cycles already executed (paper 5.2)");

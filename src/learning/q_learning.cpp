@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "vergence/baseline_policies.h"
 
 namespace verge {
 
@@ -21,14 +22,29 @@ PQuantizer PQuantizer::FineCentre() {
 ActionSet ActionSet::Paper() { return ActionSet{}; }
 
 ActionSet ActionSet::Gains(double focal_px) {
-  return ActionSet{Kind::kMapGains, {0.0, 0.25, 0.5, 0.75, 1.0, 1.25}, focal_px};
+  ActionSet a;
+  a.kind = Kind::kMapGains;
+  a.values = {0.0, 0.25, 0.5, 0.75, 1.0, 1.25};
+  a.focal_px = focal_px;
+  return a;
+}
+
+ActionSet ActionSet::GainsOnThetaM(std::vector<std::pair<double, double>> theta_m) {
+  ActionSet a = Gains(0.0);
+  a.map = Map::kThetaM;
+  std::sort(theta_m.begin(), theta_m.end());
+  a.map_table = std::move(theta_m);
+  return a;
 }
 
 std::string ActionSet::name() const { return kind == Kind::kPaperSteps ? "paper" : "gain"; }
 
+std::string ActionSet::map_name() const { return map == Map::kGeometric ? "geometric" : "theta_m"; }
+
 double ActionSet::Magnitude(int a, double abs_p_px) const {
   const double v = values[static_cast<size_t>(a)];
   if (kind == Kind::kPaperSteps) return v;
+  if (map == Map::kThetaM) return v * InterpolateThetaTable(map_table, abs_p_px);
   return v * 2.0 * std::atan(std::abs(abs_p_px) / focal_px) * 180.0 / M_PI;
 }
 
@@ -36,6 +52,10 @@ std::string ActionSet::Describe() const {
   std::string list;
   for (double v : values) list += fmt::format("{}{:g}", list.empty() ? "" : ", ", v);
   if (kind == Kind::kPaperSteps) return fmt::format("action set 'paper' (steps [{}] deg)", list);
+  if (map == Map::kThetaM) {
+    return fmt::format("action set 'gain' (gains [{}] on Theta_m(|p|), a calibrated table of {} points up to {:g} px)", list,
+                       map_table.size(), map_table.empty() ? 0.0 : map_table.back().first);
+  }
   return fmt::format("action set 'gain' (gains [{}] on 2 atan(|p|/f), f = {:g} px)", list, focal_px);
 }
 
@@ -43,6 +63,21 @@ ActionSet ActionSetByName(const std::string& name, double focal_px, const std::s
   if (name == "paper") return ActionSet::Paper();
   if (name == "gain") return ActionSet::Gains(focal_px);
   throw InputError(where, "action set must be 'paper' or 'gain', got '" + name + "'");
+}
+
+ActionSet WithActionMap(const ActionSet& actions, const std::string& map,
+                        const std::vector<std::pair<double, double>>& theta_m, const std::string& where) {
+  if (map != "geometric" && map != "theta_m") {
+    throw InputError(where, "action map must be 'geometric' or 'theta_m', got '" + map + "'");
+  }
+  if (map == "geometric") return actions;
+  if (actions.kind != ActionSet::Kind::kMapGains) {
+    throw InputError(where, "action map 'theta_m' needs the gain action set (--actions gain), not '" + actions.name() + "'");
+  }
+  if (theta_m.empty()) throw InputError(where, "action map 'theta_m' needs a Theta_m table with at least one point");
+  ActionSet out = ActionSet::GainsOnThetaM(theta_m);
+  out.values = actions.values;
+  return out;
 }
 
 int PQuantizer::Bin(double abs_p_px) const {
@@ -68,8 +103,21 @@ void LearningConfig::Validate(const std::string& where) const {
       throw InputError(where, fmt::format("gain {:g} is not in [0, 4]", a));
     }
   }
-  if (actions.kind == ActionSet::Kind::kMapGains && !(actions.focal_px > 0 && std::isfinite(actions.focal_px))) {
+  const bool geometric = actions.kind == ActionSet::Kind::kMapGains && actions.map == ActionSet::Map::kGeometric;
+  if (geometric && !(actions.focal_px > 0 && std::isfinite(actions.focal_px))) {
     throw InputError(where, fmt::format("the gain actions need a focal length > 0 px, got {:g}", actions.focal_px));
+  }
+  if (actions.kind == ActionSet::Kind::kMapGains && actions.map == ActionSet::Map::kThetaM) {
+    const auto& t = actions.map_table;
+    if (t.empty()) throw InputError(where, "the gain actions on Theta_m need a table with at least one point");
+    for (size_t i = 0; i < t.size(); ++i) {
+      if (!std::isfinite(t[i].first) || !std::isfinite(t[i].second) || t[i].first < 0 || t[i].second < 0 ||
+          t[i].second > 30) {
+        throw InputError(where, fmt::format("Theta_m point [{:g}, {:g}] is not finite, >= 0 px and in [0, 30] deg",
+                                            t[i].first, t[i].second));
+      }
+      if (i > 0 && t[i] < t[i - 1]) throw InputError(where, "Theta_m points must be sorted by |p|");
+    }
   }
   const auto& e = quantizer.edges_px;
   if (e.empty() || e[0] != 0) throw InputError(where, "quantizer edges must start at 0");

@@ -15,6 +15,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace verge {
@@ -39,24 +40,39 @@ struct PQuantizer {
 // vergence) of action a when the match says |p_px| (the direction is sign(p)).
 //  - kPaperSteps ("paper", section 4.1): values are fixed steps in degrees,
 //    |delta theta|_a = values[a], whatever |p|.
-//  - kMapGains ("gain"): values are dimensionless gains on the head's inverse
-//    map Theta_g(p) = 2 atan(|p_px| / f) (the vergence error that shows p px
-//    per image through a pinhole of focal length f px, docs/LEARNING.md):
-//    |delta theta|_a = values[a] * Theta_g(|p_px|) * 180 / pi. The policy
-//    learns how far to trust a measurement in each state and budget.
+//  - kMapGains ("gain"): values are dimensionless gains on an inverse map
+//    Theta(|p|) (deg of total vergence), |delta theta|_a = values[a] *
+//    Theta(|p_px|). The policy learns how far to trust a measurement in each
+//    state and budget. Two maps (`map`):
+//     - kGeometric ("geometric"): the head's geometry, Theta_g(p) =
+//       2 atan(|p_px| / f) * 180 / pi (the vergence error that shows p px per
+//       image through a pinhole of focal length f px, docs/LEARNING.md);
+//     - kThetaM ("theta_m"): the calibrated table Theta_m of `verge calibrate`
+//       (map_table, interpolated by InterpolateThetaTable exactly as the
+//       theta-m baseline does), which also carries what the geometry cannot,
+//       e.g. the drive's play taken up on a reversal.
 struct ActionSet {
   enum class Kind { kPaperSteps, kMapGains } kind = Kind::kPaperSteps;
+  enum class Map { kGeometric, kThetaM } map = Map::kGeometric;  // kMapGains only
   std::vector<double> values{0.1, 0.2, 0.5, 1.0, 2.0, 5.0};  // steps (deg) or gains
-  double focal_px = 0.0;                                     // f of the inverse map (kMapGains only)
+  double focal_px = 0.0;                                     // f of Theta_g (kGeometric only)
+  // Theta_m as (|p_px|, |delta_deg|) pairs sorted by p (kThetaM only).
+  std::vector<std::pair<double, double>> map_table;
 
   static ActionSet Paper();
   // Gains {0, 0.25, 0.5, 0.75, 1, 1.25} on 2 atan(|p|/f) (docs/LEARNING.md says why).
   static ActionSet Gains(double focal_px);
+  // The same gains on the calibrated table Theta_m (`theta_m`: (|p_px|,
+  // |delta_deg|) pairs, sorted here).
+  static ActionSet GainsOnThetaM(std::vector<std::pair<double, double>> theta_m);
   // "paper" or "gain" (the `--actions` / `actions:` names).
   std::string name() const;
+  // "geometric" or "theta_m" (the `--action-map` / `action_map` names).
+  std::string map_name() const;
   // |delta theta| in degrees of total vergence for action `a` at |p_px|.
   double Magnitude(int a, double abs_p_px) const;
-  // "action set 'gain' (gains [0, 0.25, ...] on 2 atan(|p|/f), f = 620 px)".
+  // "action set 'gain' (gains [0, 0.25, ...] on 2 atan(|p|/f), f = 620 px)",
+  // or "... on Theta_m(|p|), a calibrated table of 40 points ...".
   std::string Describe() const;
   bool operator==(const ActionSet&) const = default;
 };
@@ -64,6 +80,13 @@ struct ActionSet {
 // The action set called `name` ("paper" or "gain"); `focal_px` is the
 // inverse map's f (used by "gain"). Throws InputError naming `where` otherwise.
 ActionSet ActionSetByName(const std::string& name, double focal_px, const std::string& where);
+
+// `actions` with the inverse map called `map` ("geometric": keeps it as it is;
+// "theta_m": GainsOnThetaM(theta_m) with the same gains). Throws InputError
+// naming `where` on another name, on "theta_m" for an action set that is not
+// "gain", or on an empty or invalid table.
+ActionSet WithActionMap(const ActionSet& actions, const std::string& map,
+                        const std::vector<std::pair<double, double>>& theta_m, const std::string& where);
 
 struct LearningConfig {
   int max_cycles = 5;  // K: policies for budgets 1..K; s_r in 0..K-1

@@ -65,8 +65,14 @@ void SaveLearnerState(const std::string& path, const LearnerState& st) {
     b += "actions_deg: " + FlowList(c.actions.values) + "\n";
   } else {  // everything the action needs: gains and the inverse map's parameter
     b += "action_gains: " + FlowList(c.actions.values) + "\n";
-    b += "action_map: geometric\n";
-    b += fmt::format("action_map_focal_px: {:.17g}\n", c.actions.focal_px);
+    b += "action_map: " + c.actions.map_name() + "\n";
+    if (c.actions.map == ActionSet::Map::kGeometric) {
+      b += fmt::format("action_map_focal_px: {:.17g}\n", c.actions.focal_px);
+    } else {  // the table itself, so that a served table needs no calibration file
+      std::string t;
+      for (const auto& [p, d] : c.actions.map_table) t += fmt::format("{}[{:.17g}, {:.17g}]", t.empty() ? "" : ", ", p, d);
+      b += "action_map_table: [" + t + "]\n";
+    }
   }
   b += "p_edges_px: " + FlowList(c.quantizer.edges_px) + "\n";
   b += fmt::format("state_has_executed: {}\n", c.state_has_executed);
@@ -102,8 +108,23 @@ LearnerState LoadLearnerState(const std::string& path) {
   if (action_set == "gain") {
     c.actions.kind = ActionSet::Kind::kMapGains;
     const std::string map = YamlGet<std::string>(doc, "action_map", path);
-    if (map != "geometric") throw InputError(path, "action_map must be 'geometric', got '" + map + "'");
-    c.actions.focal_px = YamlGet<double>(doc, "action_map_focal_px", path);
+    if (map == "geometric") {
+      c.actions.focal_px = YamlGet<double>(doc, "action_map_focal_px", path);
+    } else if (map == "theta_m") {
+      c.actions.map = ActionSet::Map::kThetaM;
+      const YAML::Node t = doc["action_map_table"];
+      if (!t || !t.IsSequence()) throw InputError(path, "action_map theta_m needs the list 'action_map_table'");
+      try {
+        for (const auto& pt : t) {
+          if (!pt.IsSequence() || pt.size() != 2) throw InputError(path, "'action_map_table' entries must be [p_px, delta_deg]");
+          c.actions.map_table.emplace_back(pt[0].as<double>(), pt[1].as<double>());
+        }
+      } catch (const YAML::Exception&) {
+        throw InputError(path, "'action_map_table' holds a non-number");
+      }
+    } else {
+      throw InputError(path, "action_map must be 'geometric' or 'theta_m', got '" + map + "'");
+    }
   }
   c.quantizer.edges_px = ReadList<double>(doc, "p_edges_px", path, edges.size());
   c.state_has_executed = YamlGet<bool>(doc, "state_has_executed", path);

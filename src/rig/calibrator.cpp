@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 
 #include "common/atomic_file.h"
@@ -17,6 +18,7 @@ namespace verge {
 
 Calibration Calibrate(SimRig& rig, const CalibrationOptions& o) {
   Calibration cal;
+  cal.matcher = rig.scenario().matcher;
   for (double d = 0; d <= o.max_delta_deg + 1e-9; d += o.step_deg) cal.delta_deg.push_back(d);
   cal.p_samples.resize(cal.delta_deg.size());
   const auto& hc = rig.head().config();
@@ -107,6 +109,7 @@ void SaveCalibration(const std::string& path, const Calibration& cal) {
   b += "theta_m: " + Points(cal.baselines.theta_m) + "\n";
   b += "theta_s: " + Points(cal.baselines.theta_s) + "\n";
   b += fmt::format("pd_kp: {:.6g}\npd_kd: {:.6g}\n", cal.baselines.pd_kp, cal.baselines.pd_kd);
+  b += fmt::format("matcher: {}\n", ToString(cal.matcher));
   WriteChecksummedYaml(path, "verge-calibration", kCalibrationFileVersion, b);
 }
 
@@ -121,6 +124,28 @@ Calibration LoadCalibration(const std::string& path) {
   }
   cal.baselines.pd_kp = RequireInRange(YamlGet<double>(doc, "pd_kp", path), -10, 10, path + ": pd_kp");
   cal.baselines.pd_kd = RequireInRange(YamlGet<double>(doc, "pd_kd", path), -10, 10, path + ": pd_kd");
+  cal.matcher = ParseMatcherKind(YamlGet<std::string>(doc, "matcher", path, "dense"), path + ": matcher");
+  return cal;
+}
+
+void RequireCalibrationMatcher(const Calibration& cal, MatcherKind wanted, const std::string& path) {
+  if (cal.matcher == wanted) return;
+  throw InputError(path, fmt::format("was calibrated with matcher '{}', but matcher '{}' is selected (run verge calibrate "
+                                     "--matcher {}, or select matcher '{}')",
+                                     ToString(cal.matcher), ToString(wanted), ToString(wanted), ToString(cal.matcher)));
+}
+
+Calibration LoadCalibrationFor(const std::string& given, const std::string& fallback, MatcherKind matcher,
+                               const std::string& flag) {
+  if (given.empty() && !std::filesystem::exists(fallback)) {
+    throw InputError(flag, fmt::format("no calibration given and no {}: run verge calibrate --matcher {} (it writes {}) "
+                                       "or pass {} FILE",
+                                       fallback, ToString(matcher), fallback, flag));
+  }
+  const std::string path = given.empty() ? fallback : given;
+  if (!std::filesystem::exists(path)) throw InputError(path, "no such calibration file (" + flag + ")");
+  Calibration cal = LoadCalibration(path);
+  RequireCalibrationMatcher(cal, matcher, path);
   return cal;
 }
 

@@ -34,6 +34,9 @@ struct Calibration {
   std::vector<double> delta_deg;               // increments
   std::vector<std::vector<double>> p_samples;  // per increment: p (vergence-equivalent px)
   Baselines baselines;                         // theta_m, theta_s, PD gains
+  // The matcher whose p the tables map (key `matcher`; files without it were
+  // written before there was a choice and are read as dense).
+  MatcherKind matcher = MatcherKind::kDense;
 };
 
 Calibration Calibrate(SimRig& rig, const CalibrationOptions& options);
@@ -46,6 +49,16 @@ inline constexpr int kCalibrationFileVersion = 1;
 void SaveCalibration(const std::string& path, const Calibration& cal);
 // Throws InputError naming `path` on a bad file.
 Calibration LoadCalibration(const std::string& path);
+// Throws InputError naming `path` and both matchers unless `cal` was made
+// with `wanted` (Theta_m of one matcher's p is not a map of the other's).
+void RequireCalibrationMatcher(const Calibration& cal, MatcherKind wanted, const std::string& path);
+// The calibration at `given`, or at `fallback` (verge calibrate's default
+// output) when `given` is empty, made with `matcher`. Throws InputError naming
+// `flag` when `given` is empty and `fallback` does not exist (saying to run
+// verge calibrate or pass the flag), and naming the file when it is missing,
+// bad or of another matcher.
+Calibration LoadCalibrationFor(const std::string& given, const std::string& fallback, MatcherKind matcher,
+                               const std::string& flag);
 // calibration.csv: delta_deg, n, mean_p, p10, p90 (for plots).
 void WriteCalibrationCsv(const std::string& path, const Calibration& cal);
 

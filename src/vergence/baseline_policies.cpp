@@ -17,25 +17,27 @@ ThetaTablePolicy::ThetaTablePolicy(std::string name, std::vector<std::pair<doubl
   std::sort(points_.begin(), points_.end());
 }
 
-double ThetaTablePolicy::Lookup(double abs_p_px) const {
+double InterpolateThetaTable(const std::vector<std::pair<double, double>>& points, double abs_p_px) {
   const double p = std::abs(abs_p_px);
-  if (p <= points_.front().first) {
+  if (p <= points.front().first) {
     // Below the first point: proportional to it (0 -> 0).
-    const auto& [p0, d0] = points_.front();
+    const auto& [p0, d0] = points.front();
     return p0 > 0 ? d0 * p / p0 : d0;
   }
-  if (p >= points_.back().first) {
+  if (p >= points.back().first) {
     // Beyond the table: extrapolate the last slope.
-    if (points_.size() < 2) return points_.back().second;
-    const auto& [p1, d1] = points_[points_.size() - 2];
-    const auto& [p2, d2] = points_.back();
+    if (points.size() < 2) return points.back().second;
+    const auto& [p1, d1] = points[points.size() - 2];
+    const auto& [p2, d2] = points.back();
     return p2 > p1 ? d2 + (d2 - d1) / (p2 - p1) * (p - p2) : d2;
   }
-  auto it = std::upper_bound(points_.begin(), points_.end(), std::make_pair(p, -1.0));
+  auto it = std::upper_bound(points.begin(), points.end(), std::make_pair(p, -1.0));
   const auto& [pb, db] = *it;
   const auto& [pa, da] = *(it - 1);
   return pb > pa ? da + (db - da) * (p - pa) / (pb - pa) : da;
 }
+
+double ThetaTablePolicy::Lookup(double abs_p_px) const { return InterpolateThetaTable(points_, abs_p_px); }
 
 double ThetaTablePolicy::Adjustment(const Observation& obs) {
   return AdjustmentDirection(obs.p_px) * Lookup(obs.p_px);

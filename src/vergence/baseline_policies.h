@@ -9,6 +9,12 @@
 
 namespace verge {
 
+// Piecewise-linear interpolation of a Theta table `points` ((|p_px|,
+// |delta_deg|) pairs sorted by p, at least one): proportional to the first
+// point below it (0 -> 0), linear between points, the last slope extrapolated
+// beyond the table. Used by ThetaTablePolicy and by the gain actions on Theta_m.
+double InterpolateThetaTable(const std::vector<std::pair<double, double>>& points, double abs_p_px);
+
 // A hand-calibrated table Theta: |p_px| -> |delta theta| (total vergence, deg),
 // piecewise linear between calibration points, direction sign(p). Theta_m
 // turns the mean of the calibrated p distribution into the fovea, Theta_s

@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numeric>
 
 #include "common/error.h"
 #include "learning/q_learning.h"
+#include "vergence/baseline_policies.h"
 #include "vergence/policy.h"
 
 namespace verge {
@@ -159,6 +161,59 @@ TEST(ActionSet, GainsScaleTheGeometricInverseMap) {
   EXPECT_EQ(a.Magnitude(0, 30.0), 0.0);
   // One cycle can now answer an error of 3.5 deg with 3.5 deg (the paper's steps: 2 or 5).
   EXPECT_NEAR(a.Magnitude(4, f * std::tan(1.75 * M_PI / 180.0)), 3.5, 1e-12);
+}
+
+TEST(ActionSet, GainsOnThetaMScaleTheCalibratedTable) {
+  // A Theta_m with an offset at small |p| (the drive's play), given unsorted.
+  const std::vector<std::pair<double, double>> table{{10.0, 2.5}, {0.0, 0.0}, {0.4, 0.25}, {2.0, 0.6}};
+  const ActionSet gain = ActionSet::Gains(620);
+  const ActionSet a = WithActionMap(gain, "theta_m", table, "--action-map");
+  EXPECT_EQ(a.name(), "gain");
+  EXPECT_EQ(a.map_name(), "theta_m");
+  EXPECT_EQ(a.values, gain.values);
+  EXPECT_NE(a.Describe().find("Theta_m"), std::string::npos) << a.Describe();
+  // g * Theta_m(|p|), Theta_m interpolated as the theta-m baseline does.
+  const ThetaTablePolicy theta_m("theta-m", table);
+  for (double p : {0.0, 0.2, 0.4, 1.3, -1.3, 7.0, 15.0}) {
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_DOUBLE_EQ(a.Magnitude(i, p), a.values[static_cast<size_t>(i)] * theta_m.Lookup(p)) << p << " " << i;
+    }
+  }
+  // By hand: proportional below the first point, linear between, last slope beyond.
+  EXPECT_DOUBLE_EQ(a.Magnitude(4, 0.2), 0.125);
+  EXPECT_DOUBLE_EQ(a.Magnitude(4, 1.3), 0.25 + 0.35 * 0.9 / 1.6);
+  EXPECT_DOUBLE_EQ(a.Magnitude(2, -1.3), 0.5 * (0.25 + 0.35 * 0.9 / 1.6));
+  EXPECT_DOUBLE_EQ(a.Magnitude(4, 15.0), 2.5 + 1.9 / 8.0 * 5.0);
+  EXPECT_EQ(a.Magnitude(0, 7.0), 0.0);
+  // Not the geometric map: Theta_m carries the offset 2 atan(|p|/f) cannot.
+  EXPECT_GT(a.Magnitude(4, 0.4), 2 * gain.Magnitude(4, 0.4));
+  LearningConfig c = LearningConfigForActions("gain", 620, "t");
+  c.actions = a;
+  EXPECT_NO_THROW(c.Validate("t"));
+}
+
+TEST(ActionSet, ActionMapByNameRefusesBadInput) {
+  const std::vector<std::pair<double, double>> table{{0.0, 0.0}, {1.0, 0.3}};
+  const ActionSet gain = ActionSet::Gains(620);
+  EXPECT_EQ(WithActionMap(gain, "geometric", {}, "--action-map"), gain);
+  auto refused = [](const std::function<void()>& f, const std::string& needle) {
+    try {
+      f();
+      ADD_FAILURE() << "accepted: " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--action-map"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  refused([&] { WithActionMap(gain, "theta_s", table, "--action-map"); }, "'geometric' or 'theta_m', got 'theta_s'");
+  refused([&] { WithActionMap(ActionSet::Paper(), "theta_m", table, "--action-map"); }, "gain action set");
+  refused([&] { WithActionMap(gain, "theta_m", {}, "--action-map"); }, "at least one point");
+  // An invalid table does not make a valid configuration.
+  LearningConfig c = LearningConfigForActions("gain", 620, "t");
+  c.actions = ActionSet::GainsOnThetaM({{0.0, 0.0}, {1.0, -0.3}});
+  EXPECT_THROW(c.Validate("t"), InputError);
+  c.actions.map_table = {{1.0, 0.3}, {0.0, 0.0}};  // unsorted
+  EXPECT_THROW(c.Validate("t"), InputError);
 }
 
 TEST(ActionSet, ByNameAndItsQuantiser) {

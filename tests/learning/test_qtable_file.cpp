@@ -79,6 +79,54 @@ TEST_F(QTableFile, GainActionSetRoundTripsWithItsMap) {
   EXPECT_EQ(LoadLearnerState(path_).table.config().actions, ActionSet::Paper());
 }
 
+TEST_F(QTableFile, ThetaMMapRoundTripsWithItsTable) {
+  LearningConfig cfg = LearningConfigForActions("gain", 620, "test");
+  // Values that need 17 digits to come back exactly.
+  cfg.actions = WithActionMap(cfg.actions, "theta_m", {{0.0, 0.0}, {0.1 + 0.2, 1.0 / 3.0}, {2.0 / 3.0, 0.45}, {11.7, 2.6}},
+                              "test");
+  const LearnerState a = MakeState(cfg);
+  SaveLearnerState(path_, a);
+  const std::string text = ReadFile(path_);
+  EXPECT_NE(text.find("action_map: theta_m\n"), std::string::npos) << text.substr(0, 600);
+  EXPECT_NE(text.find("action_map_table: [[0, 0], [0.30000000000000004, 0.33333333333333331]"), std::string::npos)
+      << text.substr(0, 600);
+  EXPECT_EQ(text.find("action_map_focal_px"), std::string::npos);
+  const LearnerState b = LoadLearnerState(path_);
+  EXPECT_EQ(b.table.config().actions, cfg.actions);
+  EXPECT_EQ(b.table.raw_q(), a.table.raw_q());
+  for (double p : {0.0, 0.1, 0.3, 0.5, 2.0, 9.0, 33.0}) {
+    for (int i = 0; i < b.table.num_actions(); ++i) {
+      EXPECT_EQ(b.table.config().actions.Magnitude(i, p), a.table.config().actions.Magnitude(i, p)) << p;
+    }
+  }
+  // Another map or another table is another action set.
+  EXPECT_THROW(RequireCompatible(b.table.config(), LearningConfigForActions("gain", 620, "test"), path_), InputError);
+  LearningConfig other = cfg;
+  other.actions.map_table.back().second = 2.7;
+  EXPECT_THROW(RequireCompatible(b.table.config(), other, path_), InputError);
+  EXPECT_NO_THROW(RequireCompatible(b.table.config(), cfg, path_));
+
+  // A file whose table is missing or invalid is refused, naming the file.
+  std::string body = text.substr(0, text.rfind("crc32:"));
+  body = body.substr(body.find('\n') + 1);
+  body = body.substr(body.find('\n') + 1);
+  auto refused = [&](const std::string& from, const std::string& to, const std::string& needle) {
+    std::string bb = body;
+    bb.replace(bb.find(from), from.size(), to);
+    WriteChecksummedYaml(path_, "verge-qtable", kQTableFileVersion, bb);
+    try {
+      LoadLearnerState(path_);
+      ADD_FAILURE() << "accepted: " << needle;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path_), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  refused("action_map_table:", "action_map_tab:", "needs the list 'action_map_table'");
+  refused("[11.699999999999999, 2.6000000000000001]", "[0.1, 2.6]", "sorted");
+  refused("[11.699999999999999, 2.6000000000000001]", "[11.7, x]", "non-number");
+}
+
 TEST_F(QTableFile, GainFileWithABadMapIsRefused) {
   SaveLearnerState(path_, MakeState(LearningConfigForActions("gain", 620, "test")));
   std::string body = ReadFile(path_);
@@ -101,7 +149,7 @@ TEST_F(QTableFile, GainFileWithABadMapIsRefused) {
   reseal("action_map_focal_px: 620", "action_map_focal_px: -3");
   expect_refused("focal length > 0 px, got -3");
   reseal("action_map: geometric", "action_map: table");
-  expect_refused("action_map must be 'geometric', got 'table'");
+  expect_refused("action_map must be 'geometric' or 'theta_m', got 'table'");
   reseal("action_set: gain", "action_set: finer");
   expect_refused("action_set must be 'paper' or 'gain', got 'finer'");
   reseal("action_gains: [0, 0.25", "action_gains: [-1, 0.25");

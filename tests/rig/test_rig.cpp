@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/atomic_file.h"
+#include "common/checksummed_file.h"
 #include "common/error.h"
 #include "learning/learned_policy.h"
 #include "profiles/statistics.h"
@@ -505,6 +506,54 @@ TEST(Calibration, TablesAreMonotoneAndTheFileRoundTrips) {
   WriteFileAtomic(path, bytes);
   EXPECT_THROW(LoadCalibration(path), InputError);
   std::filesystem::remove(path);
+}
+
+TEST(Calibration, TheFileRecordsItsMatcherAndAMismatchIsRefused) {
+  const auto dir = std::filesystem::temp_directory_path() / ("verge_calm_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "calibration.yaml").string();
+  Calibration cal;
+  cal.baselines.theta_m = {{0, 0}, {0.5, 0.25}, {6, 1.5}};
+  cal.baselines.theta_s = {{0, 0}, {0.5, 0.2}, {6, 1.2}};
+  cal.matcher = MatcherKind::kFixed;
+  SaveCalibration(path, cal);
+  EXPECT_NE(ReadFile(path).find("matcher: fixed\n"), std::string::npos);
+  EXPECT_EQ(LoadCalibration(path).matcher, MatcherKind::kFixed);
+  EXPECT_EQ(LoadCalibrationFor(path, "", MatcherKind::kFixed, "--calibration").baselines.theta_m, cal.baselines.theta_m);
+  try {
+    LoadCalibrationFor(path, "", MatcherKind::kDense, "--calibration");
+    ADD_FAILURE() << "a fixed-matcher calibration was accepted for the dense matcher";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path), std::string::npos) << m;
+    EXPECT_NE(m.find("'fixed'"), std::string::npos) << m;
+    EXPECT_NE(m.find("'dense'"), std::string::npos) << m;
+  }
+  // A file written before the key existed is a dense calibration.
+  std::string body = ReadFile(path);
+  body = body.substr(0, body.rfind("crc32:"));
+  body = body.substr(body.find('\n') + 1);
+  body = body.substr(body.find('\n') + 1);
+  body.erase(body.find("matcher: fixed\n"), std::string("matcher: fixed\n").size());
+  WriteChecksummedYaml(path, "verge-calibration", kCalibrationFileVersion, body);
+  EXPECT_EQ(LoadCalibration(path).matcher, MatcherKind::kDense);
+  // Nothing given and no default file: the flag is named, with what to do.
+  const std::string absent = (dir / "none.yaml").string();
+  try {
+    LoadCalibrationFor("", absent, MatcherKind::kDense, "--calibration");
+    ADD_FAILURE() << "no calibration was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("--calibration"), std::string::npos) << m;
+    EXPECT_NE(m.find("verge calibrate"), std::string::npos) << m;
+  }
+  try {
+    LoadCalibrationFor(absent, "", MatcherKind::kDense, "--calibration");
+    ADD_FAILURE() << "a missing file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(absent), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
