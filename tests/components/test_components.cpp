@@ -193,18 +193,39 @@ TEST_F(Components, GrantOfKCyclesGivesOneOutcomeAndTelemetryPerCycle) {
   EXPECT_EQ(peer.TelemetryOf(8).size(), 5u);
 }
 
-// A Q-table of the gain action set, served: every executed cycle commands
-// exactly what the file's greedy policy says for its observation,
-// sign(p) * g * 2 atan(|p| / f) with the file's gains and f.
+// A Q-table of the gain action set on the calibrated map Theta_m, served:
+// every executed cycle commands exactly what the file's greedy policy says for
+// its observation, sign(p) * g * Theta_m(|p|) with the file's gains and the
+// table stored in the file (no calibration file is given to the component).
+// The Q values are those of a short training on the geometric map, re-saved
+// with Theta_m: what is tested is that the served actions are the file's.
 TEST_F(Components, ServesAGainTableWithTheFilesActions) {
   served_ = dir_ / "gain";
   Child train({Bin("vergence_component"), "--train-only", "--train-trials", "300", "--eval-trials", "20",
                "--train-actions", "gain", "--train-out", served_.string(), "--task", "vergence"},
               (dir_ / "train_gain.log").string());
   ASSERT_TRUE(WaitUntil([&] { return !train.Running(); }, 300.0));
-  const LearnerState gain = LoadLearnerState((served_ / "qtable.yaml").string());
+  const std::string qpath = (served_ / "qtable.yaml").string();
+  {
+    const LearnerState geometric = LoadLearnerState(qpath);
+    ASSERT_EQ(geometric.table.config().actions.map, ActionSet::Map::kGeometric);
+    LearningConfig c = geometric.table.config();
+    c.actions = WithActionMap(c.actions, "theta_m", {{0, 0}, {0.8, 0.25}, {4.9, 1.0}, {24.0, 4.5}}, "test");
+    LearnerState theta{QTable(c)};
+    theta.table.raw_q() = geometric.table.raw_q();
+    theta.table.raw_visits_sa() = geometric.table.raw_visits_sa();
+    theta.table.raw_visits_s() = geometric.table.raw_visits_s();
+    theta.trials_done = geometric.trials_done;
+    theta.seed = geometric.seed;
+    theta.explorer_rng = geometric.explorer_rng;
+    theta.scenario = geometric.scenario;
+    theta.matcher = geometric.matcher;
+    SaveLearnerState(qpath, theta);
+  }
+  const LearnerState gain = LoadLearnerState(qpath);
   const ActionSet& actions = gain.table.config().actions;
   ASSERT_EQ(actions.kind, ActionSet::Kind::kMapGains);
+  ASSERT_EQ(actions.map, ActionSet::Map::kThetaM);
   Start(4.0);
   SchedulerPeer peer(domain_);
   WaitForService(peer);
