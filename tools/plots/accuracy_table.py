@@ -9,7 +9,8 @@ n/2 -+ 1.96 sqrt(n)/2), and r with its Wilson interval. Then, for the
 specialised policy against every baseline on the same trials (same trial
 index and budget: every policy but shortcut-5 runs on the same worlds), the
 paired comparison: the difference of the medians, the trials on which the
-specialised policy is closer / farther, and the two-sided sign-test p-value.
+specialised policy is closer / farther, the two-sided sign-test p-value and
+its verdict (better / worse: significantly more trials closer / farther).
 A label after '=' suffixes the Q-table policies of that file (to compare two
 Q-tables evaluated on the same trials).
 """
@@ -135,7 +136,8 @@ def main(argv):
                 losses = sum(x > y for x, y in zip(ea, eb))
                 d = median_ci(ea)[0] - median_ci(eb)[0]
                 pv = sign_test_p(wins, losses)
-                verdict = "better" if (d < 0 and pv < 0.05) else "worse" if (d > 0 and pv < 0.05) else "n.s."
+                # The verdict is the sign test's: more trials closer (better) or farther (worse), at 5 %.
+                verdict = "better" if (wins > losses and pv < 0.05) else "worse" if (losses > wins and pv < 0.05) else "n.s."
                 cells.append(f"{d:+.3f}, {wins}/{losses}, p={pv:.2g} ({verdict})")
             out.append(f"| {b} | " + " | ".join(cells) + " |")
     text = "\n".join(out) + "\n"
