@@ -4,8 +4,8 @@
 #   tools/demo.sh
 #
 # 1. tools/setup.sh: installs what is missing (apt) and builds Release into build/;
-# 2. trains a default Q-table when out/train/qtable.yaml is missing (verge train,
-#    the paper's 9667 trials, about 1.5 min, with progress);
+# 2. trains a default Q-table when out/train/qtable.yaml is missing (verge train
+#    --actions gain, the paper's 9667 trials, about 2 min, with progress);
 # 3. makes the performance profiles when out/evaluate/profiles.yaml is missing
 #    (verge evaluate --policies specialised, a quick evaluation);
 # 4. runs the deployment through verge_launch (deploy/launch/demo.yaml): sim_head,
@@ -18,7 +18,7 @@
 #
 # It stops by itself and leaves no process behind. Knobs (environment):
 #   BUILD_DIR=build  DEMO_OUT=out  DEMO_FRAMES=20  DEMO_TIME_SCALE=5
-#   DEMO_TRAIN_TRIALS=9667  DEMO_EVAL_TRIALS=500  DEMO_SKIP_SETUP=1 (no apt, no build)
+#   DEMO_TRAIN_TRIALS=9667  DEMO_TRAIN_ACTIONS=gain  DEMO_EVAL_TRIALS=500  DEMO_SKIP_SETUP=1 (no apt, no build)
 #   DEMO_DOMAIN, DEMO_CAN_PORT (and +1, +2 the CAN monitor): private by default, from the pid
 #   DEMO_LIVE=top|line|none (default: top on a terminal, else line)
 # docs/DEMO.md has the details.
@@ -33,6 +33,9 @@ RUN=$OUT/demo
 FRAMES=${DEMO_FRAMES:-20}
 SCALE=${DEMO_TIME_SCALE:-5}
 TRAIN_TRIALS=${DEMO_TRAIN_TRIALS:-9667}
+# The shipped default: the dense matcher with the gain action set (docs/REPRODUCTION.md
+# "Beyond the paper" says why); DEMO_TRAIN_ACTIONS=paper trains the paper's steps.
+TRAIN_ACTIONS=${DEMO_TRAIN_ACTIONS:-gain}
 EVAL_TRIALS=${DEMO_EVAL_TRIALS:-500}
 PY=/usr/bin/python3   # Debian's, with matplotlib (a pyenv python3 on PATH may lack it)
 if [ -z "${DEMO_LIVE:-}" ]; then [ -t 1 ] && DEMO_LIVE=top || DEMO_LIVE=line; fi
@@ -42,7 +45,7 @@ elapsed() { awk -v a="$start_s" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b 
 # -- learned files ---------------------------------------------------------------
 if [ ! -f "$OUT/train/qtable.yaml" ]; then
   echo "[demo] no $OUT/train/qtable.yaml: training a default Q-table ($TRAIN_TRIALS trials)"
-  "$BIN/verge" train --out "$OUT/train" --trials "$TRAIN_TRIALS"
+  "$BIN/verge" train --out "$OUT/train" --trials "$TRAIN_TRIALS" --actions "$TRAIN_ACTIONS"
 fi
 if [ ! -f "$OUT/evaluate/profiles.yaml" ]; then
   echo "[demo] no $OUT/evaluate/profiles.yaml: evaluating the specialised policies ($EVAL_TRIALS trials)"
