@@ -115,7 +115,9 @@ TEST(MatcherOnRenders, NaturalScenesMeetTheAccuracyFiguresAndPeriodicAndLowContr
   const auto per = RunCases(DefaultSceneSpec(NoiseClass::kPeriodic), 200, 8, 12);
   const Figures fp = Summarise(per, column_px);
   Print("periodic", fp, per.size());
-  const auto low = RunCases(DefaultSceneSpec(NoiseClass::kLowContrast), 200, 8, 13);
+  // The 1 % contrast costs the bit only a few per cent (0 to 5 % of 200 cases
+  // over noise seeds): 1000 cases resolve that drop whatever the noise stream.
+  const auto low = RunCases(DefaultSceneSpec(NoiseClass::kLowContrast), 1000, 40, 13);
   const Figures fl = Summarise(low, column_px);
   Print("low_contrast", fl, low.size());
   EXPECT_LT(fp.reliable, fn.reliable);
