@@ -92,27 +92,22 @@ def main(argv):
         e = r["true_error_deg"]
         return None if e in ("nan", "") else abs(float(e))
 
-    out.append("Median |true error| (deg) [95 % interval], n per cell:\n")
-    out.append("| policy | " + " | ".join(f"k={k}" for k in ks) + " |")
-    out.append("|---|" + "---|" * len(ks))
-    for p in order:
-        cells = []
-        for k in ks:
-            e = [x for x in (err(r) for r in rows.get((p, k), {}).values()) if x is not None]
-            m, lo, hi = median_ci(e)
-            cells.append("-" if not e else f"{m:.3f} [{lo:.3f}, {hi:.3f}] ({len(e)})")
-        out.append(f"| {p} | " + " | ".join(cells) + " |")
-    out.append("\nSuccess rate r [95 % Wilson interval]:\n")
-    out.append("| policy | " + " | ".join(f"k={k}" for k in ks) + " |")
-    out.append("|---|" + "---|" * len(ks))
-    for p in order:
-        cells = []
-        for k in ks:
-            t = list(rows.get((p, k), {}).values())
-            s = sum(int(x["success"]) for x in t)
-            r, lo, hi = wilson(s, len(t))
-            cells.append("-" if not t else f"{r:.3f} [{lo:.3f}, {hi:.3f}]")
-        out.append(f"| {p} | " + " | ".join(cells) + " |")
+    def median_cell(t):
+        e = [x for x in (err(r) for r in t) if x is not None]
+        m, lo, hi = median_ci(e)
+        return "-" if not e else f"{m:.3f} [{lo:.3f}, {hi:.3f}] ({len(e)})"
+
+    def r_cell(t):
+        r, lo, hi = wilson(sum(int(x["success"]) for x in t), len(t))
+        return "-" if not t else f"{r:.3f} [{lo:.3f}, {hi:.3f}]"
+
+    for title, cell in (("Median |true error| (deg) [95 % interval], n per cell:", median_cell),
+                        ("Success rate r [95 % Wilson interval]:", r_cell)):
+        out.append(("\n" if out else "") + title + "\n")
+        out.append("| policy | " + " | ".join(f"k={k}" for k in ks) + " |")
+        out.append("|---|" + "---|" * len(ks))
+        for p in order:
+            out.append(f"| {p} | " + " | ".join(cell(list(rows.get((p, k), {}).values())) for k in ks) + " |")
     for spec_pol in [p for p in order if p.startswith("specialised")]:
         suffix = spec_pol[len("specialised"):]
         bases = [b + suffix if b == "iterated-1" else b for b in BASELINES]
