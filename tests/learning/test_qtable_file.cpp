@@ -11,6 +11,17 @@
 namespace verge {
 namespace {
 
+// LoadLearnerState(path) refuses the file with an InputError naming the path and `needle`.
+void ExpectLoadRefused(const std::string& path, const std::string& needle) {
+  try {
+    LoadLearnerState(path);
+    ADD_FAILURE() << "accepted: " << needle;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
 class QTableFile : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -114,13 +125,7 @@ TEST_F(QTableFile, ThetaMMapRoundTripsWithItsTable) {
     std::string bb = body;
     bb.replace(bb.find(from), from.size(), to);
     WriteChecksummedYaml(path_, "verge-qtable", kQTableFileVersion, bb);
-    try {
-      LoadLearnerState(path_);
-      ADD_FAILURE() << "accepted: " << needle;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(path_), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
+    ExpectLoadRefused(path_, needle);
   };
   refused("action_map_table:", "action_map_tab:", "needs the list 'action_map_table'");
   refused("[11.699999999999999, 2.6000000000000001]", "[0.1, 2.6]", "sorted");
@@ -161,13 +166,7 @@ TEST_F(QTableFile, TruncatedCorruptAndForeignFilesAreRefusedAndKept) {
   const std::string good = ReadFile(path_);
   auto expect_refused = [&](const std::string& bytes, const std::string& needle) {
     WriteFileAtomic(path_, bytes);
-    try {
-      LoadLearnerState(path_);
-      ADD_FAILURE() << "accepted: " << needle;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(path_), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
+    ExpectLoadRefused(path_, needle);
     EXPECT_EQ(ReadFile(path_), bytes);  // refused, never rewritten
   };
   expect_refused(good.substr(0, good.size() / 2), "truncated");
