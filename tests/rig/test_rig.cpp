@@ -94,17 +94,24 @@ TEST(Rig, WholePathCycleDurationsMatchTable1Minima) {
   }
 }
 
+
+// A table trained by the paper's Trainer for `trials` trials (seed 11) on `rig`.
+LearnerState Trained(SimRig& rig, const LearningConfig& cfg, int64_t trials) {
+  LearnerState state{QTable(cfg)};
+  TrainOptions opt;
+  opt.trials = trials;
+  opt.seed = 11;
+  Trainer(rig, state, opt).Run();
+  return state;
+}
+
 TEST(Rig, ShortTrainingHalvesTheErrorOfARandomPolicy) {
   const Scenario sc = ProceduralScenario(false);
   SimRig rig(sc, TestRig(7));
   LearningConfig cfg;
   cfg.max_cycles = 2;
   cfg.shaping_trials_per_length = 500;
-  LearnerState state{QTable(cfg)};
-  TrainOptions opt;
-  opt.trials = 1500;
-  opt.seed = 11;
-  Trainer(rig, state, opt).Run();
+  LearnerState state = Trained(rig, cfg, 1500);
   EXPECT_EQ(state.trials_done, 1500);
 
   GreedyQPolicy greedy(state.table, GreedyQPolicy::Mode::kSpecialised, 0, "specialised");
@@ -141,11 +148,7 @@ TEST(Rig, ShortTrainingWithGainActionsBeatsHoldingAndRandomGains) {
   LearningConfig cfg = LearningConfigForActions("gain", rig.head().camera().focal_px, "test");
   cfg.max_cycles = 1;
   cfg.shaping_trials_per_length = 600;
-  LearnerState state{QTable(cfg)};
-  TrainOptions opt;
-  opt.trials = 600;
-  opt.seed = 11;
-  Trainer(rig, state, opt).Run();
+  LearnerState state = Trained(rig, cfg, 600);
 
   GreedyQPolicy greedy(state.table, GreedyQPolicy::Mode::kSpecialised, 0, "specialised");
   ActionSetPolicy hold(cfg.actions, 0, 1), random(cfg.actions, -1, 5);
