@@ -45,9 +45,11 @@ void Work(double seconds) {
 AnytimeTaskOptions AnytimeTaskOptions::FromYaml(const std::string& path, const std::string& task_override) {
   const YAML::Node root = LoadYamlFile(path);
   RejectUnknownKeys(root, {"task", "weight", "required_success", "max_k", "profile", "states", "state_persistence",
-                           "state_period_s", "drop_probability", "work_fraction", "seed", "clock_skew_tolerance_s"},
+                           "state_period_s", "drop_probability", "work_fraction", "seed", "clock_skew_tolerance_s", "domain",
+                           "qos_profile"},
                     path);
   AnytimeTaskOptions o;
+  dds::ReadDdsKeys(root, path, o.dds);
   o.task = task_override.empty() ? YamlGet<std::string>(root, "task", path, o.task) : task_override;
   if (std::string why = dds::CheckName("task", o.task, false); !why.empty()) throw InputError(path, why);
   const std::string base = std::filesystem::path(path).parent_path().string();
@@ -229,11 +231,7 @@ struct AnytimeTaskProcess::Impl {
   }
 
   void CreateEndpoints() {
-    dds::ParticipantOptions po;
-    po.domain_id = opt.domain_id;
-    po.profile = opt.qos_profile;
-    po.name = opt.task;
-    participant = std::make_unique<dds::Participant>(po);
+    participant = std::make_unique<dds::Participant>(dds::ParticipantOptionsFor(opt.dds, opt.task));
     skew = std::make_unique<dds::ClockSkewMonitor>(dds::ClockSkewOptions{.tolerance_s = opt.clock_skew_tolerance_s});
     profiles = std::make_unique<dds::Writer<dds::msg::PerformanceProfile>>(*participant);
     requests = std::make_unique<dds::Writer<dds::msg::CycleRequest>>(*participant);
@@ -269,7 +267,7 @@ void AnytimeTaskProcess::stop() { impl_->loop->Stop(); }
 AnytimeTaskSummary AnytimeTaskProcess::run() {
   Impl& m = *impl_;
   const PerformanceProfile& overall = m.task.overall_profile();
-  Log()->info("start task={} domain={} policy={} K={} states={}", m.opt.task, m.opt.domain_id, overall.policy,
+  Log()->info("start task={} {} policy={} K={} states={}", m.opt.task, dds::Describe(m.opt.dds), overall.policy,
               overall.max_k(), m.task.state_dependent() ? "yes" : "no");
   m.Publish(overall);
   m.PublishRequest();

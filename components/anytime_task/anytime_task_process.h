@@ -29,6 +29,7 @@
 #include <optional>
 #include <string>
 
+#include "dds/dds_choice.h"
 #include "scheduler/synthetic_task.h"
 
 namespace verge::sched {
@@ -44,8 +45,7 @@ struct AnytimeTaskOptions {
   uint64_t seed = 1;
   double time_scale = 1.0;        // of the scheduler's clock (state_period_s only)
   double duration_s = 0.0;        // stop after this many wall seconds (0: no limit)
-  int domain_id = 0;
-  std::string qos_profile = "loopback";
+  dds::DdsChoice dds;  // domain and QoS profile (dds/dds_choice.h: flag, environment, file, default)
   double clock_skew_tolerance_s = 0.020;  // warn when the scheduler's grant stamps are off by more (0: off)
 
   // Reads the file (format above); `task_override` replaces its `task`.

@@ -12,26 +12,28 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "common/process_main.h"
+#include "common/signals.h"
 #include "dds/clock_skew.h"
-#include "dds/participant.h"
-#include "stop_signals.h"
+#include "dds/dds_flags.h"
 
 int main(int argc, char** argv) {
   using namespace verge;
   std::atomic<sched::AnytimeTaskProcess*> process_ptr{nullptr};
-  process::StopSignals signals([&](int) {
+  signals::Install();  // before any thread: see common/signals.h
+  SignalThread signal_thread([&](int signo) {
+    if (signo == SIGUSR1) return;
     if (auto* p = process_ptr.load()) p->stop();
   });
 
   CLI::App app{"anytime_task: a synthetic anytime task (profile from YAML) served by the scheduler over DDS"};
   std::string config, task, log_level;
-  int domain = -1;
+  verge::dds::DdsFlags dds_flags;
   double time_scale = 1.0, duration = 0.0;
   uint64_t seed = 0;
   std::optional<double> clock_skew_tolerance;
   app.add_option("--config", config, "task YAML (deploy/config/anytime_*.yaml); default: a concave profile, K = 10");
   app.add_option("--task", task, "task name (overrides the config's `task`)");
-  app.add_option("--domain", domain, "DDS domain id (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
+  verge::dds::AddDdsFlags(app, dds_flags);
   app.add_option("--time-scale", time_scale, "the scheduler's time scale (for state_period_s; default 1)");
   app.add_option("--seed", seed, "random seed (overrides the config's)");
   app.add_option("--duration", duration, "stop after this many wall seconds (0: no limit)");
@@ -53,10 +55,10 @@ int main(int argc, char** argv) {
     if (seed) options.seed = seed;
     if (clock_skew_tolerance)
       options.clock_skew_tolerance_s = verge::dds::CheckClockSkewTolerance(*clock_skew_tolerance, "--clock-skew-tolerance");
-    options.domain_id = domain >= 0 ? domain : verge::dds::DomainIdFromEnvironment(0);
+    options.dds = verge::dds::ResolveDds(options.dds, dds_flags);
     sched::AnytimeTaskProcess process(std::move(options));
     process_ptr = &process;
-    if (signals.received()) return kExitOk;
+    if (signals::StopRequested()) return kExitOk;
     process.run();
     process_ptr = nullptr;
     return kExitOk;

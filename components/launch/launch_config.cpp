@@ -220,6 +220,14 @@ LaunchConfig ParseLaunchConfig(const YAML::Node& root, const std::string& path, 
   vars["VERGE_LAUNCH_DIR"] = base_dir;
   vars["VERGE_BIN_DIR"] = context.bin_dir;
   vars["VERGE_SOURCE_DIR"] = context.source_dir;
+  // The launcher's flags win over its environment (and so over the file).
+  if (context.domain) vars["VERGE_DDS_DOMAIN"] = std::to_string(*context.domain);
+  if (context.qos_profile) vars["VERGE_QOS_PROFILE"] = *context.qos_profile;
+  const bool domain_from_env = vars.count("VERGE_DDS_DOMAIN") && !vars.at("VERGE_DDS_DOMAIN").empty();
+  const std::optional<std::string> profile_from_env =
+      vars.count("VERGE_QOS_PROFILE") && !vars.at("VERGE_QOS_PROFILE").empty()
+          ? std::optional<std::string>(vars.at("VERGE_QOS_PROFILE"))
+          : std::nullopt;
 
   config.name = GetString(root, "name", path, vars, fs::path(path).stem().string());
   config.stop_timeout_s = GetNumber(root, "stop_timeout_s", path, 5.0, 0.0, 600.0);
@@ -230,6 +238,15 @@ LaunchConfig ParseLaunchConfig(const YAML::Node& root, const std::string& path, 
   if (root["domain"] && !root["domain"].IsNull()) {
     const double d = GetNumber(root, "domain", path, 0, 0, 232);
     if (std::floor(d) != d) throw InputError(path + ": domain", "must be a whole number in 0..232");
+    domain = static_cast<int>(d);
+  }
+  if (domain_from_env) {
+    const std::string& text = vars.at("VERGE_DDS_DOMAIN");
+    char* end = nullptr;
+    const long d = std::strtol(text.c_str(), &end, 10);
+    if (*end != '\0' || d < 0 || d > 232) {
+      throw InputError(context.domain ? "--domain" : "VERGE_DDS_DOMAIN", "'" + text + "' is not a domain id in 0..232");
+    }
     domain = static_cast<int>(d);
   }
   const std::map<std::string, std::string> launch_env = GetEnvironment(root, path, vars);
@@ -263,7 +280,7 @@ LaunchConfig ParseLaunchConfig(const YAML::Node& root, const std::string& path, 
 
     // QoS: the process's setting overrides the launch's, key by key.
     const QosSetting own_qos = GetQos(p, where, pvars);
-    const auto profile = own_qos.profile ? own_qos.profile : launch_qos.profile;
+    const auto profile = profile_from_env ? profile_from_env : own_qos.profile ? own_qos.profile : launch_qos.profile;
     const auto dir = own_qos.dir ? own_qos.dir : launch_qos.dir;
     if (dir) {
       proc.qos_dir = Absolute(*dir, base_dir);

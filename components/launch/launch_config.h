@@ -71,6 +71,12 @@ struct LoadContext {
   std::string bin_dir;
   std::string source_dir;
   std::map<std::string, std::string> environment;  // empty: the process's own environ
+  // verge_launch's --domain and --qos-profile. The processes' domain and QoS
+  // profile follow the rule of every process (dds/dds_choice.h): these
+  // flags, then the launcher's VERGE_DDS_DOMAIN / VERGE_QOS_PROFILE, then
+  // the launch file's `domain` / `qos.profile`.
+  std::optional<int> domain;
+  std::optional<std::string> qos_profile;
 };
 
 // Loads and checks `path`. Throws InputError "<path>: <key>: <problem>" for

@@ -38,6 +38,13 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--check", check, "check the launch file, print the resolved processes and exit (0 or 2)");
   app.add_flag("--no-prefix", no_prefix, "do not prefix output lines with the process name");
+  std::optional<int> domain;
+  std::optional<std::string> qos_profile;
+  app.add_option("--domain", domain,
+                 "DDS domain id of every process (default: $VERGE_DDS_DOMAIN, else the launch file's domain)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--qos-profile", qos_profile,
+                 "QoS profile of every process (default: $VERGE_QOS_PROFILE, else the launch file's qos.profile)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
   try {
     app.parse(argc, argv);
@@ -49,6 +56,8 @@ int main(int argc, char** argv) {
     verge::launch::LoadContext context;
     context.bin_dir = ExecutableDir(argv[0]);
     context.source_dir = VERGE_SOURCE_DIR;
+    context.domain = domain;
+    context.qos_profile = qos_profile;
     verge::launch::LaunchConfig config = verge::launch::LoadLaunchConfig(file, context);
     if (duration_s >= 0) config.duration_s = duration_s;
     if (check) {

@@ -6,7 +6,6 @@
 #include <signal.h>
 #include <string.h>
 #include <sys/prctl.h>
-#include <sys/signalfd.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -20,6 +19,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "common/signals.h"
 #include "common/log.h"
 
 extern char** environ;
@@ -128,7 +128,6 @@ Supervisor::~Supervisor() {
     CloseStream(c.out.fd);
     CloseStream(c.err.fd);
   }
-  if (signal_fd_ >= 0) ::close(signal_fd_);
 }
 
 void Supervisor::Start(Child& child, double now_s) {
@@ -166,14 +165,15 @@ void Supervisor::Start(Child& child, double now_s) {
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + ::strerror(errno));
   if (pid == 0) {
-    // Child: only async-signal-safe calls from here to execve.
+    // Child: only async-signal-safe calls from here to execve. The
+    // launcher's handlers first: they would write to its signal pipe.
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGCHLD}) ::signal(sig, SIG_DFL);
     ::setpgid(0, 0);
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != launcher) ::_exit(127);  // the launcher died before prctl
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
-    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGCHLD}) ::signal(sig, SIG_DFL);
     const int devnull = ::open("/dev/null", O_RDONLY);
     if (devnull >= 0) ::dup2(devnull, 0);
     ::dup2(out_pipe[1], 1);
@@ -327,13 +327,11 @@ bool Supervisor::AnyStreamOpen() const {
 
 int Supervisor::Run() {
   auto logger = log::Get("launch");
-  sigset_t mask, old_mask;
-  sigemptyset(&mask);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGCHLD}) sigaddset(&mask, sig);
-  ::sigprocmask(SIG_BLOCK, &mask, &old_mask);
+  // Signals through the process' self-pipe (common/signals.h), whichever
+  // thread takes them.
+  signals::Install({SIGINT, SIGTERM, SIGHUP, SIGCHLD});
   ::signal(SIGPIPE, SIG_IGN);
-  signal_fd_ = ::signalfd(-1, &mask, SFD_CLOEXEC | SFD_NONBLOCK);
-  if (signal_fd_ < 0) throw std::runtime_error(std::string("signalfd: ") + ::strerror(errno));
+  signal_fd_ = signals::ReadFd();
   // Descendants that a process leaves behind (a daemonising script) become
   // ours, so that they are reaped and cannot outlive the launch unseen.
   ::prctl(PR_SET_CHILD_SUBREAPER, 1);
@@ -403,9 +401,7 @@ int Supervisor::Run() {
       if (fds[i].revents & (POLLIN | POLLHUP | POLLERR)) Drain(*owners[i].first, *owners[i].second, false);
     }
     if (fds[0].revents & POLLIN) {
-      signalfd_siginfo info{};
-      while (::read(signal_fd_, &info, sizeof info) == static_cast<ssize_t>(sizeof info)) {
-        const int sig = static_cast<int>(info.ssi_signo);
+      for (int sig = signals::Take(); sig != 0; sig = signals::Take()) {
         const double t = MonotonicNow();
         if (sig == SIGCHLD) {
           ReapAll(t);
@@ -429,9 +425,7 @@ int Supervisor::Run() {
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid <= 0) break;
   }
-  ::close(signal_fd_);
-  signal_fd_ = -1;
-  ::sigprocmask(SIG_SETMASK, &old_mask, nullptr);
+  signal_fd_ = -1;  // the process' signal pipe: not ours to close
 
   const bool failed = killed_after_timeout_ ||
                       std::any_of(children_.begin(), children_.end(), [](const Child& c) { return c.failed; });

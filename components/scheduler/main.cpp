@@ -11,29 +11,29 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "common/process_main.h"
-#include "dds/participant.h"
+#include "common/signals.h"
+#include "dds/dds_flags.h"
 #include "scheduler/allocation.h"
 #include "dds/clock_skew.h"
 #include "scheduler_process.h"
-#include "stop_signals.h"
 
 int main(int argc, char** argv) {
   using namespace verge;
   std::atomic<sched::SchedulerProcess*> process_ptr{nullptr};
-  std::atomic<bool> stop_early{false};
-  // Before any other thread exists.
-  process::StopSignals signals([&](int) {
-    stop_early = true;
+  signals::Install();  // before any thread: see common/signals.h
+  SignalThread signal_thread([&](int signo) {
+    if (signo == SIGUSR1) return;
     if (auto* p = process_ptr.load()) p->stop();
   });
 
   CLI::App app{"scheduler: allocates perception-action cycles among competing anytime tasks over DDS"};
   std::string config, csv, policy, log_level;
-  int domain = -1, frames = -1;
+  int frames = -1;
+  verge::dds::DdsFlags dds_flags;
   double time_scale = 0, duration = -1;
   std::optional<double> clock_skew_tolerance;
   app.add_option("--config", config, "scheduler YAML (default: built-in defaults; see deploy/config/scheduler.yaml)");
-  app.add_option("--domain", domain, "DDS domain id (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
+  verge::dds::AddDdsFlags(app, dds_flags);
   app.add_option("--time-scale", time_scale, "clock seconds per wall second (default 1, or the config's)");
   app.add_option("--frames", frames, "stop after N frames (0: until SIGINT/SIGTERM)");
   app.add_option("--duration", duration, "stop after this many wall seconds (0: no limit)");
@@ -63,10 +63,10 @@ int main(int argc, char** argv) {
     if (!csv.empty()) options.csv_path = csv;
     if (clock_skew_tolerance)
       options.clock_skew_tolerance_s = verge::dds::CheckClockSkewTolerance(*clock_skew_tolerance, "--clock-skew-tolerance");
-    options.domain_id = domain >= 0 ? domain : verge::dds::DomainIdFromEnvironment(0);
+    options.dds = verge::dds::ResolveDds(options.dds, dds_flags);
     sched::SchedulerProcess process(std::move(options));
     process_ptr = &process;
-    if (stop_early) return kExitOk;
+    if (signals::StopRequested()) return kExitOk;
     process.run();
     process_ptr = nullptr;
     return kExitOk;

@@ -52,7 +52,7 @@ constexpr double kPxPerColumn = 8.0;
 SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   RejectUnknownKeys(root, {"scheduler", "time_scale", "frames", "duration_s", "first_frame_s", "request_grace_s",
-                           "grant_reader_report_s", "grant_reader_settle_s", "csv", "qos_profile",
+                           "grant_reader_report_s", "grant_reader_settle_s", "csv", "domain", "qos_profile",
                            "clock_skew_tolerance_s"},
                     path);
   SchedulerProcessOptions o;
@@ -70,7 +70,7 @@ SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& pat
   o.grant_reader_settle_s = RequireInRange(YamlGet<double>(root, "grant_reader_settle_s", path, o.grant_reader_settle_s),
                                            0, 10, path + ": grant_reader_settle_s");
   o.csv_path = YamlGet<std::string>(root, "csv", path, o.csv_path);
-  o.qos_profile = YamlGet<std::string>(root, "qos_profile", path, o.qos_profile);
+  dds::ReadDdsKeys(root, path, o.dds);
   o.clock_skew_tolerance_s = dds::CheckClockSkewTolerance(
       YamlGet<double>(root, "clock_skew_tolerance_s", path, o.clock_skew_tolerance_s), path + ": clock_skew_tolerance_s");
   return o;
@@ -375,11 +375,7 @@ struct SchedulerProcess::Impl {
   }
 
   void CreateEndpoints() {
-    dds::ParticipantOptions po;
-    po.domain_id = opt.domain_id;
-    po.profile = opt.qos_profile;
-    po.name = "scheduler";
-    participant = std::make_unique<dds::Participant>(po);
+    participant = std::make_unique<dds::Participant>(dds::ParticipantOptionsFor(opt.dds, "scheduler"));
     dds::Writer<dds::msg::CycleGrant>::Options grant_options;
     grant_options.on_matched = [this](const dds::MatchEvent& e) { loop->Post([this, e] { OnGrantReader(e); }); };
     grants = std::make_unique<dds::Writer<dds::msg::CycleGrant>>(*participant, std::move(grant_options));
@@ -462,8 +458,8 @@ void SchedulerProcess::stop() { impl_->loop->Stop(); }
 
 SchedulerRunSummary SchedulerProcess::run() {
   Impl& m = *impl_;
-  Log()->info("start domain={} policy={} horizon_slots={} period_s={} time_scale={} epoch={} frames={}",
-              m.opt.domain_id, m.core.config().policy, m.core.config().horizon_slots, m.core.config().period_s,
+  Log()->info("start {} policy={} horizon_slots={} period_s={} time_scale={} epoch={} frames={}",
+              dds::Describe(m.opt.dds), m.core.config().policy, m.core.config().horizon_slots, m.core.config().period_s,
               m.opt.time_scale, m.core.config().epoch, m.opt.frames);
   m.loop->CallAt(m.core.next_frame_start_s(), [&m] { m.FrameTick(); });
   if (m.opt.duration_s > 0) m.loop->CallAfter(m.opt.duration_s * m.opt.time_scale, [&m] { m.loop->Stop(); });

@@ -37,6 +37,7 @@
 #include <memory>
 #include <string>
 
+#include "dds/dds_choice.h"
 #include "scheduler/scheduler_core.h"
 
 namespace verge::sched {
@@ -54,15 +55,14 @@ struct SchedulerProcessOptions {
   // writer's: scheduler/grant_reader_gate.h).
   double grant_reader_settle_s = 0.25;
   std::string csv_path;          // frame log (CSV), "" none
-  int domain_id = 0;
-  std::string qos_profile = "loopback";
+  dds::DdsChoice dds;  // domain and QoS profile (dds/dds_choice.h: flag, environment, file, default)
   // Warn when a task's timestamps (profiles, requests, outcomes) are off by
   // more than this (dds/clock_skew.h); 0: off.
   double clock_skew_tolerance_s = 0.020;
 
   // Reads a scheduler YAML file (deploy/config/scheduler.yaml): `scheduler:`
   // (SchedulerConfig::FromYaml) and time_scale, frames, duration_s,
-  // first_frame_s, request_grace_s, grant_reader_report_s, grant_reader_settle_s, csv, qos_profile. Relative `csv` paths
+  // first_frame_s, request_grace_s, grant_reader_report_s, grant_reader_settle_s, csv, domain, qos_profile. Relative `csv` paths
   // are relative to the working folder. Throws InputError naming the file and key.
   static SchedulerProcessOptions FromYaml(const std::string& path);
 };

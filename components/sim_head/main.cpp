@@ -7,17 +7,18 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "common/process_main.h"
-#include "dds/participant.h"
+#include "common/signals.h"
+#include "dds/dds_flags.h"
 #include "sim_head/sim_head_app.h"
 
 int main(int argc, char** argv) {
   using namespace verge;
-  component::BlockProcessSignals();
+  signals::Install();  // before any thread: see common/signals.h
   CLI::App app{"sim_head: the simulated stereo head (CiA 402 drives on CAN, StereoFrame over DDS)"};
   std::string config_path = std::string(VERGE_SOURCE_DIR) + "/deploy/config/sim_head.yaml";
   std::optional<std::string> bus, scene, scenario, log_level;
   std::optional<double> time_scale, change_every, frame_rate;
-  std::optional<int> domain;
+  verge::dds::DdsFlags dds_flags;
   std::optional<uint64_t> seed;
   app.add_option("--config", config_path, "YAML configuration (deploy/config/sim_head.yaml)")->capture_default_str();
   app.add_option("--bus", bus, "CAN transport: udp:127.0.0.1:<local>:<remote> or socketcan:<ifname>");
@@ -28,12 +29,11 @@ int main(int argc, char** argv) {
   bool no_frames = false;
   app.add_flag("--no-frames", no_frames, "drives only: publish no StereoFrames (e.g. verge replay feeds the camera)");
   app.add_option("--time-scale", time_scale, "run this many times faster than real time (default 1)");
-  app.add_option("--domain", domain, "DDS domain id (default: configuration, else $VERGE_DDS_DOMAIN, else 0)");
+  verge::dds::AddDdsFlags(app, dds_flags);
   app.add_option("--seed", seed, "seed of the scenes and the sensor noise");
   app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
   return RunMain("sim_head", app, argc, argv, [&] {
     sim_head::SimHeadConfig c = sim_head::LoadSimHeadConfig(config_path);
-    c.domain_id = verge::dds::DomainIdFromEnvironment(c.domain_id);
     if (bus) c.bus = *bus;
     if (scene) c.scene = *scene, c.scenario.clear();
     if (scenario) c.scenario = *scenario, c.scene.clear();
@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     }
     if (no_frames) c.publish_frames = false;
     if (time_scale) c.time_scale = *time_scale;
-    if (domain) c.domain_id = *domain;
+    c.dds = verge::dds::ResolveDds(c.dds, dds_flags);
     if (seed) c.seed = *seed;
     if (log_level) c.log_level = *log_level;
     log::Init("sim_head", c.log_level);

@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 void ValidateSimHeadConfig(const SimHeadConfig& c, const std::string& where) {
   RequireInRange(c.time_scale, 0.01, 1000.0, where + ": time_scale");
-  RequireInRange(c.domain_id, 0, 232, where + ": domain");
+  RequireInRange(c.dds.domain_id, 0, 232, where + ": domain");
   RequireInRange(c.camera.frame_period_s, 1.0 / 240.0, 1.0, where + ": frame_rate_hz (as a period)");
   RequireInRange(c.camera.exposure_s, 0.0, c.camera.frame_period_s, where + ": camera.exposure_s");
   RequireInRange(c.camera.pipeline_latency_s, 0.0, 1.0, where + ": camera.pipeline_latency_s");
@@ -32,13 +32,13 @@ void ValidateSimHeadConfig(const SimHeadConfig& c, const std::string& where) {
 SimHeadConfig LoadSimHeadConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const std::string dir = fs::path(path).parent_path().string();
-  RejectUnknownKeys(root, {"bus", "time_scale", "domain", "axes", "vergence_dynamics", "scene", "scenario",
+  RejectUnknownKeys(root, {"bus", "time_scale", "domain", "qos_profile", "axes", "vergence_dynamics", "scene", "scenario",
                            "change_scene_every_s", "distance_m", "frame_rate_hz", "camera", "seed", "log_level"},
                     path);
   SimHeadConfig c;
   c.bus = YamlGet<std::string>(root, "bus", path, c.bus);
   c.time_scale = YamlGet<double>(root, "time_scale", path, 1.0);
-  c.domain_id = YamlGet<int>(root, "domain", path, 0);
+  dds::ReadDdsKeys(root, path, c.dds);
   c.axes = YamlPathList(root, "axes", path, dir);
   c.vergence_simulator_dynamics = component::YamlVergenceSimulatorDynamics(root, path);
   c.scene = ResolvePath(dir, YamlGet<std::string>(root, "scene", path, std::string()));
@@ -111,11 +111,10 @@ SimHeadApp::SimHeadApp(SimHeadConfig config)
   bridge_ = std::make_unique<can::BusBridge>(*bridge_port_, *transport_);
 
   if (config_.publish_frames) {
-    participant_ = std::make_unique<dds::Participant>(dds::ParticipantOptions{.domain_id = config_.domain_id,
-                                                                              .name = "sim_head"});
+    participant_ = std::make_unique<dds::Participant>(dds::ParticipantOptionsFor(config_.dds, "sim_head"));
     frames_ = std::make_unique<dds::Writer<dds::msg::StereoFrame>>(*participant_);
   }
-  log->info("up bus={} domain={} time_scale={} frame_period_s={:.4f} frames={}", transport_->name(), config_.domain_id,
+  log->info("up bus={} {} time_scale={} frame_period_s={:.4f} frames={}", transport_->name(), dds::Describe(config_.dds),
             config_.time_scale, config_.camera.frame_period_s, config_.publish_frames ? "on" : "off");
 }
 
@@ -260,7 +259,7 @@ void SimHeadApp::PublishFrame(int64_t frame, double mid_s, const cv::Mat& left, 
 
 int SimHeadApp::Run() {
   static auto log = log::Get("sim_head");
-  component::SignalWatch signals(*loop_, [this](int signo) {
+  SignalWatch signals(*loop_, [this](int signo) {
     if (signo == SIGUSR1) {
       NextScene();
     } else {

@@ -27,6 +27,7 @@
 #include "can/drive_emulator.h"
 #include "can/memory_bus.h"
 #include "common/event_loop.h"
+#include "dds/dds_choice.h"
 #include "dds/endpoint.h"
 #include "rig/scenario.h"
 #include "sim/camera_timing.h"
@@ -39,7 +40,7 @@ namespace verge::sim_head {
 struct SimHeadConfig {
   std::string bus = "udp:127.0.0.1:29000:29001";  // can/bus_factory.h spec
   double time_scale = 1.0;
-  int domain_id = 0;
+  dds::DdsChoice dds;  // domain and QoS profile (dds/dds_choice.h: flag, environment, file, default)
   std::vector<std::string> axes;      // axis YAML files (pan, tilt, vergence)
   bool vergence_simulator_dynamics = true;  // the vergence drive moves as the simulator's model
   std::string scene;                  // a scene file (deploy/scenes/*.yaml), or

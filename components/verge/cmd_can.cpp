@@ -29,6 +29,7 @@
 #include "can/drive_emulator.h"
 #include "can/memory_bus.h"
 #include "cli.h"
+#include "common/signals.h"
 #include "common/clock.h"
 #include "common/error.h"
 
@@ -37,22 +38,15 @@ namespace {
 using namespace verge;
 using namespace verge::can;
 
-std::atomic<bool> g_interrupted{false};
-void OnSignal(int) { g_interrupted = true; }
-
 // Runs the loop until `done`, the deadline or Ctrl-C (checked every 50 ms).
 void RunInterruptible(EventLoop& loop, double duration_s, const std::function<bool()>& done = [] { return false; }) {
-  g_interrupted = false;
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+  verge::signals::Install({SIGINT, SIGTERM});
   std::function<void()> tick = [&] {
-    if (g_interrupted) loop.Stop();
+    if (verge::signals::StopRequested()) loop.Stop();
     loop.CallAfter(0.05, tick);
   };
   loop.CallAfter(0.05, tick);
-  loop.RunUntil([&] { return done() || g_interrupted.load(); }, duration_s > 0 ? loop.Now() + duration_s : EventLoop::kForever);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  loop.RunUntil([&] { return done() || verge::signals::StopRequested(); }, duration_s > 0 ? loop.Now() + duration_s : EventLoop::kForever);
 }
 
 uint32_t ParseUnsigned(const std::string& text, const std::string& flag, uint64_t max) {

@@ -7,7 +7,7 @@
 //   verge record --out run1 --frames --max-frames 300     # also the StereoFrames
 //
 // It only subscribes (participant name verge-record, domain and QoS profile as
-// every component: VERGE_DDS_DOMAIN / --domain, VERGE_QOS_PROFILE / --profile).
+// every component: VERGE_DDS_DOMAIN / --domain, VERGE_QOS_PROFILE / --qos-profile).
 // Every sample is recorded as it arrived (no validation: the recorder keeps
 // what was on the wire). The CSV files are rewritten atomically every
 // --flush-every seconds and at the end, so a killed recorder leaves complete
@@ -38,9 +38,11 @@
 #include <fmt/format.h>
 
 #include "cli.h"
+#include "common/signals.h"
 #include "common/atomic_file.h"
 #include "common/clock.h"
 #include "common/error.h"
+#include "dds/dds_flags.h"
 #include "dds/endpoint.h"
 
 namespace {
@@ -48,12 +50,10 @@ namespace {
 using namespace verge::dds;
 namespace fs = std::filesystem;
 
-std::atomic<bool> g_stop{false};
 
 struct RecordOptions {
   std::string out;
-  int domain = -1;
-  std::string profile;
+  verge::dds::DdsFlags dds;  // --domain, --qos-profile
   double duration_s = 0;  // 0: until SIGINT/SIGTERM
   double flush_every_s = 1.0;
   bool frames = false;
@@ -193,15 +193,11 @@ void RunRecord(const RecordOptions& o) {
   if (ec) throw verge::InputError(o.out, "cannot be created: " + ec.message());
 
   ParticipantOptions options;
-  options.domain_id = o.domain >= 0 ? o.domain : DomainIdFromEnvironment(0);
-  const char* env_profile = std::getenv("VERGE_QOS_PROFILE");
-  options.profile = !o.profile.empty() ? o.profile : (env_profile && *env_profile ? env_profile : "loopback");
+  const DdsChoice choice = ResolveDds({}, o.dds);
+  options = ParticipantOptionsFor(choice, options.name);
   options.name = "verge-record";
 
-  struct sigaction action {};
-  action.sa_handler = [](int) { g_stop = true; };
-  ::sigaction(SIGINT, &action, nullptr);
-  ::sigaction(SIGTERM, &action, nullptr);
+  verge::signals::Install({SIGINT, SIGTERM});
 
   Recording rec(o);
   {
@@ -221,7 +217,7 @@ void RunRecord(const RecordOptions& o) {
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     double next_flush = o.flush_every_s;
-    while (!g_stop && (o.duration_s <= 0 || elapsed() < o.duration_s)) {
+    while (!verge::signals::StopRequested() && (o.duration_s <= 0 || elapsed() < o.duration_s)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (elapsed() >= next_flush) {
         rec.Flush();
@@ -237,8 +233,7 @@ verge::cli::Registrar reg("record", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("record", "Record a run from DDS: grants, outcomes, telemetry, profiles (CSV), frames");
   auto o = std::make_shared<RecordOptions>();
   cmd->add_option("--out", o->out, "output folder (created)")->required();
-  cmd->add_option("--domain", o->domain, "DDS domain (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
-  cmd->add_option("--profile", o->profile, "participant QoS profile (default: $VERGE_QOS_PROFILE, else loopback)");
+  AddDdsFlags(*cmd, o->dds);
   cmd->add_option("--duration", o->duration_s, "stop after S seconds (default: until SIGINT/SIGTERM)")
       ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--flush-every", o->flush_every_s, "seconds between atomic rewrites of the CSV files (default 1)")

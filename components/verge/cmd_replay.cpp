@@ -27,8 +27,10 @@
 #include <fmt/format.h>
 
 #include "cli.h"
+#include "common/signals.h"
 #include "common/clock.h"
 #include "common/error.h"
+#include "dds/dds_flags.h"
 #include "dds/endpoint.h"
 
 namespace {
@@ -36,12 +38,10 @@ namespace {
 using namespace verge::dds;
 namespace fs = std::filesystem;
 
-std::atomic<bool> g_stop{false};
 
 struct ReplayOptions {
   std::string in;
-  int domain = -1;
-  std::string profile;
+  verge::dds::DdsFlags dds;  // --domain, --qos-profile
   double speed = 1.0;
   double wait_s = 5.0;
   bool keep_timestamps = false;
@@ -63,15 +63,11 @@ void RunReplay(const ReplayOptions& o) {
   const size_t count = size / kRecordBytes;
 
   ParticipantOptions options;
-  options.domain_id = o.domain >= 0 ? o.domain : DomainIdFromEnvironment(0);
-  const char* env_profile = std::getenv("VERGE_QOS_PROFILE");
-  options.profile = !o.profile.empty() ? o.profile : (env_profile && *env_profile ? env_profile : "loopback");
+  const DdsChoice choice = ResolveDds({}, o.dds);
+  options = ParticipantOptionsFor(choice, options.name);
   options.name = "verge-replay";
 
-  struct sigaction action {};
-  action.sa_handler = [](int) { g_stop = true; };
-  ::sigaction(SIGINT, &action, nullptr);
-  ::sigaction(SIGTERM, &action, nullptr);
+  verge::signals::Install({SIGINT, SIGTERM});
 
   std::atomic<int> matched{0};
   Participant participant(options);
@@ -81,19 +77,19 @@ void RunReplay(const ReplayOptions& o) {
 
   // Wait (bounded) for a subscriber, so that the first frames are not lost.
   const auto wait_start = std::chrono::steady_clock::now();
-  while (!g_stop && matched == 0 &&
+  while (!verge::signals::StopRequested() && matched == 0 &&
          std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count() < o.wait_s)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   if (matched == 0) std::fprintf(stderr, "verge replay: no subscriber after %.1f s; publishing anyway\n", o.wait_s);
 
   std::vector<uint8_t> record(kRecordBytes);
   uint64_t published = 0, failed = 0;
-  for (int pass = 0; pass < o.repeat && !g_stop; ++pass) {
+  for (int pass = 0; pass < o.repeat && !verge::signals::StopRequested(); ++pass) {
     in.clear();
     in.seekg(0);
     double first_received = 0;
     const auto pass_start = std::chrono::steady_clock::now();
-    for (size_t i = 0; i < count && !g_stop; ++i) {
+    for (size_t i = 0; i < count && !verge::signals::StopRequested(); ++i) {
       if (!in.read(reinterpret_cast<char*>(record.data()), static_cast<std::streamsize>(kRecordBytes)))
         throw verge::InputError(bin.string(), fmt::format("frame {} cannot be read", i));
       uint64_t seq;
@@ -106,9 +102,9 @@ void RunReplay(const ReplayOptions& o) {
       // The recorded timing: frame i goes out (received_i - received_0) / speed after the first.
       const auto due = pass_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                         std::chrono::duration<double>((received - first_received) / o.speed));
-      while (!g_stop && std::chrono::steady_clock::now() < due)
+      while (!verge::signals::StopRequested() && std::chrono::steady_clock::now() < due)
         std::this_thread::sleep_until(std::min(due, std::chrono::steady_clock::now() + std::chrono::milliseconds(20)));
-      if (g_stop) break;
+      if (verge::signals::StopRequested()) break;
       double shift = 0;
       if (!o.keep_timestamps) shift = verge::UnixTimeNow() - received;  // keeps the recorded latency
       const bool ok = writer.WriteLoaned([&](msg::StereoFrame& f) {
@@ -133,8 +129,7 @@ verge::cli::Registrar reg("replay", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("replay", "Publish a recording's StereoFrames again, with their recorded timing");
   auto o = std::make_shared<ReplayOptions>();
   cmd->add_option("--in", o->in, "recording folder (verge record --frames)")->required();
-  cmd->add_option("--domain", o->domain, "DDS domain (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
-  cmd->add_option("--profile", o->profile, "participant QoS profile (default: $VERGE_QOS_PROFILE, else loopback)");
+  AddDdsFlags(*cmd, o->dds);
   cmd->add_option("--speed", o->speed, "replay this many times faster than recorded (default 1)")
       ->check(CLI::Range(0.01, 1000.0));
   cmd->add_option("--wait-for-subscriber", o->wait_s, "seconds to wait for a frame subscriber first (default 5)")

@@ -7,7 +7,7 @@
 //   verge top --duration 10         # refreshes for 10 s
 //
 // It joins the domain like any component (VERGE_DDS_DOMAIN / --domain, QoS
-// profile from VERGE_QOS_PROFILE / --profile, default loopback) and only
+// profile from VERGE_QOS_PROFILE / --qos-profile, default loopback) and only
 // subscribes. Stereo frames are not subscribed (0.5 MB each).
 #if __has_include("SchedulingPubSubTypes.h")  // built with VERGE_WITH_DDS
 
@@ -27,15 +27,16 @@
 #include <fmt/format.h>
 
 #include "cli.h"
+#include "common/signals.h"
 #include "common/clock.h"
 #include "common/error.h"
+#include "dds/dds_flags.h"
 #include "dds/endpoint.h"
 
 namespace {
 
 using namespace verge::dds;
 
-std::atomic<bool> g_stop{false};
 
 struct TaskView {
   std::set<std::string> policies;
@@ -142,8 +143,7 @@ class GraphView {
 };
 
 struct TopOptions {
-  int domain = -1;
-  std::string profile;
+  verge::dds::DdsFlags dds;  // --domain, --qos-profile
   bool once = false;
   double window_s = 2.0;
   double duration_s = 0;  // 0: until interrupted
@@ -152,9 +152,8 @@ struct TopOptions {
 
 void RunTop(const TopOptions& o) {
   ParticipantOptions options;
-  options.domain_id = o.domain >= 0 ? o.domain : DomainIdFromEnvironment(0);
-  const char* env_profile = std::getenv("VERGE_QOS_PROFILE");
-  options.profile = !o.profile.empty() ? o.profile : (env_profile && *env_profile ? env_profile : "loopback");
+  const DdsChoice choice = ResolveDds({}, o.dds);
+  options = ParticipantOptionsFor(choice, options.name);
   options.name = "verge-top";
 
   GraphView view;
@@ -180,24 +179,19 @@ void RunTop(const TopOptions& o) {
            outcomes.stats().rejected + telemetry.stats().rejected;
   };
 
-  struct sigaction action {};
-  action.sa_handler = [](int) { g_stop = true; };
-  struct sigaction old_int {}, old_term {};
-  ::sigaction(SIGINT, &action, &old_int);
-  ::sigaction(SIGTERM, &action, &old_term);
-  g_stop = false;
+  verge::signals::Install({SIGINT, SIGTERM});
 
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto sleep_until = [&](double t_s) {
-    while (!g_stop && elapsed() < t_s) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    while (!verge::signals::StopRequested() && elapsed() < t_s) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   };
   if (o.once) {
     sleep_until(o.window_s);
     std::fputs(view.Render(options.domain_id, options.profile, elapsed(), rejected()).c_str(), stdout);
   } else {
     const bool tty = ::isatty(1);
-    for (double next = o.interval_s; !g_stop; next += o.interval_s) {
+    for (double next = o.interval_s; !verge::signals::StopRequested(); next += o.interval_s) {
       if (o.duration_s > 0) next = std::min(next, o.duration_s);
       sleep_until(next);
       const std::string screen = view.Render(options.domain_id, options.profile, elapsed(), rejected());
@@ -212,15 +206,12 @@ void RunTop(const TopOptions& o) {
     }
   }
   std::fflush(stdout);
-  ::sigaction(SIGINT, &old_int, nullptr);
-  ::sigaction(SIGTERM, &old_term, nullptr);
 }
 
 verge::cli::Registrar reg("top", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("top", "Live view of the DDS graph: participants, tasks, profiles, grants, outcomes");
   auto o = std::make_shared<TopOptions>();
-  cmd->add_option("--domain", o->domain, "DDS domain (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
-  cmd->add_option("--profile", o->profile, "participant QoS profile (default: $VERGE_QOS_PROFILE, else loopback)");
+  AddDdsFlags(*cmd, o->dds);
   cmd->add_flag("--once", o->once, "listen for --window seconds, print one table and exit");
   cmd->add_option("--window", o->window_s, "seconds to listen before --once prints (default 2)")
       ->check(CLI::Range(0.0, 3600.0));

@@ -7,18 +7,20 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "common/process_main.h"
-#include "dds/participant.h"
+#include "common/signals.h"
+#include "dds/dds_flags.h"
 #include "vergence_component/vergence_app.h"
 
 int main(int argc, char** argv) {
   using namespace verge;
-  component::BlockProcessSignals();
+  signals::Install();  // before any thread: see common/signals.h
   CLI::App app{"vergence_component: executes granted budgets of vergence cycles and publishes its profiles"};
   std::string config_path = std::string(VERGE_SOURCE_DIR) + "/deploy/config/vergence_component.yaml";
   std::optional<std::string> task, bus, qtable, profiles, camera, log_level, train_out, train_scenario, train_actions;
   std::vector<std::string> axes;
   std::optional<double> time_scale;
-  std::optional<int> domain, realtime_priority;
+  std::optional<int> realtime_priority;
+  verge::dds::DdsFlags dds_flags;
   std::optional<int64_t> train_trials, eval_trials;
   bool train = false, train_only = false, online = false;
   app.add_option("--config", config_path, "YAML configuration (deploy/config/vergence_component.yaml)")->capture_default_str();
@@ -40,13 +42,12 @@ int main(int argc, char** argv) {
   std::optional<double> clock_skew_tolerance;
   app.add_option("--clock-skew-tolerance", clock_skew_tolerance,
                  "warn when a peer's timestamps (grants, frames) are off by more than S seconds (default 0.02; 0: off)");
-  app.add_option("--domain", domain, "DDS domain id (default: configuration, else $VERGE_DDS_DOMAIN, else 0)");
+  verge::dds::AddDdsFlags(app, dds_flags);
   app.add_option("--realtime-priority", realtime_priority,
                  "SCHED_FIFO priority 1..99 for every thread (0: default scheduler; field runs)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
   return RunMain("vergence_component", app, argc, argv, [&] {
     component::VergenceConfig c = component::LoadVergenceConfig(config_path);
-    c.domain_id = verge::dds::DomainIdFromEnvironment(c.domain_id);
     if (task) c.task = *task;
     if (bus) c.bus = *bus;
     if (!axes.empty()) c.axes = axes;
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
     if (camera) c.camera_source = *camera;
     if (time_scale) c.time_scale = *time_scale;
     if (clock_skew_tolerance) c.clock_skew_tolerance_s = *clock_skew_tolerance;
-    if (domain) c.domain_id = *domain;
+    c.dds = verge::dds::ResolveDds(c.dds, dds_flags);
     if (log_level) c.log_level = *log_level;
     if (realtime_priority) c.realtime.priority = *realtime_priority;
     if (train_only) c.train.enabled = true;

@@ -1,21 +1,16 @@
 // Pieces every component process shares: the mapping between a process'
 // (possibly time-scaled) loop clock and the Unix time that crosses process
-// boundaries, and SIGINT/SIGTERM (and SIGUSR1) delivered to the event loop
-// through a signalfd, so that shutdown runs on the loop thread, never in a
-// signal handler.
+// boundaries, and the heartbeat and dynamics settings both head processes
+// read. Signals: common/signals.h.
 #pragma once
 
-#include <signal.h>
-#include <sys/signalfd.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <functional>
 #include <stdexcept>
 
 #include "can/axis_config.h"
 #include "common/clock.h"
 #include "common/event_loop.h"
+#include "common/signals.h"
 #include "common/yaml_util.h"
 
 namespace verge::component {
@@ -36,18 +31,6 @@ class ClockMap {
   double scale_;
   double unix0_;
 };
-
-// Blocks SIGINT, SIGTERM and SIGUSR1 in the calling thread and every thread
-// it starts later (call first thing in main, before Fast DDS starts its
-// threads); they are then read from a signalfd on the loop.
-inline void BlockProcessSignals() {
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  sigaddset(&set, SIGUSR1);
-  if (pthread_sigmask(SIG_BLOCK, &set, nullptr) != 0) throw std::runtime_error("pthread_sigmask failed");
-}
 
 // Heartbeat consumer times are tolerances for a host's scheduling jitter,
 // which is wall time: in a run `time_scale` times faster, they are scaled up
@@ -71,36 +54,5 @@ inline bool YamlVergenceSimulatorDynamics(const YAML::Node& root, const std::str
   if (dyn != "simulator" && dyn != "file") throw InputError(path, "vergence_dynamics must be 'simulator' or 'file'");
   return dyn == "simulator";
 }
-
-class SignalWatch {
- public:
-  // `on_signal(signo)` runs on the loop thread.
-  SignalWatch(EventLoop& loop, std::function<void(int)> on_signal) : loop_(loop), on_signal_(std::move(on_signal)) {
-    sigset_t set;
-    sigemptyset(&set);
-    sigaddset(&set, SIGINT);
-    sigaddset(&set, SIGTERM);
-    sigaddset(&set, SIGUSR1);
-    fd_ = signalfd(-1, &set, SFD_NONBLOCK | SFD_CLOEXEC);
-    if (fd_ < 0) throw std::runtime_error("signalfd failed");
-    loop_.WatchFd(fd_, [this] {
-      signalfd_siginfo info;
-      for (int i = 0; i < 16 && ::read(fd_, &info, sizeof info) == static_cast<ssize_t>(sizeof info); ++i) {
-        on_signal_(static_cast<int>(info.ssi_signo));
-      }
-    });
-  }
-  ~SignalWatch() {
-    loop_.UnwatchFd(fd_);
-    ::close(fd_);
-  }
-  SignalWatch(const SignalWatch&) = delete;
-  SignalWatch& operator=(const SignalWatch&) = delete;
-
- private:
-  EventLoop& loop_;
-  std::function<void(int)> on_signal_;
-  int fd_ = -1;
-};
 
 }  // namespace verge::component

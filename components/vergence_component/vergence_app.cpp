@@ -110,8 +110,7 @@ VergenceApp::VergenceApp(VergenceConfig config)
   clock_.emplace(*loop_);
   // DDS before the drives: creating a participant takes a while, and once the
   // axes are up the loop must keep running to keep the heartbeats going.
-  participant_ = std::make_unique<dds::Participant>(
-      dds::ParticipantOptions{.domain_id = config_.domain_id, .name = "vergence-" + config_.task});
+  participant_ = std::make_unique<dds::Participant>(dds::ParticipantOptionsFor(config_.dds, "vergence-" + config_.task));
   skew_ = std::make_unique<dds::ClockSkewMonitor>(dds::ClockSkewOptions{.tolerance_s = config_.clock_skew_tolerance_s});
   if (config_.camera_source == "dds") {
     camera_ = std::make_unique<DdsStereoCamera>(*loop_, *clock_, *participant_, config_.sync_tolerance_s, skew_.get());
@@ -126,8 +125,8 @@ VergenceApp::VergenceApp(VergenceConfig config)
   grant_reader_ = std::make_unique<dds::Reader<dds::msg::CycleGrant>>(
       *participant_, dds::Reader<dds::msg::CycleGrant>::Options{
                          .on_sample = [this](const dds::msg::CycleGrant& g, const dds::SampleMeta&) { OnGrant(g); }});
-  Log()->info("up task={} bus={} domain={} time_scale={} K={} profiles={} camera={} scheduling='{}'", config_.task,
-              bus_->name(), config_.domain_id, config_.time_scale, max_k_, profiles_.size(), config_.camera_source,
+  Log()->info("up task={} bus={} {} time_scale={} K={} profiles={} camera={} scheduling='{}'", config_.task,
+              bus_->name(), dds::Describe(config_.dds), config_.time_scale, max_k_, profiles_.size(), config_.camera_source,
               sched);
 }
 

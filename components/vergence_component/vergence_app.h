@@ -32,6 +32,7 @@
 #include "can/cia402_axis.h"
 #include "common/event_loop.h"
 #include "common/realtime.h"
+#include "dds/dds_choice.h"
 #include "dds/clock_skew.h"
 #include "dds/endpoint.h"
 #include "dds/grant_tracker.h"
@@ -71,7 +72,7 @@ struct VergenceConfig {
   std::string task = "vergence";
   std::string bus = "udp:127.0.0.1:29001:29000";
   double time_scale = 1.0;
-  int domain_id = 0;
+  dds::DdsChoice dds;  // domain and QoS profile (dds/dds_choice.h: flag, environment, file, default)
   std::vector<std::string> axes;
   bool vergence_simulator_dynamics = true;
   double boot_wait_s = 15.0;  // wall seconds to wait for the drives to appear on the bus

@@ -24,7 +24,7 @@ std::string ResolveSource(const std::string& base_dir, const std::string& s) {
 void ValidateVergenceConfig(const VergenceConfig& c, const std::string& where) {
   if (std::string why = dds::CheckName("task", c.task, false); !why.empty()) throw InputError(where, why);
   RequireInRange(c.time_scale, 0.01, 1000.0, where + ": time_scale");
-  RequireInRange(c.domain_id, 0, 232, where + ": domain");
+  RequireInRange(c.dds.domain_id, 0, 232, where + ": domain");
   RequireInRange(c.boot_wait_s, 0.1, 600.0, where + ": boot_wait_s");
   RequireInRange(c.sync_period_s, 0.0, 1.0, where + ": sync_period_s");
   if (c.axes.empty()) throw InputError(where, "'axes' lists no axis file");
@@ -57,7 +57,7 @@ void ValidateVergenceConfig(const VergenceConfig& c, const std::string& where) {
 VergenceConfig LoadVergenceConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const std::string dir = fs::path(path).parent_path().string();
-  RejectUnknownKeys(root, {"task", "bus", "time_scale", "domain", "axes", "vergence_dynamics", "boot_wait_s", "clock_skew_tolerance_s",
+  RejectUnknownKeys(root, {"task", "bus", "time_scale", "domain", "qos_profile", "axes", "vergence_dynamics", "boot_wait_s", "clock_skew_tolerance_s",
                            "sync_period_s", "qtable", "profiles", "train", "camera", "executor", "online_learning",
                            "realtime", "opencv_threads", "log_level", "matcher"},
                     path);
@@ -65,7 +65,7 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
   c.task = YamlGet<std::string>(root, "task", path, c.task);
   c.bus = YamlGet<std::string>(root, "bus", path, c.bus);
   c.time_scale = YamlGet<double>(root, "time_scale", path, 1.0);
-  c.domain_id = YamlGet<int>(root, "domain", path, 0);
+  dds::ReadDdsKeys(root, path, c.dds);
   c.axes = YamlPathList(root, "axes", path, dir);
   c.vergence_simulator_dynamics = component::YamlVergenceSimulatorDynamics(root, path);
   c.boot_wait_s = YamlGet<double>(root, "boot_wait_s", path, c.boot_wait_s);

@@ -43,7 +43,9 @@ inline bool WaitUntil(const std::function<bool()>& cond, double timeout_s) {
 // `grace_s`) and reaps it. The child gets SIGKILL if this process dies.
 class Child {
  public:
-  Child(const std::vector<std::string>& argv, const std::string& log_file) {
+  // `environment`: NAME=VALUE entries added to the child's environment.
+  Child(const std::vector<std::string>& argv, const std::string& log_file,
+        const std::vector<std::string>& environment = {}) {
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
@@ -61,6 +63,7 @@ class Child {
         ::dup2(fd, 2);
         ::close(fd);
       }
+      for (const auto& entry : environment) ::putenv(const_cast<char*>(entry.c_str()));
       ::execv(args[0], args.data());
       ::_exit(127);
     }
