@@ -1,5 +1,5 @@
 # The scheduler process (components/scheduler): build/bin/scheduler --config deploy/config/scheduler.yaml
-# Command-line flags (--time-scale, --frames, --policy, --csv, --domain) override these.
+# Command-line flags (--time-scale, --frames, --policy, --csv, --domain, --qos-profile) override these.
 scheduler:                   # SchedulerConfig (docs/SCHEDULER.md)
   horizon_slots: 20          # H: cycle slots per frame
   period_s: 0.7              # one slot per perception-action cycle (paper section 3)
@@ -18,5 +18,6 @@ request_grace_s: 2.0         # wall seconds a request waits for its task's first
 grant_reader_report_s: 2.0   # wall seconds a task may wait for its grant reader to match before it is logged (docs/SCHEDULER.md)
 grant_reader_settle_s: 0.25  # wall seconds a grant reader is matched before its task is granted (the reader's side of the match may come later)
 csv: ""                      # frame log, one row per frame ("" none)
-qos_profile: loopback        # deploy/qos/<profile>.xml
+qos_profile: loopback        # <QoS folder>/<profile>.xml; --qos-profile, then $VERGE_QOS_PROFILE, then this (docs/DEPLOY.md)
+# domain: 0                 # DDS domain; --domain, then $VERGE_DDS_DOMAIN, then this
 clock_skew_tolerance_s: 0.02 # warn when a task's profile/request/outcome stamps show its clock off by more (0: off)

@@ -2,7 +2,8 @@
 # Relative paths are taken from this file's folder.
 bus: udp:127.0.0.1:29000:29001   # CAN over UDP on loopback (local 29000, peer 29001); or socketcan:vcan0
 time_scale: 1                     # clock seconds per wall second (drives, frames, timing)
-domain: 0                         # DDS domain; $VERGE_DDS_DOMAIN and --domain override
+domain: 0                         # DDS domain; --domain, then $VERGE_DDS_DOMAIN, then this (docs/DEPLOY.md)
+qos_profile: loopback             # <QoS folder>/<profile>.xml; --qos-profile, then $VERGE_QOS_PROFILE, then this
 axes: [../axes/pan.yaml, ../axes/tilt.yaml, ../axes/vergence.yaml]
 vergence_dynamics: simulator      # the vergence drive moves as the simulator's Table 1 model (DefaultRigAxis)
 scene: ../scenes/natural.yaml     # one scene file, or `scenario: ../scenarios/default.yaml`

@@ -54,14 +54,16 @@ class Components : public ::testing::Test {
     std::vector<std::string> h = {Bin("sim_head"), "--bus", sim_bus_, "--domain", std::to_string(domain_),
                                   "--time-scale", scale, "--log-level", "info"};
     h.insert(h.end(), head_args.begin(), head_args.end());
-    head_ = std::make_unique<Child>(h, (dir_ / "sim_head.log").string());
+    head_ = std::make_unique<Child>(h, (dir_ / "sim_head.log").string(), child_env_);
     std::vector<std::string> c = {Bin("vergence_component"), "--bus", comp_bus_, "--domain", std::to_string(domain_),
                                   "--task", task_, "--time-scale", scale, "--qtable",
                                   (served_ / "qtable.yaml").string(), "--profiles",
                                   (served_ / "profiles.yaml").string(), "--log-level", "debug"};
     c.insert(c.end(), comp_args.begin(), comp_args.end());
-    component_ = std::make_unique<Child>(c, (dir_ / "vergence.log").string());
+    component_ = std::make_unique<Child>(c, (dir_ / "vergence.log").string(), child_env_);
   }
+
+  std::vector<std::string> child_env_;  // added to the children's environment by Start()
 
   std::unique_ptr<dds::Reader<dds::msg::PerformanceProfile>> ProfileReader(
       dds::Participant& p, std::map<std::string, dds::msg::PerformanceProfile>* seen, std::mutex* mutex) {
@@ -508,6 +510,99 @@ TEST_F(Components, OnlineLearningSigkillResumesFromTheLastCheckpoint) {
   EXPECT_EQ(LoadLearnerState((learned_ / "qtable.yaml").string()).trials_done, before.trials_done);
 }
 
+// The environment that gives a child a thread started before main() with an
+// empty signal mask (tests/support/early_thread_preload.c), as OpenBLAS's
+// library constructor does on a machine where it is the BLAS.
+std::vector<std::string> EarlyThreadEnvironment() {
+  std::string asan = std::getenv("ASAN_OPTIONS") ? std::getenv("ASAN_OPTIONS") : "";
+  // An instrumented child: the preloaded library comes before the ASan runtime.
+  asan += std::string(asan.empty() ? "" : ":") + "verify_asan_link_order=0";
+  return {std::string("LD_PRELOAD=") + EARLY_THREAD_PRELOAD, "ASAN_OPTIONS=" + asan};
+}
+
+std::string ReadProcFile(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The "SigBlk:" mask of the child's preloaded thread, "" when there is none.
+std::string EarlyThreadSigBlk(pid_t pid) {
+  std::error_code ec;
+  for (const auto& task : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
+    if (ReadProcFile(task.path() / "comm") != "verge_early\n") continue;
+    const std::string status = ReadProcFile(task.path() / "status");
+    const size_t at = status.find("SigBlk:");
+    if (at == std::string::npos) return "";
+    const size_t end = status.find('\n', at);
+    std::string mask = status.substr(at + 7, end - at - 7);
+    mask.erase(0, mask.find_first_not_of(" \t"));
+    return mask;
+  }
+  return "";
+}
+
+// True once the child catches SIGTERM (its main() installed the handler).
+bool CatchesSigterm(pid_t pid) {
+  const std::string status = ReadProcFile("/proc/" + std::to_string(pid) + "/status");
+  const size_t at = status.find("SigCgt:");
+  if (at == std::string::npos) return false;
+  const unsigned long long caught = std::stoull(status.substr(at + 7, 24), nullptr, 16);
+  return (caught >> (SIGTERM - 1)) & 1ULL;
+}
+
+void ExpectCleanExit(Child& child, const std::string& name) {
+  const int status = child.Stop(SIGTERM, 10.0);
+  EXPECT_FALSE(child.needed_sigkill()) << name;
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << name << ": wait status " << status
+      << (WIFSIGNALED(status) ? " (killed by signal " + std::to_string(WTERMSIG(status)) + ")" : "");
+}
+
+// Every process with a thread that takes signals, started before main():
+// SIGTERM, whichever thread the kernel gives it to, ends in the clean
+// shutdown with exit 0 (the scheduler and an anytime task as well as the
+// head and the component, serving when the signal comes).
+TEST_F(Components, SigtermEndsEveryProcessCleanlyWhicheverThreadTakesIt) {
+  child_env_ = EarlyThreadEnvironment();
+  Start(4.0);
+  const std::string domain = std::to_string(domain_);
+  Child scheduler({Bin("scheduler"), "--domain", domain, "--time-scale", "4", "--log-level", "info"},
+                  (dir_ / "scheduler.log").string(), child_env_);
+  Child task({Bin("anytime_task"), "--domain", domain, "--task", "other_" + std::to_string(::getpid()),
+              "--time-scale", "4", "--log-level", "info"},
+             (dir_ / "anytime.log").string(), child_env_);
+  SchedulerPeer peer(domain_);
+  WaitForService(peer);
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // the real scheduler grants meanwhile
+  for (auto [child, name] : {std::pair{component_.get(), "vergence_component"}, {head_.get(), "sim_head"},
+                             {&scheduler, "scheduler"}, {&task, "anytime_task"}}) {
+    ASSERT_TRUE(child->Running()) << name << " is not running";
+    // The premise: a thread of the process takes signals.
+    EXPECT_EQ(EarlyThreadSigBlk(child->pid()), "0000000000000000") << name;
+  }
+  ExpectCleanExit(*component_, "vergence_component");
+  ExpectCleanExit(*head_, "sim_head");
+  ExpectCleanExit(scheduler, "scheduler");
+  ExpectCleanExit(task, "anytime_task");
+}
+
+// SIGTERM during start-up (as soon as main() catches it: DDS discovery, the
+// drives booting) also ends in the clean shutdown.
+TEST_F(Components, SigtermDuringStartUpEndsCleanly) {
+  child_env_ = EarlyThreadEnvironment();
+  Start(4.0);
+  const std::string domain = std::to_string(domain_);
+  Child scheduler({Bin("scheduler"), "--domain", domain, "--log-level", "info"}, (dir_ / "scheduler.log").string(),
+                  child_env_);
+  Child task({Bin("anytime_task"), "--domain", domain, "--task", "other_" + std::to_string(::getpid())},
+             (dir_ / "anytime.log").string(), child_env_);
+  for (auto [child, name] : {std::pair{component_.get(), "vergence_component"}, {head_.get(), "sim_head"},
+                             {&scheduler, "scheduler"}, {&task, "anytime_task"}}) {
+    ASSERT_TRUE(WaitUntil([&] { return !child->Running() || CatchesSigterm(child->pid()); }, 10.0)) << name;
+    ExpectCleanExit(*child, name);
+  }
+}
+
 TEST_F(Components, SigtermShutsBothDownCleanly) {
   Start(4.0);
   SchedulerPeer peer(domain_);
@@ -533,6 +628,7 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
   struct Case {
     std::vector<std::string> argv;
     std::string expect;
+    std::vector<std::string> env = {};
   };
   std::ofstream(dir / "bad.yaml") << "time_scale: 1\nframe_rate_hz: 30\nbogus_key: 1\n";
   std::ofstream(dir / "bad_rt.yaml") << "realtime: {priority: 10, lock_memroy: true}\n";
@@ -541,6 +637,7 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
   std::ofstream(dir / "bad_sched.yaml") << "grant_reader_report_s: -1\n";
   std::ofstream(dir / "bad_settle.yaml") << "grant_reader_settle_s: 11\n";
   std::ofstream(dir / "bad_matcher.yaml") << "matcher: sparse\n";
+  std::ofstream(dir / "bad_qos.yaml") << "qos_profile: nosuch\n";
   const std::vector<Case> cases = {
       {{Bin("sim_head"), "--time-scale", "0"}, "time_scale"},
       {{Bin("sim_head"), "--config", (dir / "bad.yaml").string()}, "bogus_key"},
@@ -563,10 +660,20 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
       {{Bin("vergence_component"), "--config", (dir / "bad_matcher.yaml").string()}, "matcher: must be fixed or dense"},
       {{Bin("verge_reliability_study"), "--matcher", "sparse"}, "--matcher"},
       {{Bin("anytime_task"), "--time-scale", "-1"}, "--time-scale"},
+      // The QoS profile, by flag, environment or file, must exist in the QoS folder.
+      {{Bin("sim_head"), "--qos-profile", "nosuch"}, "--qos-profile: QoS profile 'nosuch'"},
+      {{Bin("vergence_component"), "--qos-profile", "nosuch"}, "--qos-profile: QoS profile 'nosuch'"},
+      {{Bin("scheduler"), "--qos-profile", "no/such"}, "is not a profile name"},
+      {{Bin("anytime_task")}, "VERGE_QOS_PROFILE: QoS profile 'nosuch'", {"VERGE_QOS_PROFILE=nosuch"}},
+      {{Bin("scheduler"), "--config", (dir / "bad_qos.yaml").string()}, "bad_qos.yaml: qos_profile"},
+      {{Bin("verge"), "top", "--once", "--qos-profile", "nosuch"}, "--qos-profile"},
+      {{Bin("verge"), "record", "--out", (dir / "rec").string(), "--domain", "300"}, "--domain"},
+      {{Bin("verge_launch"), "--check", "--qos-profile", "nosuch", std::string(VERGE_SOURCE_DIR) + "/deploy/launch/demo.yaml"},
+       "nosuch.xml"},
   };
   for (const auto& c : cases) {
     const std::string log = (dir / "out.log").string();
-    Child child(c.argv, log);
+    Child child(c.argv, log, c.env);
     ASSERT_TRUE(WaitUntil([&] { return !child.Running(); }, 30.0)) << c.argv[1];
     const int status = child.Stop(SIGTERM, 1.0);
     std::ifstream in(log);

@@ -16,3 +16,9 @@ verge_add_test(test_clock_skew
   LIBS verge_dds
   LABELS dds
   TIMEOUT 60)
+# The domain / QoS-profile rule of every process (no DDS traffic).
+verge_add_test(test_dds_choice
+  SOURCES test_dds_choice.cpp
+  LIBS verge_dds
+  LABELS dds
+  TIMEOUT 60)
