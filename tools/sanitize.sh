@@ -72,6 +72,7 @@ exclude=()
 repeat=()
 [[ "${CI:-}" == "true" ]] && repeat=(--repeat "until-pass:${TEST_ATTEMPTS:-2}")
 rc=0
+set +e  # the suite's status is kept in rc
 if [ "$mode" = thread ]; then
   rm -rf "$tsan_reports" && mkdir -p "$tsan_reports"
   # pthread_mutex_clocklock, which this libtsan does not intercept, done
@@ -80,7 +81,9 @@ if [ "$mode" = thread ]; then
   cc -O2 -shared -fPIC tools/tsan_clocklock.c -o "$BUILD_DIR/libtsan_clocklock.so"
   # shellcheck disable=SC2086
   LD_PRELOAD=$root/$BUILD_DIR/libtsan_clocklock.so \
-    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" -R "$TSAN_REGEX" ${TSAN_EXCLUDE:+-E "$TSAN_EXCLUDE"} "${repeat[@]}" ${CTEST_ARGS:-} || rc=$?
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" -R "$TSAN_REGEX" ${TSAN_EXCLUDE:+-E "$TSAN_EXCLUDE"} "${repeat[@]}" ${CTEST_ARGS:-} 2>&1 |
+    tee "$BUILD_DIR/ctest.log"
+  rc=${PIPESTATUS[0]}
   reported=$(grep -lE "(WARNING|ERROR|FATAL): ThreadSanitizer" "$tsan_reports"/* 2>/dev/null || true)
   if [ -n "$reported" ]; then
     # shellcheck disable=SC2086
@@ -90,7 +93,12 @@ if [ "$mode" = thread ]; then
   fi
 else
   # shellcheck disable=SC2086
-  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" "${exclude[@]}" "${repeat[@]}" ${CTEST_ARGS:-} || rc=$?
+  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" "${exclude[@]}" "${repeat[@]}" ${CTEST_ARGS:-} 2>&1 |
+    tee "$BUILD_DIR/ctest.log"
+  rc=${PIPESTATUS[0]}
 fi
+set -e
+tools/ctest_retries.sh "$BUILD_DIR/ctest.log" > "$BUILD_DIR/ctest_retries.txt"
+[ -s "$BUILD_DIR/ctest_retries.txt" ] && sed 's/^/[sanitize] needed a second attempt: /' "$BUILD_DIR/ctest_retries.txt"
 echo "[sanitize] $SAN tests: $(( $(date +%s) - built )) s, status $rc"
 exit $rc

@@ -5,7 +5,7 @@
 # before it fails the run: the multi-process tests bound times (leases,
 # heartbeats, frame waits) that a 2-core VM sharing its host can miss when it
 # stalls for over a second (seen in docs/RELIABILITY.md). A real defect fails
-# both attempts; ctest's log shows every retried test. Set TEST_ATTEMPTS=1 to
+# both attempts; the tests that needed a second attempt are listed at the end. Set TEST_ATTEMPTS=1 to
 # disable, or pass your own ctest arguments after the script's name.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,4 +16,16 @@ attempts=${TEST_ATTEMPTS:-1}
 [[ "${CI:-}" == "true" ]] && attempts=${TEST_ATTEMPTS:-2}
 repeat=()
 (( attempts > 1 )) && repeat=(--repeat "until-pass:${attempts}")
-ctest --test-dir "$BUILD_DIR" --output-on-failure -j "${JOBS:-2}" "${repeat[@]}" "$@"
+# The log stays in $BUILD_DIR/ctest.log; the tests that needed a second
+# attempt are printed at the end and kept in $BUILD_DIR/ctest_retries.txt.
+set +e
+ctest --test-dir "$BUILD_DIR" --output-on-failure -j "${JOBS:-2}" "${repeat[@]}" "$@" 2>&1 | tee "$BUILD_DIR/ctest.log"
+rc=${PIPESTATUS[0]}
+set -e
+tools/ctest_retries.sh "$BUILD_DIR/ctest.log" > "$BUILD_DIR/ctest_retries.txt"
+if [ -s "$BUILD_DIR/ctest_retries.txt" ]; then
+  sed 's/^/[test] needed a second attempt: /' "$BUILD_DIR/ctest_retries.txt"
+elif (( attempts > 1 )); then
+  echo "[test] no test needed a second attempt"
+fi
+exit "$rc"

@@ -517,7 +517,10 @@ std::vector<std::string> EarlyThreadEnvironment() {
   std::string asan = std::getenv("ASAN_OPTIONS") ? std::getenv("ASAN_OPTIONS") : "";
   // An instrumented child: the preloaded library comes before the ASan runtime.
   asan += std::string(asan.empty() ? "" : ":") + "verify_asan_link_order=0";
-  return {std::string("LD_PRELOAD=") + EARLY_THREAD_PRELOAD, "ASAN_OPTIONS=" + asan};
+  // Kept: what the run preloads already (tools/sanitize.sh under TSan).
+  const char* preload = std::getenv("LD_PRELOAD");
+  const std::string before = preload && *preload ? std::string(preload) + ":" : "";
+  return {"LD_PRELOAD=" + before + EARLY_THREAD_PRELOAD, "ASAN_OPTIONS=" + asan};
 }
 
 std::string ReadProcFile(const fs::path& path) {
