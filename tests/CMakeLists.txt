@@ -46,3 +46,8 @@ endforeach()
 if(VERGE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# docs/architecture.dot (and so docs/ARCHITECTURE.md's picture) is the build's
+# current dependency graph (tools/architecture.py --check).
+add_test(NAME architecture_graph COMMAND ${VERGE_PYTHON} ${PROJECT_SOURCE_DIR}/tools/architecture.py --check)
+set_tests_properties(architecture_graph PROPERTIES LABELS docs TIMEOUT 180)

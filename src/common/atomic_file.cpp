@@ -35,7 +35,16 @@ void WriteFileAtomic(const std::string& path, std::string_view bytes) {
   std::string tmpl = (dir.empty() ? fs::path(".") : dir).string() + "/." +
                      target.filename().string() + ".tmp.XXXXXX";
   int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) throw InputError(path, "cannot create a temporary file beside it: " + Errno());
+  if (fd < 0) {
+    // A folder that is not there or not ours is the caller's path; anything
+    // else (a full disk, an I/O error) is the system's.
+    const int err = errno;
+    const std::string why = "cannot create a temporary file beside it: " + Errno();
+    if (err == ENOENT || err == ENOTDIR || err == EACCES || err == EROFS || err == ENAMETOOLONG) {
+      throw InputError(path, why);
+    }
+    throw IoError(path, why);
+  }
   size_t done = 0;
   while (done < bytes.size()) {
     ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -44,20 +53,22 @@ void WriteFileAtomic(const std::string& path, std::string_view bytes) {
       std::string err = Errno();
       ::close(fd);
       ::unlink(tmpl.c_str());
-      throw InputError(path, "write failed: " + err);
+      throw IoError(path, "write failed: " + err);
     }
     done += static_cast<size_t>(n);
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     std::string err = Errno();
     ::unlink(tmpl.c_str());
-    throw InputError(path, "fsync/close failed: " + err);
+    throw IoError(path, "fsync/close failed: " + err);
   }
   ::chmod(tmpl.c_str(), 0644);
   if (::rename(tmpl.c_str(), path.c_str()) != 0) {
+    const int code = errno;
     std::string err = Errno();
     ::unlink(tmpl.c_str());
-    throw InputError(path, "rename failed: " + err);
+    if (code == EISDIR || code == ENOTDIR) throw InputError(path, "rename failed: " + err);
+    throw IoError(path, "rename failed: " + err);
   }
   FsyncDir(dir);
 }
@@ -70,7 +81,7 @@ std::string ReadFile(const std::string& path) {
   if (!in) throw InputError(path, "cannot be opened for reading");
   std::ostringstream ss;
   ss << in.rdbuf();
-  if (in.bad()) throw InputError(path, "read failed");
+  if (in.bad()) throw IoError(path, "read failed");
   return ss.str();
 }
 

@@ -20,6 +20,18 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
+// An operation on a file or device failed through no fault of the input: a
+// full disk, an I/O error, a lost device. `what()` reads "<target>: <problem>".
+// Executables exit 1 (kExitFailure) on it, not 2: the command was right.
+class IoError : public std::runtime_error {
+ public:
+  IoError(const std::string& target, const std::string& problem);
+  const std::string& target() const { return target_; }
+
+ private:
+  std::string target_;
+};
+
 // Exit statuses of the project's executables.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;   // the job ran and failed (a target missed, a fault)
