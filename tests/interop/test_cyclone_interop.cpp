@@ -1,0 +1,348 @@
+// Our Fast DDS endpoints (src/dds, participant profile `loopback`) against a
+// Cyclone DDS peer (cyclone_peer.c, types from idlc on the same idl/ files,
+// deploy/qos/cyclonedds.xml), on a private domain over UDP on 127.0.0.1.
+//
+// Fast DDS -> Cyclone: two PerformanceProfile instances, one written before
+// the peer exists (transient-local); the peer compares every field and exits 1
+// on a difference. Cyclone -> Fast DDS: a TaskOutcome and a PerformanceProfile
+// that our validating Reader<T> must accept, compared field by field here.
+// Then the peer's departure must be noticed without relying on its dispose
+// message: clean exit (endpoints deleted) and SIGKILL (participant lease only).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dds/endpoint.h"
+#include "dds/dds_test_util.h"
+
+extern char** environ;
+
+namespace verge::dds {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using testing::TestDomain;
+using testing::TestTask;
+using testing::WaitUntil;
+
+constexpr double kComputedAt = 1700000000.25;  // cyclone_peer.c: COMPUTED_AT
+constexpr const char* kConditional = "pbin=2,nb=1";
+
+// Budget k of a profile as cyclone_peer.c's ExpectedBudget() expects it.
+msg::BudgetStats InteropBudget(int k) {
+  msg::BudgetStats b;
+  b.k(static_cast<uint16_t>(k));
+  b.success_rate(1.0 - 1.0 / (k + 1));
+  b.success_ci_low(b.success_rate() - 0.05);
+  b.success_ci_high(std::fmin(1.0, b.success_rate() + 0.05));
+  b.sigma_c(2.0 / k);
+  b.sigma_c_ci_low(1.5 / k);
+  b.sigma_c_ci_high(2.5 / k);
+  b.accuracy_hist_min_col(-2 - k);
+  std::vector<uint32_t> hist;
+  for (int c = 0; c < k + 2; ++c) hist.push_back(c + 1 == k + 2 ? 1000u * static_cast<uint32_t>(k) : c + 1u);
+  b.accuracy_hist(hist);
+  b.cycle_mean_s(0.9);
+  b.cycle_p50_s(0.85);
+  b.cycle_p90_s(1.3);
+  b.cycle_max_s(1.74);
+  b.dropped_fraction(0.1);
+  b.trials(100u + static_cast<uint32_t>(k));
+  return b;
+}
+
+msg::PerformanceProfile InteropProfile(const std::string& task, bool conditional) {
+  msg::PerformanceProfile p;
+  p.task(task);
+  p.policy("specialised");
+  p.condition(conditional ? kConditional : "");
+  p.serving(!conditional);
+  p.computed_at_unix_s(kComputedAt + (conditional ? 1.0 : 0.0));
+  for (int k = 1; k <= (conditional ? 3 : 5); ++k) p.budgets().push_back(InteropBudget(k));
+  return p;
+}
+
+// What the peer writes (cyclone_peer.c: FillOwnProfile, FillOutcome).
+msg::PerformanceProfile ExpectedPeerProfile(const std::string& task) {
+  msg::PerformanceProfile p;
+  p.task(task);
+  p.policy("cyclone");
+  p.condition("");
+  p.serving(false);
+  p.computed_at_unix_s(kComputedAt + 2.0);
+  for (int k = 1; k <= 2; ++k) {
+    msg::BudgetStats b = InteropBudget(k);
+    b.trials(101u + 10u * static_cast<uint32_t>(k - 1));
+    b.accuracy_hist(k == 1 ? std::vector<uint32_t>{0, 7, 14, 21} : std::vector<uint32_t>{});
+    p.budgets().push_back(b);
+  }
+  return p;
+}
+
+msg::TaskOutcome ExpectedPeerOutcome(const std::string& task) {
+  msg::TaskOutcome o;
+  o.grant_id().epoch(0xFEDCBA9876ULL);
+  o.grant_id().seq(42);
+  o.revision(3);
+  o.task(task);
+  o.cycles_executed(4);
+  o.cycles_dropped(1);
+  o.cycles_returned(2);
+  o.success(true);
+  o.final_p_px(-2.0 / 3.0);
+  o.utility(1.0 - 1.0 / 6.0);
+  o.finished_at_unix_s(kComputedAt + 3.0);
+  std::string failure;
+  for (int i = 0; i < 128; ++i) failure += static_cast<char>('A' + i % 26);
+  o.failure(failure);
+  return o;
+}
+
+// Everything the Fast DDS side saw from the peer.
+struct Seen {
+  std::mutex mutex;
+  std::vector<msg::TaskOutcome> outcomes;
+  std::vector<msg::PerformanceProfile> profiles;  // policy "cyclone" only
+  std::set<std::string> peer_writers;             // writers of those samples
+  std::vector<LivelinessEvent> lost;              // alive == false, of peer writers
+  std::optional<InstanceGone> gone;               // the peer's profile instance
+  std::optional<Clock::time_point> gone_at, lost_at, peer_lost_at;
+  std::optional<Clock::time_point> arrived_at;    // the peer's outcome and profile
+};
+
+// The two Fast DDS readers of the peer's samples and the profile writer.
+class FastDdsSide {
+ public:
+  FastDdsSide(const std::string& task, Seen& seen)
+      : participant_(Options()),
+        outcomes_(participant_, {.on_sample = [&seen](const msg::TaskOutcome& o, const SampleMeta&) {
+                                   std::lock_guard lock(seen.mutex);
+                                   seen.outcomes.push_back(o);
+                                 }}),
+        peer_profiles_(participant_, ProfileReaderOptions(task, seen)),
+        profiles_(participant_) {}
+
+  Participant& participant() { return participant_; }
+  Reader<msg::TaskOutcome>& outcomes() { return outcomes_; }
+  Reader<msg::PerformanceProfile>& peer_profiles() { return peer_profiles_; }
+  Writer<msg::PerformanceProfile>& profiles() { return profiles_; }
+
+ private:
+  static ParticipantOptions Options() {
+    ParticipantOptions o;
+    o.domain_id = TestDomain();
+    o.name = "verge-interop";
+    return o;  // profile "loopback": SHM + UDPv4 on 127.0.0.1 (Cyclone uses the UDP one)
+  }
+  static Reader<msg::PerformanceProfile>::Options ProfileReaderOptions(const std::string& task, Seen& seen) {
+    Reader<msg::PerformanceProfile>::Options o;
+    o.on_sample = [&seen, task](const msg::PerformanceProfile& p, const SampleMeta& meta) {
+      if (p.task().to_string() != task || p.policy().to_string() != "cyclone") return;
+      std::lock_guard lock(seen.mutex);
+      seen.profiles.push_back(p);
+      seen.peer_writers.insert(meta.writer);
+    };
+    o.on_instance_gone = [&seen, task](const msg::PerformanceProfile& key, InstanceGone why) {
+      if (key.task().to_string() != task || key.policy().to_string() != "cyclone") return;
+      std::lock_guard lock(seen.mutex);
+      seen.gone = why;
+      seen.gone_at = Clock::now();
+    };
+    o.on_liveliness = [&seen](const LivelinessEvent& e) {
+      std::lock_guard lock(seen.mutex);
+      if (e.alive || !seen.peer_writers.count(e.writer)) return;
+      seen.lost.push_back(e);
+      if (!seen.lost_at) seen.lost_at = Clock::now();
+    };
+    return o;
+  }
+
+  Participant participant_;
+  Reader<msg::TaskOutcome> outcomes_;
+  Reader<msg::PerformanceProfile> peer_profiles_;
+  Writer<msg::PerformanceProfile> profiles_;
+};
+
+class Peer {
+ public:
+  Peer(const std::string& task, const std::string& mode) {
+    const std::string domain = std::to_string(TestDomain());
+    const std::string uri = "CYCLONEDDS_URI=file://" + std::string(VERGE_SOURCE_DIR) + "/deploy/qos/cyclonedds.xml";
+    std::vector<char*> env;
+    for (char** e = environ; *e; ++e)
+      if (std::string(*e).rfind("CYCLONEDDS_URI=", 0) != 0) env.push_back(*e);
+    env.push_back(const_cast<char*>(uri.c_str()));
+    env.push_back(nullptr);
+    char* argv[] = {const_cast<char*>(CYCLONE_PEER), const_cast<char*>(domain.c_str()),
+                    const_cast<char*>(task.c_str()), const_cast<char*>(mode.c_str()), nullptr};
+    if (posix_spawn(&pid_, CYCLONE_PEER, nullptr, nullptr, argv, env.data()) != 0) pid_ = 0;
+  }
+  ~Peer() { Kill(); }
+  bool started() const { return pid_ > 0; }
+  // The exit status, or -1 when it did not exit within `timeout_s` (then killed).
+  int Wait(double timeout_s) {
+    int status = 0;
+    const bool exited = WaitUntil([&] { return ::waitpid(pid_, &status, WNOHANG) == pid_; }, timeout_s);
+    if (!exited) {
+      Kill();
+      return -1;
+    }
+    pid_ = 0;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  void Kill() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+    pid_ = 0;
+  }
+
+ private:
+  pid_t pid_ = 0;
+};
+
+void ExpectProfileEq(const msg::PerformanceProfile& got, const msg::PerformanceProfile& want) {
+  EXPECT_EQ(got.task().to_string(), want.task().to_string());
+  EXPECT_EQ(got.policy().to_string(), want.policy().to_string());
+  EXPECT_EQ(got.condition().to_string(), want.condition().to_string());
+  EXPECT_EQ(got.serving(), want.serving());
+  EXPECT_EQ(got.computed_at_unix_s(), want.computed_at_unix_s());
+  ASSERT_EQ(got.budgets().size(), want.budgets().size());
+  for (size_t i = 0; i < want.budgets().size(); ++i) {
+    SCOPED_TRACE("budgets[" + std::to_string(i) + "]");
+    // The generated operator== compares every member.
+    EXPECT_TRUE(got.budgets()[i] == want.budgets()[i]);
+    EXPECT_EQ(got.budgets()[i].accuracy_hist(), want.budgets()[i].accuracy_hist());
+    EXPECT_EQ(got.budgets()[i].trials(), want.budgets()[i].trials());
+  }
+}
+
+void ExpectOutcomeEq(const msg::TaskOutcome& got, const msg::TaskOutcome& want) {
+  EXPECT_EQ(got.grant_id().epoch(), want.grant_id().epoch());
+  EXPECT_EQ(got.grant_id().seq(), want.grant_id().seq());
+  EXPECT_EQ(got.revision(), want.revision());
+  EXPECT_EQ(got.task().to_string(), want.task().to_string());
+  EXPECT_EQ(got.cycles_executed(), want.cycles_executed());
+  EXPECT_EQ(got.cycles_dropped(), want.cycles_dropped());
+  EXPECT_EQ(got.cycles_returned(), want.cycles_returned());
+  EXPECT_EQ(got.success(), want.success());
+  EXPECT_EQ(got.final_p_px(), want.final_p_px());
+  EXPECT_EQ(got.utility(), want.utility());
+  EXPECT_EQ(got.finished_at_unix_s(), want.finished_at_unix_s());
+  EXPECT_EQ(got.failure().to_string(), want.failure().to_string());
+}
+
+// Runs the exchange up to the peer's acknowledged samples; returns false
+// (with a failure recorded) when something never arrived.
+bool Exchange(FastDdsSide& side, Seen& seen, const std::string& task, Peer& peer) {
+  EXPECT_TRUE(side.profiles().Write(InteropProfile(task, false)));  // before the peer: transient-local
+  if (!peer.started()) {
+    ADD_FAILURE() << "cannot start " << CYCLONE_PEER;
+    return false;
+  }
+  if (!side.outcomes().WaitForWriters(1, 15.0)) {
+    ADD_FAILURE() << "the Cyclone outcome writer was never matched (discovery over UDP 127.0.0.1 failed)";
+    return false;
+  }
+  // The peer writes its outcome once it has this one: by then our outcome
+  // reader has matched its writer (the topic is volatile).
+  EXPECT_TRUE(side.profiles().Write(InteropProfile(task, true)));
+  const bool arrived = WaitUntil([&] {
+    std::lock_guard lock(seen.mutex);
+    return !seen.outcomes.empty() && !seen.profiles.empty();
+  }, 15.0);
+  if (!arrived) ADD_FAILURE() << "the peer's outcome or profile never arrived";
+  std::lock_guard lock(seen.mutex);
+  seen.arrived_at = Clock::now();
+  return arrived;
+}
+
+TEST(CycloneInterop, SamplesCrossBothWaysIntactAndACleanExitIsNoticed) {
+  const std::string task = TestTask("interop");
+  Seen seen;
+  FastDdsSide side(task, seen);
+  Peer peer(task, "exit");
+  if (!Exchange(side, seen, task, peer)) return;
+  {
+    std::lock_guard lock(seen.mutex);
+    ASSERT_EQ(seen.outcomes.size(), 1u);
+    ExpectOutcomeEq(seen.outcomes[0], ExpectedPeerOutcome(task));
+    ASSERT_EQ(seen.profiles.size(), 1u);
+    ExpectProfileEq(seen.profiles[0], ExpectedPeerProfile(task));
+  }
+  EXPECT_EQ(side.outcomes().stats().rejected, 0u) << side.outcomes().stats().last_rejection;
+  EXPECT_EQ(side.peer_profiles().stats().rejected, 0u) << side.peer_profiles().stats().last_rejection;
+  EXPECT_EQ(UndecodableSamples<msg::TaskOutcome>(), 0u);
+  EXPECT_EQ(UndecodableSamples<msg::PerformanceProfile>(), 0u);
+  // A dispose the other way: Cyclone cannot decode it (only the MD5 key hash
+  // of this key travels); the peer counts what it saw, for information.
+  msg::PerformanceProfile overall = InteropProfile(task, false);
+  EXPECT_EQ(side.profiles().raw()->dispose(&overall, fdds::HANDLE_NIL), eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+
+  // The peer stays 2.5 s after its samples were acknowledged: its writers'
+  // 1.5 s liveliness lease must hold meanwhile (Cyclone's liveliness
+  // messages, read by Fast DDS), then it exits 0 (all its checks passed).
+  const int status = peer.Wait(10.0);
+  EXPECT_EQ(status, 0) << "cyclone_peer failed (its stderr names the field)";
+  {
+    std::lock_guard lock(seen.mutex);
+    if (seen.lost_at) {
+      EXPECT_GT(std::chrono::duration<double>(*seen.lost_at - *seen.arrived_at).count(), 2.2)
+          << "a Cyclone writer's liveliness was lost while its process lived";
+    }
+  }
+  // Gone: its dispose, or else its writers' removal, must retire the instance.
+  EXPECT_TRUE(WaitUntil([&] {
+    std::lock_guard lock(seen.mutex);
+    return seen.gone && seen.lost_at;
+  }, 3.0)) << "the peer's departure was not noticed within 3 s";
+  std::lock_guard lock(seen.mutex);
+  std::printf("peer profile instance gone by %s; writer lost events: %zu\n",
+              !seen.gone ? "nothing" : *seen.gone == InstanceGone::kDisposed ? "its dispose" : "losing its writers",
+              seen.lost.size());
+}
+
+TEST(CycloneInterop, AKilledCyclonePeerIsNoticedFromItsLeaseAlone) {
+  const std::string task = TestTask("interop-kill");
+  Seen seen;
+  FastDdsSide side(task, seen);
+  side.participant().OnPeerEvent([&](const PeerEvent& e) {
+    if (e.kind != PeerEvent::Kind::kLost) return;
+    std::lock_guard lock(seen.mutex);
+    if (!seen.peer_lost_at) seen.peer_lost_at = Clock::now();
+  });
+  Peer peer(task, "hang");
+  if (!Exchange(side, seen, task, peer)) return;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto killed_at = Clock::now();
+  peer.Kill();  // no dispose, no unregister, no goodbye: only the 1.5 s lease of cyclonedds.xml
+  EXPECT_TRUE(WaitUntil([&] {
+    std::lock_guard lock(seen.mutex);
+    return seen.gone && seen.lost_at && seen.peer_lost_at;
+  }, 5.0));
+  std::lock_guard lock(seen.mutex);
+  auto after = [&](const std::optional<Clock::time_point>& t) {
+    return t ? std::chrono::duration<double>(*t - killed_at).count() : 99.0;
+  };
+  EXPECT_LT(after(seen.peer_lost_at), 2.5) << "participant lease (cyclonedds.xml LeaseDuration 1.5 s)";
+  EXPECT_LT(after(seen.lost_at), 2.5) << "writer lost";
+  EXPECT_LT(after(seen.gone_at), 2.5) << "profile instance without writers";
+  if (seen.gone) EXPECT_EQ(*seen.gone, InstanceGone::kNoWriters);
+  std::printf("killed peer noticed after: participant %.3f s, writer %.3f s, instance %.3f s\n",
+              after(seen.peer_lost_at), after(seen.lost_at), after(seen.gone_at));
+}
+
+}  // namespace
+}  // namespace verge::dds
