@@ -42,6 +42,8 @@
     </Discovery>
     <Tracing>
       <Verbosity>warning</Verbosity>
+      <!-- Warnings to stderr; else Cyclone creates cyclonedds.log in the working folder. -->
+      <OutputFile>stderr</OutputFile>
     </Tracing>
   </Domain>
 </CycloneDDS>

@@ -35,10 +35,19 @@ target_link_libraries(cyclone_peer PRIVATE CycloneDDS::ddsc m)
 target_compile_options(cyclone_peer PRIVATE -fno-sanitize=all)
 target_link_options(cyclone_peer PRIVATE -fno-sanitize=all)
 
-verge_add_test(test_cyclone_interop
-  SOURCES test_cyclone_interop.cpp
-  LIBS verge_dds
-  LABELS dds interop
-  TIMEOUT 30)
+# Not verge_add_test: its gtest_discover_tests passes one label only (a list
+# is split into properties), and this test has two. One ctest case per gtest
+# case, as discovery would make them.
+add_executable(test_cyclone_interop test_cyclone_interop.cpp)
+target_link_libraries(test_cyclone_interop PRIVATE verge_dds GTest::gtest_main Threads::Threads)
+target_include_directories(test_cyclone_interop PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_cyclone_interop PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                        CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>")
 add_dependencies(test_cyclone_interop cyclone_peer)
-target_compile_definitions(test_cyclone_interop PRIVATE CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>")
+foreach(_case SamplesCrossBothWaysIntactAndACleanExitIsNoticed AKilledCyclonePeerIsNoticedFromItsLeaseAlone)
+  add_test(NAME CycloneInterop.${_case} COMMAND test_cyclone_interop --gtest_filter=CycloneInterop.${_case})
+  set_tests_properties(CycloneInterop.${_case} PROPERTIES
+    LABELS "dds;interop" TIMEOUT 30 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1
+    # A renamed case would otherwise pass by running nothing.
+    FAIL_REGULAR_EXPRESSION "0 tests from 0 test suites ran")
+endforeach()

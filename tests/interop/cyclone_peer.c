@@ -32,7 +32,7 @@
 #include "PerformanceProfile.h"
 #include "Scheduling.h"
 
-#define WAIT_S 15          /* discovery and delivery */
+#define WAIT_S 10          /* discovery and delivery */
 #define LINGER_MS 2500     /* MODE exit: alive beyond one liveliness lease */
 #define HANG_S 30          /* MODE hang: at most this long */
 #define COMPUTED_AT 1700000000.25
@@ -94,8 +94,8 @@ static verge_msg_BudgetStats ExpectedBudget(int k) {
   b.trials = 100u + (uint32_t)k;
   return b;
 }
-/* accuracy_hist of budget k: k + 2 columns 1, 2, ..., with the last one 1000 * k. */
-static uint32_t ExpectedHist(int k, uint32_t i) { return i + 1 == (uint32_t)k + 2 ? 1000u * (uint32_t)k : i + 1; }
+/* accuracy_hist of budget k: k + 2 columns 1, 2, ..., with the last one 10 * k. */
+static uint32_t ExpectedHist(int k, uint32_t i) { return i + 1 == (uint32_t)k + 2 ? 10u * (uint32_t)k : i + 1; }
 
 static void CheckBudget(const char* which, uint32_t i, const verge_msg_BudgetStats* got) {
   const int k = (int)i + 1;

@@ -52,7 +52,7 @@ msg::BudgetStats InteropBudget(int k) {
   b.sigma_c_ci_high(2.5 / k);
   b.accuracy_hist_min_col(-2 - k);
   std::vector<uint32_t> hist;
-  for (int c = 0; c < k + 2; ++c) hist.push_back(c + 1 == k + 2 ? 1000u * static_cast<uint32_t>(k) : c + 1u);
+  for (int c = 0; c < k + 2; ++c) hist.push_back(c + 1 == k + 2 ? 10u * static_cast<uint32_t>(k) : c + 1u);
   b.accuracy_hist(hist);
   b.cycle_mean_s(0.9);
   b.cycle_p50_s(0.85);
@@ -190,17 +190,21 @@ class Peer {
     if (posix_spawn(&pid_, CYCLONE_PEER, nullptr, nullptr, argv, env.data()) != 0) pid_ = 0;
   }
   ~Peer() { Kill(); }
-  bool started() const { return pid_ > 0; }
+  bool started() const { return pid_ > 0 || status_ >= 0; }
+  // Whether it has exited (then status() is its exit status); does not block.
+  bool Exited() {
+    int status = 0;
+    if (pid_ > 0 && ::waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = 0;
+      status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    return pid_ <= 0;
+  }
+  int status() const { return status_; }
   // The exit status, or -1 when it did not exit within `timeout_s` (then killed).
   int Wait(double timeout_s) {
-    int status = 0;
-    const bool exited = WaitUntil([&] { return ::waitpid(pid_, &status, WNOHANG) == pid_; }, timeout_s);
-    if (!exited) {
-      Kill();
-      return -1;
-    }
-    pid_ = 0;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (!WaitUntil([&] { return Exited(); }, timeout_s)) Kill();
+    return status_;
   }
   void Kill() {
     if (pid_ <= 0) return;
@@ -211,6 +215,7 @@ class Peer {
 
  private:
   pid_t pid_ = 0;
+  int status_ = -1;
 };
 
 void ExpectProfileEq(const msg::PerformanceProfile& got, const msg::PerformanceProfile& want) {
@@ -252,21 +257,28 @@ bool Exchange(FastDdsSide& side, Seen& seen, const std::string& task, Peer& peer
     ADD_FAILURE() << "cannot start " << CYCLONE_PEER;
     return false;
   }
-  if (!side.outcomes().WaitForWriters(1, 15.0)) {
-    ADD_FAILURE() << "the Cyclone outcome writer was never matched (discovery over UDP 127.0.0.1 failed)";
+  if (!WaitUntil([&] { return side.outcomes().matched_writers() >= 1 || peer.Exited(); }, 8.0) ||
+      side.outcomes().matched_writers() < 1) {
+    ADD_FAILURE() << "the Cyclone outcome writer was never matched (discovery over UDP 127.0.0.1 failed); "
+                  << "peer exit status " << peer.status();
     return false;
   }
   // The peer writes its outcome once it has this one: by then our outcome
   // reader has matched its writer (the topic is volatile).
   EXPECT_TRUE(side.profiles().Write(InteropProfile(task, true)));
-  const bool arrived = WaitUntil([&] {
+  auto arrived = [&] {
     std::lock_guard lock(seen.mutex);
     return !seen.outcomes.empty() && !seen.profiles.empty();
-  }, 15.0);
-  if (!arrived) ADD_FAILURE() << "the peer's outcome or profile never arrived";
+  };
+  // 8 s: a late joiner may wait one Fast DDS heartbeat period, 3 s (docs/INTEROP.md).
+  if (!WaitUntil([&] { return arrived() || peer.Exited(); }, 8.0) || !arrived()) {
+    ADD_FAILURE() << "the peer's outcome or profile never arrived; peer exit status " << peer.status()
+                  << " (-1: running; 1: a check failed, see its stderr above)";
+    return false;
+  }
   std::lock_guard lock(seen.mutex);
   seen.arrived_at = Clock::now();
-  return arrived;
+  return true;
 }
 
 TEST(CycloneInterop, SamplesCrossBothWaysIntactAndACleanExitIsNoticed) {
@@ -294,7 +306,7 @@ TEST(CycloneInterop, SamplesCrossBothWaysIntactAndACleanExitIsNoticed) {
   // The peer stays 2.5 s after its samples were acknowledged: its writers'
   // 1.5 s liveliness lease must hold meanwhile (Cyclone's liveliness
   // messages, read by Fast DDS), then it exits 0 (all its checks passed).
-  const int status = peer.Wait(10.0);
+  const int status = peer.Wait(6.0);
   EXPECT_EQ(status, 0) << "cyclone_peer failed (its stderr names the field)";
   {
     std::lock_guard lock(seen.mutex);
@@ -339,7 +351,9 @@ TEST(CycloneInterop, AKilledCyclonePeerIsNoticedFromItsLeaseAlone) {
   EXPECT_LT(after(seen.peer_lost_at), 2.5) << "participant lease (cyclonedds.xml LeaseDuration 1.5 s)";
   EXPECT_LT(after(seen.lost_at), 2.5) << "writer lost";
   EXPECT_LT(after(seen.gone_at), 2.5) << "profile instance without writers";
-  if (seen.gone) EXPECT_EQ(*seen.gone, InstanceGone::kNoWriters);
+  if (seen.gone) {
+    EXPECT_EQ(*seen.gone, InstanceGone::kNoWriters);
+  }
   std::printf("killed peer noticed after: participant %.3f s, writer %.3f s, instance %.3f s\n",
               after(seen.peer_lost_at), after(seen.lost_at), after(seen.gone_at));
 }
