@@ -11,9 +11,15 @@
  *    Fast DDS outcome reader has matched this process's outcome writer. Every
  *    field is compared with the values test_cyclone_interop.cpp wrote
  *    (ExpectedBudget below mirrors its InteropProfile()).
- * 2. Writes one TaskOutcome (verge/task_outcome, reliable, volatile, keep-all)
- *    and one PerformanceProfile of policy "cyclone" (transient-local), both
- *    from the received values, and waits until they are acknowledged.
+ *    Then, as a task does, writes a CycleRequest (verge/cycle_request, reliable,
+ *    transient-local, keep-last 1) once its grant reader has matched, and
+ *    reads the CycleGrant (verge/cycle_grant, reliable, volatile, keep-all)
+ *    that the Fast DDS side writes in answer; compares it.
+ * 2. Writes one TaskOutcome (verge/task_outcome, reliable, volatile, keep-all),
+ *    one PerformanceProfile of policy "cyclone" (transient-local) and three
+ *    copies of one VergenceTelemetry (verge/vergence_telemetry, best effort,
+ *    with an enum), all from the received values, and waits until the
+ *    reliable ones are acknowledged.
  * 3. MODE "exit": stays 2.5 s (beyond the 1.5 s liveliness lease the Fast DDS
  *    side watches), disposes its profile and leaves cleanly. MODE "hang": waits
  *    to be killed (at most 30 s), so that the other side must notice the death
@@ -31,6 +37,7 @@
 #include "dds/dds.h"
 #include "PerformanceProfile.h"
 #include "Scheduling.h"
+#include "VergenceTelemetry.h"
 
 #define WAIT_S 10          /* discovery and delivery */
 #define LINGER_MS 2500     /* MODE exit: alive beyond one liveliness lease */
@@ -141,7 +148,8 @@ static void CheckProfile(const verge_msg_PerformanceProfile* p, const char* task
 }
 
 struct Received {
-  bool overall, conditional;
+  bool overall, conditional, grant;
+  struct verge_msg_GrantId grant_id;
   double overall_sigma_c_3;   /* budgets[2].sigma_c of the overall profile */
   double overall_success_5;   /* budgets[4].success_rate */
   uint32_t conditional_trials_1;
@@ -177,14 +185,52 @@ static void TakeProfiles(dds_entity_t reader, const char* task, struct Received*
   if (n > 0) dds_return_loan(reader, samples, n);
 }
 
-/* QoS of deploy/qos/topics.xml for `role` ("performance_profile" or "task_outcome"). */
-static dds_qos_t* TopicQos(bool profile, bool writer) {
+/* The grant the Fast DDS side writes (test_cyclone_interop.cpp: InteropGrant()). */
+static void CheckGrant(const verge_msg_CycleGrant* g, const char* task) {
+  check_long("grant id.epoch", (long long)g->id.epoch, 0x123456789ABCLL);
+  check_long("grant id.seq", (long long)g->id.seq, 7);
+  check_long("grant revision", g->revision, 1);
+  check_string("grant task", g->task, task);
+  check_long("grant cycles", g->cycles, 5);
+  check_double("grant start_unix_s", g->start_unix_s, COMPUTED_AT + 10.0);
+  check_double("grant period_s", g->period_s, 0.7);
+  check_double("grant deadline_unix_s", g->deadline_unix_s, COMPUTED_AT + 13.5);
+  check_double("grant issued_at_unix_s", g->issued_at_unix_s, COMPUTED_AT + 9.75);
+}
+
+static void TakeGrants(dds_entity_t reader, const char* task, struct Received* r) {
+  void* samples[4] = {NULL};
+  dds_sample_info_t infos[4];
+  const dds_return_t n = dds_take(reader, samples, infos, 4, 4);
+  if (n < 0) must(n, "dds_take(grants)");
+  for (int i = 0; i < n; ++i) {
+    const verge_msg_CycleGrant* g = samples[i];
+    if (!infos[i].valid_data || strcmp(g->task, task) != 0) continue;
+    if (r->grant) fail("a second grant arrived (one was written)");
+    CheckGrant(g, task);
+    r->grant = true;
+    r->grant_id = g->id;
+  }
+  if (n > 0) dds_return_loan(reader, samples, n);
+}
+
+/* The QoS of deploy/qos/topics.xml for each role. */
+enum Role { kProfile, kRequest, kGrant, kOutcome, kTelemetry };
+
+static dds_qos_t* TopicQos(enum Role role, bool writer) {
   dds_qos_t* q = dds_create_qos();
+  if (role == kTelemetry) {
+    dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+    dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, writer ? 16 : 64);
+    return q;
+  }
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(200));
-  if (profile) {
+  if (role == kProfile || role == kRequest) {
     dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
     dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
-    dds_qset_resource_limits(q, 4096, 4096, 1);
+    const int32_t n = role == kProfile ? 4096 : 1024;
+    dds_qset_resource_limits(q, n, n, 1);
   } else {
     dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
     dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
@@ -194,8 +240,8 @@ static dds_qos_t* TopicQos(bool profile, bool writer) {
   return q;
 }
 
-static dds_entity_t Endpoint(dds_entity_t pp, dds_entity_t topic, bool profile, bool writer) {
-  dds_qos_t* q = TopicQos(profile, writer);
+static dds_entity_t Endpoint(dds_entity_t pp, dds_entity_t topic, enum Role role, bool writer) {
+  dds_qos_t* q = TopicQos(role, writer);
   const dds_entity_t e = writer ? dds_create_writer(pp, topic, q, NULL) : dds_create_reader(pp, topic, q, NULL);
   dds_delete_qos(q);
   return must(e, writer ? "dds_create_writer" : "dds_create_reader");
@@ -254,6 +300,38 @@ static int WatchDisposals(dds_entity_t reader, const char* task) {
   return disposed;
 }
 
+static void FillRequest(verge_msg_CycleRequest* q, const char* task) {
+  memset(q, 0, sizeof *q);
+  snprintf(q->task, sizeof q->task, "%s", task);
+  q->wanted_cycles = 5;
+  q->min_cycles = 1;
+  q->max_cycles = 9;
+  q->required_success_rate = 0.75;
+  q->weight = 2.5;
+  q->deadline_unix_s = 0.0;
+  q->sent_at_unix_s = COMPUTED_AT + 4.0;
+}
+
+static void FillTelemetry(verge_msg_VergenceTelemetry* t, const char* task, const struct Received* r) {
+  memset(t, 0, sizeof *t);
+  snprintf(t->task, sizeof t->task, "%s", task);
+  t->grant_id = r->grant_id;  /* echoed */
+  t->cycle_index = 2;
+  t->frame_sequence = 0x1122334455667788ULL;
+  t->dropped = false;
+  t->match_valid = true;
+  t->p_col = -3;
+  t->p2_col = -2;
+  t->p_px = -37.25;
+  t->action_deg = 0.5;
+  t->vergence_deg = 12.25;
+  t->pan_deg = -1.5;
+  t->tilt_deg = 2.0;
+  t->cycle_duration_s = 0.85;
+  t->drive_state = verge_msg_DRIVE_MOVING;
+  t->t_unix_s = COMPUTED_AT + 5.0;
+}
+
 static bool WaitMatched(dds_entity_t writer, dds_time_t deadline) {
   dds_publication_matched_status_t st;
   while (dds_time() < deadline) {
@@ -263,19 +341,96 @@ static bool WaitMatched(dds_entity_t writer, dds_time_t deadline) {
   return false;
 }
 
-static void Publish(dds_entity_t own_profiles, dds_entity_t outcomes, const char* task, const struct Received* r,
+struct Endpoints {
+  dds_entity_t profiles, grants;                             /* readers */
+  dds_entity_t own_profiles, outcomes, requests, telemetry;  /* writers */
+};
+
+static void Publish(const struct Endpoints* e, const char* task, const struct Received* r,
                     verge_msg_PerformanceProfile* own) {
   static verge_msg_BudgetStats budgets[2];
   static uint32_t hist[4];
   FillOwnProfile(own, budgets, hist, task, r);
   verge_msg_TaskOutcome outcome;
   FillOutcome(&outcome, task, r);
+  verge_msg_VergenceTelemetry telemetry;
+  FillTelemetry(&telemetry, task, r);
   const dds_time_t deadline = dds_time() + DDS_SECS(WAIT_S);
-  if (!WaitMatched(outcomes, deadline)) fail("the outcome writer matched no reader");
-  if (dds_write(own_profiles, own) != 0) fail("dds_write(profile) failed");
-  if (dds_write(outcomes, &outcome) != 0) fail("dds_write(outcome) failed");
-  if (dds_wait_for_acks(outcomes, DDS_SECS(5)) != 0) fail("the outcome was not acknowledged within 5 s");
-  if (dds_wait_for_acks(own_profiles, DDS_SECS(5)) != 0) fail("the profile was not acknowledged within 5 s");
+  if (!WaitMatched(e->outcomes, deadline)) fail("the outcome writer matched no reader");
+  if (!WaitMatched(e->telemetry, deadline)) fail("the telemetry writer matched no reader");
+  if (dds_write(e->own_profiles, own) != 0) fail("dds_write(profile) failed");
+  if (dds_write(e->outcomes, &outcome) != 0) fail("dds_write(outcome) failed");
+  for (int i = 0; i < 3; ++i) {  /* best effort: three copies */
+    if (dds_write(e->telemetry, &telemetry) != 0) fail("dds_write(telemetry) failed");
+    dds_sleepfor(DDS_MSECS(10));
+  }
+  const dds_entity_t acked[] = {e->outcomes, e->own_profiles, e->requests};
+  for (int i = 0; i < 3; ++i) {
+    if (dds_wait_for_acks(acked[i], DDS_SECS(5)) != 0) fail("a reliable sample was not acknowledged within 5 s");
+  }
+}
+
+static dds_entity_t Topic(dds_entity_t pp, const dds_topic_descriptor_t* desc, const char* name) {
+  return must(dds_create_topic(pp, desc, name, NULL, NULL), name);
+}
+
+static struct Endpoints CreateEndpoints(dds_entity_t pp) {
+  const dds_entity_t profile = Topic(pp, &verge_msg_PerformanceProfile_desc, "verge/performance_profile");
+  const dds_entity_t request = Topic(pp, &verge_msg_CycleRequest_desc, "verge/cycle_request");
+  const dds_entity_t grant = Topic(pp, &verge_msg_CycleGrant_desc, "verge/cycle_grant");
+  const dds_entity_t outcome = Topic(pp, &verge_msg_TaskOutcome_desc, "verge/task_outcome");
+  const dds_entity_t telemetry = Topic(pp, &verge_msg_VergenceTelemetry_desc, "verge/vergence_telemetry");
+  struct Endpoints e;
+  e.profiles = Endpoint(pp, profile, kProfile, false);
+  e.grants = Endpoint(pp, grant, kGrant, false);
+  e.own_profiles = Endpoint(pp, profile, kProfile, true);
+  e.outcomes = Endpoint(pp, outcome, kOutcome, true);
+  e.requests = Endpoint(pp, request, kRequest, true);
+  e.telemetry = Endpoint(pp, telemetry, kTelemetry, true);
+  return e;
+}
+
+/* MODE exit: alive beyond one liveliness lease, watching for disposals, then
+ * disposes its own profile. MODE hang: waits to be killed. */
+static void Linger(const struct Endpoints* e, const char* task, const char* mode, verge_msg_PerformanceProfile* own) {
+  if (strcmp(mode, "hang") == 0) {
+    printf("cyclone_peer: published, waiting to be killed\n");
+    fflush(stdout);
+    dds_sleepfor(DDS_SECS(HANG_S));
+    fail("was not killed");
+    return;
+  }
+  int disposals = 0;
+  for (int t = 0; t < LINGER_MS; t += 5) {
+    disposals += WatchDisposals(e->profiles, task);
+    dds_sleepfor(DDS_MSECS(5));
+  }
+  printf("cyclone_peer: disposals of %s seen from Fast DDS: %d\n", task, disposals);
+  if (dds_dispose(e->own_profiles, own) != 0) fail("dds_dispose(profile) failed");
+  dds_sleepfor(DDS_MSECS(200));
+}
+
+static bool ReaderMatched(dds_entity_t reader) {
+  dds_subscription_matched_status_t st;
+  return dds_get_subscription_matched_status(reader, &st) == 0 && st.current_count > 0;
+}
+
+/* As a task does: profiles first; once the grant reader has matched, the
+ * request; then the grant the Fast DDS side writes in answer to it. */
+static void Receive(const struct Endpoints* e, const char* task, struct Received* r) {
+  bool requested = false;
+  const dds_time_t deadline = dds_time() + DDS_SECS(WAIT_S);
+  while (!(r->overall && r->conditional && r->grant) && dds_time() < deadline) {
+    TakeProfiles(e->profiles, task, r);
+    TakeGrants(e->grants, task, r);
+    if (!requested && r->overall && r->conditional && ReaderMatched(e->grants)) {
+      verge_msg_CycleRequest request;
+      FillRequest(&request, task);
+      if (dds_write(e->requests, &request) != 0) fail("dds_write(request) failed");
+      requested = true;
+    }
+    dds_sleepfor(DDS_MSECS(5));
+  }
 }
 
 int main(int argc, char** argv) {
@@ -291,41 +446,17 @@ int main(int argc, char** argv) {
   }
   const char* task = argv[2];
   const dds_entity_t pp = must(dds_create_participant((dds_domainid_t)domain, NULL, NULL), "dds_create_participant");
-  const dds_entity_t profile_topic =
-      must(dds_create_topic(pp, &verge_msg_PerformanceProfile_desc, "verge/performance_profile", NULL, NULL),
-           "dds_create_topic(verge/performance_profile)");
-  const dds_entity_t outcome_topic = must(
-      dds_create_topic(pp, &verge_msg_TaskOutcome_desc, "verge/task_outcome", NULL, NULL), "dds_create_topic(verge/task_outcome)");
-  const dds_entity_t profiles = Endpoint(pp, profile_topic, true, false);
-  const dds_entity_t own_profiles = Endpoint(pp, profile_topic, true, true);
-  const dds_entity_t outcomes = Endpoint(pp, outcome_topic, false, true);
+  const struct Endpoints e = CreateEndpoints(pp);
 
   struct Received r = {0};
-  const dds_time_t deadline = dds_time() + DDS_SECS(WAIT_S);
-  while (!(r.overall && r.conditional) && dds_time() < deadline) {
-    TakeProfiles(profiles, task, &r);
-    dds_sleepfor(DDS_MSECS(5));
-  }
+  Receive(&e, task, &r);
   if (!r.overall) fail("the overall profile never arrived (transient-local from Fast DDS)");
   if (!r.conditional) fail("the conditional profile never arrived");
+  if (!r.grant) fail("the grant never arrived");
   if (failures == 0) {
     verge_msg_PerformanceProfile own;
-    Publish(own_profiles, outcomes, task, &r, &own);
-    if (strcmp(argv[3], "hang") == 0) {
-      printf("cyclone_peer: published, waiting to be killed\n");
-      fflush(stdout);
-      dds_sleepfor(DDS_SECS(HANG_S));
-      fail("was not killed");
-    } else {
-      int disposals = 0;
-      for (int t = 0; t < LINGER_MS; t += 5) {
-        disposals += WatchDisposals(profiles, task);
-        dds_sleepfor(DDS_MSECS(5));
-      }
-      printf("cyclone_peer: disposals of %s seen from Fast DDS: %d\n", task, disposals);
-      if (dds_dispose(own_profiles, &own) != 0) fail("dds_dispose(profile) failed");
-      dds_sleepfor(DDS_MSECS(200));
-    }
+    Publish(&e, task, &r, &own);
+    Linger(&e, task, argv[3], &own);
   }
   dds_delete(pp);
   if (failures == 0) printf("cyclone_peer: all checks passed\n");

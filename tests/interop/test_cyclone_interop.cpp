@@ -3,9 +3,11 @@
 // deploy/qos/cyclonedds.xml), on a private domain over UDP on 127.0.0.1.
 //
 // Fast DDS -> Cyclone: two PerformanceProfile instances, one written before
-// the peer exists (transient-local); the peer compares every field and exits 1
-// on a difference. Cyclone -> Fast DDS: a TaskOutcome and a PerformanceProfile
-// that our validating Reader<T> must accept, compared field by field here.
+// the peer exists (transient-local), and a CycleGrant in answer to the peer's
+// CycleRequest; the peer compares every field and exits 1 on a difference.
+// Cyclone -> Fast DDS: a CycleRequest, a TaskOutcome, a PerformanceProfile and
+// a VergenceTelemetry (best effort, an enum) that our validating Reader<T>
+// must accept, compared field by field here.
 // Then the peer's departure must be noticed without relying on its dispose
 // message: clean exit (endpoints deleted) and SIGKILL (participant lease only).
 #include <gtest/gtest.h>
@@ -110,10 +112,61 @@ msg::TaskOutcome ExpectedPeerOutcome(const std::string& task) {
   return o;
 }
 
+// The grant written in answer to the peer's request (cyclone_peer.c: CheckGrant).
+msg::CycleGrant InteropGrant(const std::string& task) {
+  msg::CycleGrant g;
+  g.id().epoch(0x123456789ABCULL);
+  g.id().seq(7);
+  g.revision(1);
+  g.task(task);
+  g.cycles(5);
+  g.start_unix_s(kComputedAt + 10.0);
+  g.period_s(0.7);
+  g.deadline_unix_s(kComputedAt + 13.5);
+  g.issued_at_unix_s(kComputedAt + 9.75);
+  return g;
+}
+
+msg::CycleRequest ExpectedPeerRequest(const std::string& task) {
+  msg::CycleRequest r;
+  r.task(task);
+  r.wanted_cycles(5);
+  r.min_cycles(1);
+  r.max_cycles(9);
+  r.required_success_rate(0.75);
+  r.weight(2.5);
+  r.deadline_unix_s(0.0);
+  r.sent_at_unix_s(kComputedAt + 4.0);
+  return r;
+}
+
+msg::VergenceTelemetry ExpectedPeerTelemetry(const std::string& task) {
+  msg::VergenceTelemetry t;
+  t.task(task);
+  t.grant_id(InteropGrant(task).id());  // echoed
+  t.cycle_index(2);
+  t.frame_sequence(0x1122334455667788ULL);
+  t.dropped(false);
+  t.match_valid(true);
+  t.p_col(-3);
+  t.p2_col(-2);
+  t.p_px(-37.25);
+  t.action_deg(0.5);
+  t.vergence_deg(12.25);
+  t.pan_deg(-1.5);
+  t.tilt_deg(2.0);
+  t.cycle_duration_s(0.85);
+  t.drive_state(msg::DRIVE_MOVING);
+  t.t_unix_s(kComputedAt + 5.0);
+  return t;
+}
+
 // Everything the Fast DDS side saw from the peer.
 struct Seen {
   std::mutex mutex;
   std::vector<msg::TaskOutcome> outcomes;
+  std::vector<msg::CycleRequest> requests;
+  std::vector<msg::VergenceTelemetry> telemetry;
   std::vector<msg::PerformanceProfile> profiles;  // policy "cyclone" only
   std::set<std::string> peer_writers;             // writers of those samples
   std::vector<LivelinessEvent> lost;              // alive == false, of peer writers
@@ -131,13 +184,25 @@ class FastDdsSide {
                                    std::lock_guard lock(seen.mutex);
                                    seen.outcomes.push_back(o);
                                  }}),
+        requests_(participant_, {.on_sample = [&seen](const msg::CycleRequest& r, const SampleMeta&) {
+                                   std::lock_guard lock(seen.mutex);
+                                   seen.requests.push_back(r);
+                                 }}),
+        telemetry_(participant_, {.on_sample = [&seen](const msg::VergenceTelemetry& t, const SampleMeta&) {
+                                    std::lock_guard lock(seen.mutex);
+                                    seen.telemetry.push_back(t);
+                                  }}),
         peer_profiles_(participant_, ProfileReaderOptions(task, seen)),
-        profiles_(participant_) {}
+        profiles_(participant_),
+        grants_(participant_) {}
 
   Participant& participant() { return participant_; }
   Reader<msg::TaskOutcome>& outcomes() { return outcomes_; }
+  Reader<msg::CycleRequest>& requests() { return requests_; }
+  Reader<msg::VergenceTelemetry>& telemetry() { return telemetry_; }
   Reader<msg::PerformanceProfile>& peer_profiles() { return peer_profiles_; }
   Writer<msg::PerformanceProfile>& profiles() { return profiles_; }
+  Writer<msg::CycleGrant>& grants() { return grants_; }
 
  private:
   static ParticipantOptions Options() {
@@ -171,8 +236,11 @@ class FastDdsSide {
 
   Participant participant_;
   Reader<msg::TaskOutcome> outcomes_;
+  Reader<msg::CycleRequest> requests_;
+  Reader<msg::VergenceTelemetry> telemetry_;
   Reader<msg::PerformanceProfile> peer_profiles_;
   Writer<msg::PerformanceProfile> profiles_;
+  Writer<msg::CycleGrant> grants_;
 };
 
 class Peer {
@@ -249,6 +317,37 @@ void ExpectOutcomeEq(const msg::TaskOutcome& got, const msg::TaskOutcome& want) 
   EXPECT_EQ(got.failure().to_string(), want.failure().to_string());
 }
 
+void ExpectRequestEq(const msg::CycleRequest& got, const msg::CycleRequest& want) {
+  EXPECT_EQ(got.task().to_string(), want.task().to_string());
+  EXPECT_EQ(got.wanted_cycles(), want.wanted_cycles());
+  EXPECT_EQ(got.min_cycles(), want.min_cycles());
+  EXPECT_EQ(got.max_cycles(), want.max_cycles());
+  EXPECT_EQ(got.required_success_rate(), want.required_success_rate());
+  EXPECT_EQ(got.weight(), want.weight());
+  EXPECT_EQ(got.deadline_unix_s(), want.deadline_unix_s());
+  EXPECT_EQ(got.sent_at_unix_s(), want.sent_at_unix_s());
+}
+
+void ExpectTelemetryEq(const msg::VergenceTelemetry& got, const msg::VergenceTelemetry& want) {
+  EXPECT_EQ(got.task().to_string(), want.task().to_string());
+  EXPECT_EQ(got.grant_id().epoch(), want.grant_id().epoch());
+  EXPECT_EQ(got.grant_id().seq(), want.grant_id().seq());
+  EXPECT_EQ(got.cycle_index(), want.cycle_index());
+  EXPECT_EQ(got.frame_sequence(), want.frame_sequence());
+  EXPECT_EQ(got.dropped(), want.dropped());
+  EXPECT_EQ(got.match_valid(), want.match_valid());
+  EXPECT_EQ(got.p_col(), want.p_col());
+  EXPECT_EQ(got.p2_col(), want.p2_col());
+  EXPECT_EQ(got.p_px(), want.p_px());
+  EXPECT_EQ(got.action_deg(), want.action_deg());
+  EXPECT_EQ(got.vergence_deg(), want.vergence_deg());
+  EXPECT_EQ(got.pan_deg(), want.pan_deg());
+  EXPECT_EQ(got.tilt_deg(), want.tilt_deg());
+  EXPECT_EQ(got.cycle_duration_s(), want.cycle_duration_s());
+  EXPECT_EQ(got.drive_state(), want.drive_state());
+  EXPECT_EQ(got.t_unix_s(), want.t_unix_s());
+}
+
 // Runs the exchange up to the peer's acknowledged samples; returns false
 // (with a failure recorded) when something never arrived.
 bool Exchange(FastDdsSide& side, Seen& seen, const std::string& task, Peer& peer) {
@@ -257,18 +356,33 @@ bool Exchange(FastDdsSide& side, Seen& seen, const std::string& task, Peer& peer
     ADD_FAILURE() << "cannot start " << CYCLONE_PEER;
     return false;
   }
-  if (!WaitUntil([&] { return side.outcomes().matched_writers() >= 1 || peer.Exited(); }, 8.0) ||
-      side.outcomes().matched_writers() < 1) {
-    ADD_FAILURE() << "the Cyclone outcome writer was never matched (discovery over UDP 127.0.0.1 failed); "
-                  << "peer exit status " << peer.status();
+  auto matched = [&] { return side.outcomes().matched_writers() >= 1 && side.telemetry().matched_writers() >= 1; };
+  if (!WaitUntil([&] { return matched() || peer.Exited(); }, 8.0) || !matched()) {
+    ADD_FAILURE() << "the Cyclone outcome and telemetry writers were not matched (discovery over UDP 127.0.0.1 "
+                  << "failed); peer exit status " << peer.status();
     return false;
   }
-  // The peer writes its outcome once it has this one: by then our outcome
-  // reader has matched its writer (the topic is volatile).
+  // The peer writes its outcome and telemetry once it has this one: by then
+  // our readers of those volatile topics have matched its writers.
   EXPECT_TRUE(side.profiles().Write(InteropProfile(task, true)));
+  // As the scheduler does: the grant answers the task's request, after the
+  // grant writer has matched a reader and that match has settled (the topic
+  // is volatile; scheduler/grant_reader_gate.h).
+  auto requested = [&] {
+    std::lock_guard lock(seen.mutex);
+    return !seen.requests.empty();
+  };
+  if (!WaitUntil([&] { return requested() || peer.Exited(); }, 8.0) || !requested() ||
+      !side.grants().WaitForReaders(1, 1.0)) {
+    ADD_FAILURE() << "the peer's request never arrived or its grant reader never matched; peer exit status "
+                  << peer.status();
+    return false;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  EXPECT_TRUE(side.grants().Write(InteropGrant(task)));
   auto arrived = [&] {
     std::lock_guard lock(seen.mutex);
-    return !seen.outcomes.empty() && !seen.profiles.empty();
+    return !seen.outcomes.empty() && !seen.profiles.empty() && !seen.telemetry.empty();
   };
   // 8 s: a late joiner may wait one Fast DDS heartbeat period, 3 s (docs/INTEROP.md).
   if (!WaitUntil([&] { return arrived() || peer.Exited(); }, 8.0) || !arrived()) {
@@ -293,11 +407,21 @@ TEST(CycloneInterop, SamplesCrossBothWaysIntactAndACleanExitIsNoticed) {
     ExpectOutcomeEq(seen.outcomes[0], ExpectedPeerOutcome(task));
     ASSERT_EQ(seen.profiles.size(), 1u);
     ExpectProfileEq(seen.profiles[0], ExpectedPeerProfile(task));
+    ASSERT_EQ(seen.requests.size(), 1u);
+    ExpectRequestEq(seen.requests[0], ExpectedPeerRequest(task));
+    // Best effort, three copies written: at least one, each intact.
+    ASSERT_GE(seen.telemetry.size(), 1u);
+    EXPECT_LE(seen.telemetry.size(), 3u);
+    for (const auto& t : seen.telemetry) ExpectTelemetryEq(t, ExpectedPeerTelemetry(task));
   }
   EXPECT_EQ(side.outcomes().stats().rejected, 0u) << side.outcomes().stats().last_rejection;
+  EXPECT_EQ(side.requests().stats().rejected, 0u) << side.requests().stats().last_rejection;
+  EXPECT_EQ(side.telemetry().stats().rejected, 0u) << side.telemetry().stats().last_rejection;
   EXPECT_EQ(side.peer_profiles().stats().rejected, 0u) << side.peer_profiles().stats().last_rejection;
   EXPECT_EQ(UndecodableSamples<msg::TaskOutcome>(), 0u);
   EXPECT_EQ(UndecodableSamples<msg::PerformanceProfile>(), 0u);
+  EXPECT_EQ(UndecodableSamples<msg::CycleRequest>(), 0u);
+  EXPECT_EQ(UndecodableSamples<msg::VergenceTelemetry>(), 0u);
   // A dispose the other way: Cyclone cannot decode it (only the MD5 key hash
   // of this key travels); the peer counts what it saw, for information.
   msg::PerformanceProfile overall = InteropProfile(task, false);
@@ -321,6 +445,7 @@ TEST(CycloneInterop, SamplesCrossBothWaysIntactAndACleanExitIsNoticed) {
     return seen.gone && seen.lost_at;
   }, 3.0)) << "the peer's departure was not noticed within 3 s";
   std::lock_guard lock(seen.mutex);
+  std::printf("telemetry copies received: %zu of 3\n", seen.telemetry.size());
   std::printf("peer profile instance gone by %s; writer lost events: %zu\n",
               !seen.gone ? "nothing" : *seen.gone == InstanceGone::kDisposed ? "its dispose" : "losing its writers",
               seen.lost.size());
