@@ -44,7 +44,8 @@ target_include_directories(test_cyclone_interop PRIVATE ${PROJECT_SOURCE_DIR}/sr
 target_compile_definitions(test_cyclone_interop PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                         CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>")
 add_dependencies(test_cyclone_interop cyclone_peer)
-foreach(_case SamplesCrossBothWaysIntactAndACleanExitIsNoticed AKilledCyclonePeerIsNoticedFromItsLeaseAlone)
+foreach(_case SamplesCrossBothWaysIntactAndACleanExitIsNoticed AKilledCyclonePeerIsNoticedFromItsLeaseAlone
+              StereoFramesReachACyclonePeerIntact)
   add_test(NAME CycloneInterop.${_case} COMMAND test_cyclone_interop --gtest_filter=CycloneInterop.${_case})
   set_tests_properties(CycloneInterop.${_case} PROPERTIES
     LABELS "dds;interop" TIMEOUT 30 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1

@@ -20,6 +20,10 @@
  *    copies of one VergenceTelemetry (verge/vergence_telemetry, best effort,
  *    with an enum), all from the received values, and waits until the
  *    reliable ones are acknowledged.
+ *    MODE "frames" instead only reads StereoFrames (verge/stereo_frame, best
+ *    effort, keep-last 2: 0.5 MB samples, fragmented over UDP), after telling
+ *    the Fast DDS side with a CycleRequest that its reader has matched, until
+ *    none came for 1 s; checks each one's pixels and prints how many arrived.
  * 3. MODE "exit": stays 2.5 s (beyond the 1.5 s liveliness lease the Fast DDS
  *    side watches), disposes its profile and leaves cleanly. MODE "hang": waits
  *    to be killed (at most 30 s), so that the other side must notice the death
@@ -37,6 +41,7 @@
 #include "dds/dds.h"
 #include "PerformanceProfile.h"
 #include "Scheduling.h"
+#include "StereoFrame.h"
 #include "VergenceTelemetry.h"
 
 #define WAIT_S 10          /* discovery and delivery */
@@ -410,6 +415,68 @@ static void Linger(const struct Endpoints* e, const char* task, const char* mode
   dds_sleepfor(DDS_MSECS(200));
 }
 
+/* Pixel i of a frame as test_cyclone_interop.cpp fills it (FillFrame). */
+static uint8_t LeftPixel(uint64_t seq, uint32_t i) { return (uint8_t)((seq + i) & 0xff); }
+static uint8_t RightPixel(uint64_t seq, uint32_t i) { return (uint8_t)((3 * seq + i / 512) & 0xff); }
+
+static bool FrameIntact(const verge_msg_StereoFrame* f) {
+  if (f->width != verge_msg_kFrameWidth || f->height != verge_msg_kFrameHeight) return false;
+  if (f->left_exposure_unix_s != COMPUTED_AT + (double)f->sequence_number / 30.0) return false;
+  if (f->right_exposure_unix_s != f->left_exposure_unix_s + 0.001) return false;
+  for (uint32_t i = 0; i < verge_msg_kFramePixels; i += 997) {
+    if (f->left[i] != LeftPixel(f->sequence_number, i) || f->right[i] != RightPixel(f->sequence_number, i)) return false;
+  }
+  return f->left[verge_msg_kFramePixels - 1] == LeftPixel(f->sequence_number, verge_msg_kFramePixels - 1) &&
+         f->right[verge_msg_kFramePixels - 1] == RightPixel(f->sequence_number, verge_msg_kFramePixels - 1);
+}
+
+static bool ReaderMatched(dds_entity_t reader);
+
+/* MODE frames: once the frame reader has matched a writer, says so with a
+ * CycleRequest of `task` (the Fast DDS side writes frames only then: a writer
+ * matched on its side only may still be unknown here, and data from an
+ * unknown writer is dropped), then counts intact frames until none came for
+ * 1 s (or WAIT_S). */
+static int ReadFrames(dds_entity_t pp, const char* task) {
+  const dds_entity_t topic = Topic(pp, &verge_msg_StereoFrame_desc, "verge/stereo_frame");
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 2);
+  const dds_entity_t reader = must(dds_create_reader(pp, topic, q, NULL), "dds_create_reader(frames)");
+  dds_delete_qos(q);
+  const dds_entity_t ready = Endpoint(pp, Topic(pp, &verge_msg_CycleRequest_desc, "verge/cycle_request"), kRequest, true);
+  const dds_time_t match_deadline = dds_time() + DDS_SECS(WAIT_S);
+  while (!ReaderMatched(reader) && dds_time() < match_deadline) dds_sleepfor(DDS_MSECS(5));
+  verge_msg_CycleRequest request;
+  FillRequest(&request, task);
+  if (dds_write(ready, &request) != 0) fail("dds_write(request) failed");
+  int intact = 0, broken = 0;
+  uint64_t first = 0, latest = 0;
+  const dds_time_t deadline = dds_time() + DDS_SECS(WAIT_S);
+  dds_time_t last = 0;
+  while (dds_time() < deadline && (last == 0 || dds_time() - last < DDS_SECS(1))) {
+    void* samples[2] = {NULL};
+    dds_sample_info_t infos[2];
+    const dds_return_t n = dds_take(reader, samples, infos, 2, 2);
+    for (int i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      const verge_msg_StereoFrame* f = samples[i];
+      if (FrameIntact(f)) ++intact; else ++broken;
+      if (first == 0) first = f->sequence_number;
+      latest = f->sequence_number;
+      last = dds_time();
+    }
+    if (n > 0) dds_return_loan(reader, samples, n);
+    dds_sleepfor(DDS_MSECS(2));
+  }
+  printf("cyclone_peer: frames intact %d, broken %d (sequence numbers %llu..%llu)\n", intact, broken,
+         (unsigned long long)first, (unsigned long long)latest);
+  if (intact == 0) fail("no intact frame arrived");
+  if (broken > 0) fail("broken frames arrived");
+  return intact;
+}
+
 static bool ReaderMatched(dds_entity_t reader) {
   dds_subscription_matched_status_t st;
   return dds_get_subscription_matched_status(reader, &st) == 0 && st.current_count > 0;
@@ -434,8 +501,8 @@ static void Receive(const struct Endpoints* e, const char* task, struct Received
 }
 
 int main(int argc, char** argv) {
-  if (argc != 4 || (strcmp(argv[3], "exit") != 0 && strcmp(argv[3], "hang") != 0)) {
-    fprintf(stderr, "usage: cyclone_peer DOMAIN TASK exit|hang\n");
+  if (argc != 4 || (strcmp(argv[3], "exit") != 0 && strcmp(argv[3], "hang") != 0 && strcmp(argv[3], "frames") != 0)) {
+    fprintf(stderr, "usage: cyclone_peer DOMAIN TASK exit|hang|frames\n");
     return 2;
   }
   char* end = NULL;
@@ -446,6 +513,11 @@ int main(int argc, char** argv) {
   }
   const char* task = argv[2];
   const dds_entity_t pp = must(dds_create_participant((dds_domainid_t)domain, NULL, NULL), "dds_create_participant");
+  if (strcmp(argv[3], "frames") == 0) {
+    ReadFrames(pp, task);
+    dds_delete(pp);
+    return failures == 0 ? 0 : 1;
+  }
   const struct Endpoints e = CreateEndpoints(pp);
 
   struct Received r = {0};

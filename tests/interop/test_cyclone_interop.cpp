@@ -16,7 +16,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
@@ -481,6 +483,48 @@ TEST(CycloneInterop, AKilledCyclonePeerIsNoticedFromItsLeaseAlone) {
   }
   std::printf("killed peer noticed after: participant %.3f s, writer %.3f s, instance %.3f s\n",
               after(seen.peer_lost_at), after(seen.lost_at), after(seen.gone_at));
+}
+
+// Frame k as cyclone_peer.c checks it (LeftPixel, RightPixel).
+void FillFrame(msg::StereoFrame& f, uint64_t k) {
+  f.sequence_number(k);
+  f.left_exposure_unix_s(kComputedAt + static_cast<double>(k) / 30.0);
+  f.right_exposure_unix_s(f.left_exposure_unix_s() + 0.001);
+  f.width(msg::kFrameWidth);
+  f.height(msg::kFrameHeight);
+  for (uint32_t i = 0; i < msg::kFramePixels; ++i) {
+    f.left()[i] = static_cast<uint8_t>((k + i) & 0xff);
+    f.right()[i] = static_cast<uint8_t>((3 * k + i / msg::kFrameWidth) & 0xff);
+  }
+}
+
+// The sixth type: 0.5 MB frames at 30 Hz over UDP (our writer's data-sharing
+// and shared memory do not reach Cyclone). Best effort: at least one frame
+// must arrive, every one that arrives intact; the count is printed.
+TEST(CycloneInterop, StereoFramesReachACyclonePeerIntact) {
+  ParticipantOptions options;
+  options.domain_id = TestDomain();
+  options.name = "verge-interop-frames";
+  Participant participant(options);
+  Writer<msg::StereoFrame> frames(participant);
+  std::atomic<bool> ready{false};  // the peer's reader has matched our writer on its side
+  Reader<msg::CycleRequest> requests(participant, {.on_sample = [&](const msg::CycleRequest&, const SampleMeta&) {
+                                                     ready = true;
+                                                   }});
+  Peer peer(TestTask("frames"), "frames");
+  ASSERT_TRUE(peer.started());
+  ASSERT_TRUE(WaitUntil([&] { return (ready && frames.matched_readers() >= 1) || peer.Exited(); }, 8.0) && ready &&
+              frames.matched_readers() >= 1)
+      << "the Cyclone frame reader was never matched; peer exit status " << peer.status();
+  auto frame = std::make_unique<msg::StereoFrame>();
+  int written = 0;
+  for (uint64_t k = 1; k <= 30; ++k) {
+    FillFrame(*frame, k);
+    written += frames.Write(*frame) ? 1 : 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(33));
+  }
+  EXPECT_EQ(written, 30);
+  EXPECT_EQ(peer.Wait(8.0), 0) << "cyclone_peer: no intact frame, or a broken one (its stderr above)";
 }
 
 }  // namespace
