@@ -17,7 +17,7 @@
     leaseAnnouncement in loopback.xml: each side notices the other's death
     within 2 s.
   The domain id is the application's (Id="any"): use the one our processes
-  run on (VERGE_DDS_DOMAIN or - -domain, default 0). Cyclone talks UDP only,
+  run on (VERGE_DDS_DOMAIN or their domain option, default 0). Cyclone talks UDP only,
   never Fast DDS shared memory: our participants reach it over their UDPv4
   transport on 127.0.0.1, which the loopback profile has. See docs/INTEROP.md.
 -->
