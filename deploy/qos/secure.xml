@@ -16,7 +16,15 @@
   access control with encrypted data and metadata (data SIGN is broken in
   this build, see the Fast DDS notes). Only the scheduler may publish
   verge/cycle_grant; only tasks (the vergence component, anytime tasks) may
-  publish verge/performance_profile, verge/cycle_request, verge/task_outcome.
+  publish verge/performance_profile, verge/cycle_request, verge/task_outcome;
+  only sim_head verge/stereo_frame; the monitor identities nothing.
+
+  Partitions (secure profiles only; loopback and field use none): the
+  rendered file also holds the identity's default publisher profile, whose
+  partition is the identity's name, and default subscriber profile, which
+  reads every partition ("*"). The permissions allow each identity to publish
+  in its own partition only, and Fast DDS 2.9 checks that both when a writer
+  is created and when a remote writer is matched.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -114,5 +122,6 @@
         </propertiesPolicy>
       </rtps>
     </participant>
+    <!-- @ENDPOINT_PROFILES@ (the identity's default publisher and subscriber, by make_certs.sh) -->
   </profiles>
 </dds>

@@ -1,30 +1,40 @@
 #!/bin/sh
 # Makes the DDS Security material of a deployment with openssl (docs/DEPLOY.md,
-# "Security"): a CA, one certificate and key per component, signed governance
-# and per-component permissions, and the QoS profiles that use them.
+# "Security set-up"): a CA, one certificate and key per process, signed
+# governance and per-process permissions, and the QoS profiles that use them.
 #
-#   deploy/security/make_certs.sh [--identities "NAME:ROLE ..."] [--rogue] [--days N] OUT_DIR
+#   deploy/security/make_certs.sh [--site NAME] [--identities "NAME:ROLE ..."] [--rogue] [--days N] OUT_DIR
 #
-# ROLE is scheduler (may publish grants), task (profiles, requests, outcomes,
-# telemetry), sim (stereo frames) or monitor (subscribes only). Default:
-#   scheduler:scheduler vergence:task task_a:task task_b:task sim_head:sim monitor:monitor
+# ROLE is scheduler (may publish grants), task (its own profiles, requests,
+# outcomes, telemetry), sim (stereo frames) or monitor (subscribes only:
+# `verge top`, `verge record`). Default:
+#   scheduler:scheduler vergence:task task_a:task task_b:task sim_head:sim monitor:monitor recorder:monitor
+# A task identity is its task's name (`--task NAME` of the process).
+# Every identity publishes only in the DDS partition of its own name (its
+# profile's default publisher; its permissions allow no other), and reads all
+# partitions ("*"): so task_b can publish profiles only in partition task_b.
+# --site NAME: the material goes into OUT_DIR/NAME and the certificates'
+# subjects carry OU=NAME (one CA per site).
 # --rogue also makes identity "rogue": a certificate and permissions from a CA
 # of its own, which the deployment does not trust (for the security tests).
 #
-# OUT_DIR/ca/{ca.pem,ca.key,governance.xml,governance.p7s}
-# OUT_DIR/<name>/{cert.pem,key.pem,permissions.xml,permissions.p7s}
-# OUT_DIR/qos/secure_<name>.xml (+ a link to topics.xml): run a component with
-#   VERGE_QOS_DIR=OUT_DIR/qos VERGE_QOS_PROFILE=secure_<name>
+# DIR = OUT_DIR, or OUT_DIR/NAME with --site:
+# DIR/ca/{ca.pem,ca.key,governance.xml,governance.p7s}
+# DIR/<name>/{cert.pem,key.pem,permissions.xml,permissions.p7s}
+# DIR/qos/secure_<name>.xml (+ a link to topics.xml; no loopback.xml): run a process with
+#   VERGE_QOS_DIR=DIR/qos VERGE_QOS_PROFILE=secure_<name>   (or --qos-profile secure_<name>)
 # Keys are private: OUT_DIR belongs in a build folder or /etc/verge, never in git.
 set -eu
 
-usage() { echo "usage: $0 [--identities \"NAME:ROLE ...\"] [--rogue] [--days N] OUT_DIR" >&2; exit 2; }
-identities="scheduler:scheduler vergence:task task_a:task task_b:task sim_head:sim monitor:monitor"
+usage() { echo "usage: $0 [--site NAME] [--identities \"NAME:ROLE ...\"] [--rogue] [--days N] OUT_DIR" >&2; exit 2; }
+identities="scheduler:scheduler vergence:task task_a:task task_b:task sim_head:sim monitor:monitor recorder:monitor"
+site=""
 rogue=0
 days=3650
 while [ $# -gt 0 ]; do
   case "$1" in
     --identities) [ $# -ge 2 ] || usage; identities="$2"; shift 2 ;;
+    --site) [ $# -ge 2 ] || usage; site="$2"; shift 2 ;;
     --rogue) rogue=1; shift ;;
     --days) [ $# -ge 2 ] || usage; days="$2"; shift 2 ;;
     -h|--help) usage ;;
@@ -34,13 +44,16 @@ while [ $# -gt 0 ]; do
 done
 [ $# -eq 1 ] || usage
 case "$days" in ''|*[!0-9]*) echo "$0: --days: '$days' is not a number" >&2; exit 2 ;; esac
+case "$site" in *[!A-Za-z0-9_-]*|-*) echo "$0: --site: '$site' is not a usable name (letters, digits, _ and -)" >&2; exit 2 ;; esac
 command -v openssl >/dev/null || { echo "$0: openssl is not installed (tools/setup.sh installs it)" >&2; exit 1; }
 
 here="$(cd "$(dirname "$0")" && pwd)"
 template="$here/../qos/secure.xml"
 topics="$here/../qos/topics.xml"
-mkdir -p "$1"
-out="$(cd "$1" && pwd)"
+mkdir -p "$1${site:+/$site}"
+out="$(cd "$1${site:+/$site}" && pwd)"
+ou="${site:+
+OU = $site}"
 umask 077
 
 # Topics by role (src/dds/topics.h).
@@ -110,6 +123,28 @@ XML
 
 topic_list() { for t in "$@"; do printf '          <topic>%s</topic>\n' "$t"; done; }
 
+# rule publish|subscribe PARTITION TOPIC...: one permissions rule (nothing without topics).
+rule() {
+  kind=$1; part=$2; shift 2
+  [ $# -gt 0 ] || return 0
+  printf '        <%s>\n          <topics>\n' "$kind"; topic_list "$@"
+  printf '          </topics>\n          <partitions><partition>%s</partition></partitions>\n        </%s>\n' "$part" "$kind"
+}
+
+# endpoint_profiles NAME: the default publisher (partition NAME) and
+# subscriber (all partitions) of the identity, which the processes' publisher
+# and subscriber take (PUBLISHER_QOS_DEFAULT / SUBSCRIBER_QOS_DEFAULT).
+endpoint_profiles() {
+  cat <<XML
+    <data_writer profile_name="secure_$1.publisher" is_default_profile="true">
+      <qos><partition><names><name>$1</name></names></partition></qos>
+    </data_writer>
+    <data_reader profile_name="secure_$1.subscriber" is_default_profile="true">
+      <qos><partition><names><name>*</name></names></partition></qos>
+    </data_reader>
+XML
+}
+
 # make_identity NAME ROLE CA_DIR CA_NAME
 make_identity() {
   name=$1; role=$2; ca=$3; ca_name=$4
@@ -128,7 +163,7 @@ make_identity() {
 distinguished_name = dn
 prompt = no
 [dn]
-O = verge
+O = verge$ou
 CN = $name
 [v3_id]
 basicConstraints = CA:FALSE
@@ -152,9 +187,9 @@ CNF
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
 XML
     # shellcheck disable=SC2086
-    if [ -n "$pub" ]; then printf '        <publish>\n          <topics>\n'; topic_list $pub; printf '          </topics>\n        </publish>\n'; fi
+    rule publish "$name" $pub
     # shellcheck disable=SC2086
-    if [ -n "$sub" ]; then printf '        <subscribe>\n          <topics>\n'; topic_list $sub; printf '          </topics>\n        </subscribe>\n'; fi
+    rule subscribe "*" $sub
     cat <<XML
       </allow_rule>
       <default>DENY</default>
@@ -166,8 +201,11 @@ XML
   openssl smime -sign -text -in "$dir/permissions.xml" -out "$dir/permissions.p7s" \
     -signer "$ca/ca.pem" -inkey "$ca/ca.key" 2>/dev/null
   rm -f "$dir/cert.csr"
-  sed -e "s|@SECURITY_DIR@|$out|g" -e "s|@IDENTITY@|$name|g" -e "s|@CA@|$ca_name|g" "$template" \
-    > "$out/qos/secure_$name.xml"
+  endpoint_profiles "$name" > "$dir/endpoints.xml.part"
+  sed -e "s|@SECURITY_DIR@|$out|g" -e "s|@IDENTITY@|$name|g" -e "s|@CA@|$ca_name|g" \
+      -e "/@ENDPOINT_PROFILES@/{r $dir/endpoints.xml.part" -e 'd;}' "$template" > "$out/qos/secure_$name.xml.tmp"
+  mv "$out/qos/secure_$name.xml.tmp" "$out/qos/secure_$name.xml"
+  rm -f "$dir/endpoints.xml.part"
   # Fail here, not at participant creation, when something is off.
   openssl verify -CAfile "$ca/ca.pem" "$dir/cert.pem" >/dev/null
   openssl smime -verify -text -CAfile "$ca/ca.pem" -in "$dir/permissions.p7s" >/dev/null 2>&1 || {
@@ -176,8 +214,8 @@ XML
 
 mkdir -p "$out/qos"
 ln -sfn "$topics" "$out/qos/topics.xml"
-make_ca "$out/ca" "O = verge
-CN = verge deployment CA"
+make_ca "$out/ca" "O = verge$ou
+CN = verge ${site:+$site }deployment CA"
 make_governance "$out/ca"
 for entry in $identities; do
   name=${entry%%:*}; role=${entry#*:}
@@ -194,4 +232,4 @@ CN = rogue CA"
   make_identity rogue scheduler "$out/rogue_ca" rogue_ca
 fi
 chmod -R go-rwx "$out"
-echo "$out: CA, governance and $(echo $identities | wc -w) identities$( [ $rogue = 1 ] && echo ' + rogue')"
+echo "$out: CA${site:+ of site $site}, governance and $(echo $identities | wc -w) identities$( [ $rogue = 1 ] && echo ' + rogue')"
