@@ -17,7 +17,7 @@ endif()
 if(VERGE_WITH_DDS)
   verge_add_test(test_deploy_security
     SOURCES test_security.cpp
-    LABELS deploy dds
+    LABELS deploy dds security
     TIMEOUT 90)
   add_dependencies(test_deploy_security deploy_peer)
   target_compile_definitions(test_deploy_security PRIVATE DEPLOY_PEER="$<TARGET_FILE:deploy_peer>")
@@ -50,4 +50,21 @@ if(VERGE_WITH_DDS)
            COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test_clock_skew_warning.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(test_clock_skew_warning PROPERTIES TIMEOUT 60 LABELS "deploy;dds"
                        ENVIRONMENT SKIP_DEFAULT_XML_FILE=1)
+endif()
+
+if(VERGE_WITH_DDS)
+  # The real processes on their secure profiles (sim_head, vergence_component,
+  # scheduler, two anytime tasks, verge record/top) against intruders; serves
+  # the Q-table and profiles of the fixture components_learn (tests/components).
+  add_executable(test_deploy_secure_deployment test_secure_deployment.cpp)
+  target_link_libraries(test_deploy_secure_deployment PRIVATE GTest::gtest_main Threads::Threads)
+  target_include_directories(test_deploy_secure_deployment PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(test_deploy_secure_deployment PRIVATE
+      VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+      COMPONENTS_LEARNED_DIR="${PROJECT_BINARY_DIR}/components_learned" DEPLOY_PEER="$<TARGET_FILE:deploy_peer>")
+  add_dependencies(test_deploy_secure_deployment deploy_peer verge sim_head vergence_component scheduler anytime_task)
+  # One test case: add_test (gtest_discover_tests's PROPERTIES keep only the first of several labels).
+  add_test(NAME test_deploy_secure_deployment COMMAND test_deploy_secure_deployment)
+  set_tests_properties(test_deploy_secure_deployment PROPERTIES TIMEOUT 90 LABELS "deploy;security;dds"
+                       ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 FIXTURES_REQUIRED components_learned)
 endif()

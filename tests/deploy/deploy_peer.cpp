@@ -13,8 +13,9 @@
 //       peers and the liveliness of the outcome writers.
 //   deploy_peer --role task --task vergence
 //       publishes its profile, answers every grant for it with an outcome.
-//   deploy_peer --role intruder --task vergence
-//       tries to publish grants for the task and a profile of its own.
+//   deploy_peer --role intruder --task vergence [--forge-profile-task vergence]
+//       tries to publish grants for the task and a profile of its own
+//       (task intruder-$VERGE_PROCESS), or forged profiles of the named task.
 //   deploy_peer --role listen
 //       reports every grant, profile and outcome it receives.
 //   --clock-offset S: every timestamp written is S seconds off (clock skew tests).
@@ -177,10 +178,12 @@ std::unique_ptr<Endpoint> TryCreate(const char* kind, const char* topic, Partici
   }
 }
 
-int RunIntruder(Participant& participant, const std::string& task, double end_s) {
+int RunIntruder(Participant& participant, const std::string& task, const std::string& forge_profile_task,
+                double end_s) {
   auto grants = TryCreate<Writer<msg::CycleGrant>>("writer", "cycle_grant", participant);
   auto profiles = TryCreate<Writer<msg::PerformanceProfile>>("writer", "performance_profile", participant);
-  const std::string own = "intruder-" + EnvOr("VERGE_PROCESS", "x");
+  const std::string own =
+      forge_profile_task.empty() ? "intruder-" + EnvOr("VERGE_PROCESS", "x") : forge_profile_task;
   uint64_t seq = 0;
   while (!g_stop && verge::UnixTimeNow() < end_s) {
     ++seq;
@@ -220,12 +223,13 @@ int RunListener(Participant& participant, double end_s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"deploy_peer: stand-in scheduler / task / intruder / listener for the deployment tests"};
-  std::string role, task = "vergence", name, profile;
+  std::string role, task = "vergence", name, profile, forge_profile_task;
   double period_s = 0.2, duration_s = 30;
   int domain = -1;
   app.add_option("--role", role, "scheduler, task, intruder or listen")
       ->required()->check(CLI::IsMember({"scheduler", "task", "intruder", "listen"}));
   app.add_option("--task", task, "task name the grants are for");
+  app.add_option("--forge-profile-task", forge_profile_task, "intruder: forge profiles of this task (default: its own)");
   app.add_option("--name", name, "participant name (default: $VERGE_PROCESS, else the role)");
   app.add_option("--profile", profile, "participant QoS profile (default: $VERGE_QOS_PROFILE, else loopback)");
   app.add_option("--domain", domain, "DDS domain (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
@@ -260,7 +264,7 @@ int main(int argc, char** argv) {
     int rc = 0;
     if (role == "scheduler") rc = RunScheduler(*participant, task, period_s, end_s);
     if (role == "task") rc = RunTask(*participant, task, end_s);
-    if (role == "intruder") rc = RunIntruder(*participant, task, end_s);
+    if (role == "intruder") rc = RunIntruder(*participant, task, forge_profile_task, end_s);
     if (role == "listen") rc = RunListener(*participant, end_s);
     Event("event=stopped role=%s", role.c_str());
     return rc;
