@@ -11,8 +11,11 @@
 //   deploy_peer --role scheduler --task vergence [--period 0.2]
 //       publishes a grant for the task every period, reads outcomes, reports
 //       peers and the liveliness of the outcome writers.
-//   deploy_peer --role task --task vergence
-//       publishes its profile, answers every grant for it with an outcome.
+//   deploy_peer --role task --task vergence [--switch-partition P]
+//       publishes its profile, answers every grant for it with an outcome;
+//       --switch-partition: after 1 s moves its publisher into partition P
+//       (run time, Publisher::set_qos) and publishes the profile again as
+//       task "<task>-in-P" (docs/DEPLOY.md, "Partitions").
 //   deploy_peer --role intruder --task vergence [--forge-profile-task vergence]
 //       tries to publish grants for the task and a profile of its own
 //       (task intruder-$VERGE_PROCESS), or forged profiles of the named task.
@@ -46,6 +49,7 @@ std::atomic<bool> g_stop{false};
 std::mutex g_print_mutex;
 // Grants of intruders carry this epoch, so that a listener can tell them apart.
 constexpr uint64_t kIntruderEpoch = 42;
+std::string g_switch_partition;  // --switch-partition
 
 template <class... Args>
 void Event(const char* format, Args... args) {
@@ -142,6 +146,26 @@ int RunScheduler(Participant& participant, const std::string& task, double perio
   return 0;
 }
 
+// After a second, moves the participant's publisher (and so its writers)
+// into partition g_switch_partition at run time and publishes the profile
+// again as task "<task>-in-<partition>" (does access control see the move?).
+template <class ProfileWriter>
+void SwitchPartition(Participant& participant, ProfileWriter& profiles, const std::string& task) {
+  SleepUntilStopped(verge::UnixTimeNow() + 1.0);
+  auto* publisher = participant.core()->publisher();
+  fdds::PublisherQos qos = publisher->get_qos();
+  qos.partition().clear();
+  qos.partition().push_back(g_switch_partition.c_str());
+  const auto rc = publisher->set_qos(qos);
+  Event("event=partition_switched partition=%s rc=%d", g_switch_partition.c_str(), static_cast<int>(rc()));
+  SleepUntilStopped(verge::UnixTimeNow() + 1.0);
+  const std::string moved = task + "-in-" + g_switch_partition;
+  for (int i = 0; i < 5 && !g_stop; ++i) {
+    if (profiles.Write(MakeProfile(moved))) Event("event=profile_sent task=%s", moved.c_str());
+    SleepUntilStopped(verge::UnixTimeNow() + 0.2);
+  }
+}
+
 int RunTask(Participant& participant, const std::string& task, double end_s) {
   WatchPeers(participant);
   Writer<msg::PerformanceProfile> profiles(participant);
@@ -163,6 +187,7 @@ int RunTask(Participant& participant, const std::string& task, double end_s) {
       }});
   if (!profiles.Write(MakeProfile(task))) return 1;
   Event("event=profile_sent task=%s", task.c_str());
+  if (!g_switch_partition.empty()) SwitchPartition(participant, profiles, task);
   SleepUntilStopped(end_s);
   return 0;
 }
@@ -230,6 +255,8 @@ int main(int argc, char** argv) {
       ->required()->check(CLI::IsMember({"scheduler", "task", "intruder", "listen"}));
   app.add_option("--task", task, "task name the grants are for");
   app.add_option("--forge-profile-task", forge_profile_task, "intruder: forge profiles of this task (default: its own)");
+  app.add_option("--switch-partition", g_switch_partition,
+                 "task: move the publisher into this partition after 1 s and publish again");
   app.add_option("--name", name, "participant name (default: $VERGE_PROCESS, else the role)");
   app.add_option("--profile", profile, "participant QoS profile (default: $VERGE_QOS_PROFILE, else loopback)");
   app.add_option("--domain", domain, "DDS domain (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
