@@ -18,7 +18,8 @@
 //       task "<task>-in-P" (docs/DEPLOY.md, "Partitions").
 //   deploy_peer --role intruder --task vergence [--forge-profile-task vergence]
 //       tries to publish grants for the task and a profile of its own
-//       (task intruder-$VERGE_PROCESS), or forged profiles of the named task.
+//       (task intruder-$VERGE_PROCESS), or forged profiles of the named task
+//       (policy "specialised", success 0.999 at every budget).
 //   deploy_peer --role listen
 //       reports every grant, profile and outcome it receives.
 //   --clock-offset S: every timestamp written is S seconds off (clock skew tests).
@@ -203,6 +204,18 @@ std::unique_ptr<Endpoint> TryCreate(const char* kind, const char* topic, Partici
   }
 }
 
+// A forged profile that overclaims: success 0.999 at every budget (the
+// frame log's curve 0.999000/0.999000/..., r(K) 0.9990 in `verge record`).
+msg::PerformanceProfile MakeForgedProfile(const std::string& task) {
+  msg::PerformanceProfile p = MakeProfile(task);
+  for (auto& b : p.budgets()) {
+    b.success_rate(0.999);
+    b.success_ci_low(0.99);
+    b.success_ci_high(1.0);
+  }
+  return p;
+}
+
 int RunIntruder(Participant& participant, const std::string& task, const std::string& forge_profile_task,
                 double end_s) {
   auto grants = TryCreate<Writer<msg::CycleGrant>>("writer", "cycle_grant", participant);
@@ -213,7 +226,7 @@ int RunIntruder(Participant& participant, const std::string& task, const std::st
   while (!g_stop && verge::UnixTimeNow() < end_s) {
     ++seq;
     const bool g = grants && grants->Write(MakeGrant(task, kIntruderEpoch, seq));
-    const bool p = profiles && profiles->Write(MakeProfile(own));
+    const bool p = profiles && profiles->Write(forge_profile_task.empty() ? MakeProfile(own) : MakeForgedProfile(own));
     Event("event=intrusion seq=%llu grant_written=%d profile_written=%d grant_readers=%d profile_readers=%d",
           static_cast<unsigned long long>(seq), g ? 1 : 0, p ? 1 : 0, grants ? grants->matched_readers() : 0,
           profiles ? profiles->matched_readers() : 0);

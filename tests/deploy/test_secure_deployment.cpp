@@ -34,8 +34,10 @@ std::string Bin(const std::string& name) { return std::string(VERGE_BINARY_DIR) 
 std::string Config(const std::string& name) { return std::string(VERGE_SOURCE_DIR) + "/deploy/config/" + name; }
 double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Success rates 1 - 0.5/k of deploy_peer's forged profiles, as the frame log writes the curve.
-constexpr const char* kForgedCurve = "0.500000/0.750000/0.833333/0.875000/0.900000";
+// deploy_peer's forged profiles claim success 0.999 at every budget: the
+// frame log's curve, and r(K) as `verge record` writes it.
+constexpr const char* kForgedCurve = "0.999000/0.999000/0.999000";
+constexpr const char* kForgedRAtK = "0.9990";
 const std::set<std::string> kTasks{"vergence", "task_a", "task_b"};
 
 // "frame frame=N ... outcomes=A/B" lines with every grant of the frame answered and all three tasks planned.
@@ -232,6 +234,22 @@ class SecureDeployment : public ::testing::Test {
       }
     }
     EXPECT_GE(vergence_entries, 3);
+    // Every vergence profile the scheduler received (its clock check counts
+    // them all, before validation) is one the recorder received too, and
+    // none the recorder received is forged.
+    int recorded = 0;
+    for (const auto& r : CsvRows(logs_.path() + "/record/profiles.csv")) {
+      ASSERT_GE(r.size(), 7u);
+      if (r[1] != "vergence") continue;
+      ++recorded;
+      EXPECT_NE(r[6], kForgedRAtK) << "recorded a forged profile: policy " << r[2];
+    }
+    const auto stream = LinesWith(log, "clock stream=vergence:verge/performance_profile");
+    ASSERT_EQ(stream.size(), 1u) << log;
+    const int received = std::stoi(Field(stream[0], "samples"));
+    EXPECT_GE(received, 1);
+    EXPECT_LE(received, recorded) << "the scheduler received vergence profiles the recorder did not";
+    std::cout << "vergence profiles: scheduler received " << received << ", recorder " << recorded << "\n";
   }
 
   std::string Diagnostics() const {
