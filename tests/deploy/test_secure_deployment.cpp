@@ -266,7 +266,7 @@ class SecureDeployment : public ::testing::Test {
   const std::string learned_ = COMPONENTS_LEARNED_DIR;
   const std::string certs_root_ = std::string(VERGE_BINARY_DIR) + "/secure-deployment-certs-" + std::to_string(::getpid());
   const std::string domain_ = std::to_string(1 + ::getpid() % 230);
-  const int port_ = 33000 + static_cast<int>(::getpid() % 12000) * 2;
+  const int port_ = 31000 + static_cast<int>(::getpid() % 15000) * 2;  // as the component tests: pids differ, ports differ
   std::map<std::string, std::unique_ptr<BackgroundProcess>> procs_;
 };
 
