@@ -26,6 +26,7 @@ struct SchedulerCore::GrantRecord {
   CycleGrant grant;
   int start_slot = 0;  // frame-relative
   bool outcome = false;
+  bool missing = false;  // its outcome was overdue (config.outcome_grace_s); stays a miss if it comes later
 };
 
 namespace {
@@ -212,7 +213,37 @@ void SchedulerCore::SetGrantReader(const std::string& task, bool matched, double
   if (cfg_.require_grant_reader && it->second->alive) Plan(now_s, matched ? "grant-reader" : "grant-reader-lost");
 }
 
+void SchedulerCore::CheckOutcomes(double now_s) {
+  latest_now_s_ = std::max(latest_now_s_, now_s);
+  if (cfg_.outcome_grace_s < 0) return;
+  for (FrameRecord& fr : frames_)
+    if (MarkMissing(fr, now_s, false)) Summarise(fr);
+}
+
+bool SchedulerCore::MarkMissing(FrameRecord& fr, double now_s, bool aged) {
+  if (cfg_.outcome_grace_s < 0) return false;
+  bool changed = false;
+  for (const TaskPlan& tp : fr.tasks) {
+    // A task that left or lost liveliness had its grant cut: no outcome is expected of it.
+    if (!tp.grant || tp.cycles <= 0 || tp.realised || !tp.active) continue;
+    const auto it = grants_.find(*tp.grant);
+    if (it == grants_.end()) continue;
+    GrantRecord& g = *it->second;
+    if (g.outcome || g.missing || g.grant.cycles <= 0) continue;
+    const double overdue_s = now_s - (g.grant.deadline_s + cfg_.outcome_grace_s);
+    if (!aged && overdue_s < 0) continue;
+    g.missing = changed = true;
+    ++outcomes_missing_;
+    Log()->warn("outcome missing task={} grant={}.{} frame={} cycles={} ended_s_ago={:.3f} "
+                "msg=\"counted as a deadline miss\"",
+                g.grant.task, g.grant.id.epoch, g.grant.id.sequence, fr.frame, g.grant.cycles,
+                now_s - g.grant.deadline_s);
+  }
+  return changed;
+}
+
 void SchedulerCore::OnTime(double now_s) {
+  CheckOutcomes(now_s);
   const double len = cfg_.frame_length_s();
   // Tolerates rounding: n * len and start + len may differ in the last bit.
   if (now_s < next_frame_start_s() - 1e-9 * len) return;
@@ -384,7 +415,7 @@ void SchedulerCore::Plan(double now_s, const char* why) {
 
 void SchedulerCore::Summarise(FrameRecord& fr) {
   fr.predicted_utility = fr.realised_utility = 0;
-  fr.grants = fr.outcomes = fr.requirements = fr.requirements_met = fr.deadline_misses = 0;
+  fr.grants = fr.outcomes = fr.requirements = fr.requirements_met = fr.deadline_misses = fr.outcomes_missing = 0;
   for (const TaskPlan& tp : fr.tasks) {
     if (tp.utility.empty()) continue;
     const size_t k = static_cast<size_t>(std::min<size_t>(tp.cycles, tp.utility.size() - 1));
@@ -396,7 +427,8 @@ void SchedulerCore::Summarise(FrameRecord& fr) {
         fr.realised_utility += *tp.realised;
       }
       const GrantRecord& g = *grants_[*tp.grant];
-      if (tp.deadline_slot >= 0 && g.start_slot + g.grant.cycles > tp.deadline_slot) ++fr.deadline_misses;
+      if (g.missing) ++fr.outcomes_missing;
+      if (g.missing || (tp.deadline_slot >= 0 && g.start_slot + g.grant.cycles > tp.deadline_slot)) ++fr.deadline_misses;
     } else {
       fr.realised_utility += tp.weight * tp.utility[0];
     }
@@ -411,12 +443,15 @@ void SchedulerCore::ReportFrames(bool force_all) {
   while (!frames_.empty()) {
     FrameRecord& f = frames_.front();
     const bool current = frames_.size() == 1 && started_;
+    const bool aged = !current && !f.complete() && frames_.size() > 2;
     const bool ready = force_all || (!current && (f.complete() || frames_.size() > 2));
     if (!ready) break;
+    // Reported without all its outcomes: those overdue (or, two frames on, all) are missing.
+    if (MarkMissing(f, latest_now_s_, aged)) Summarise(f);
     Log()->info("frame frame={} predicted_utility={:.4f} realised_utility={:.4f} outcomes={}/{} requirements_met={}/{} "
-                "deadline_misses={} shortened={}",
+                "deadline_misses={} outcomes_missing={} shortened={}",
                 f.frame, f.predicted_utility, f.realised_utility, f.outcomes, f.grants, f.requirements_met,
-                f.requirements, f.deadline_misses, f.shortened);
+                f.requirements, f.deadline_misses, f.outcomes_missing, f.shortened);
     if (sink_) sink_(f);
     for (const TaskPlan& tp : f.tasks)
       if (tp.grant) grants_.erase(*tp.grant);

@@ -65,6 +65,14 @@ struct SchedulerConfig {
   // volatile). Off (every live task is planned) on a virtual clock. Not a
   // YAML key.
   bool require_grant_reader = false;
+  // Clock seconds after a grant's end (its deadline) by which its outcome
+  // must have arrived; a grant still without one then is a miss: counted in
+  // its frame's deadline_misses and outcomes_missing, and in
+  // outcomes_missing(). So is every grant without an outcome in a frame
+  // reported because it is two frames old. Negative: off (virtual-clock
+  // experiments). The scheduler process sets it from its outcome_grace_s
+  // (wall seconds). Not a key of the `scheduler:` map.
+  double outcome_grace_s = -1.0;
   // Reads the keys of a `scheduler:` map (all optional; unknown keys are
   // errors naming `where`): horizon_slots, period_s, policy, utility,
   // use_conditional_profiles, max_k, calibration_margin,
@@ -142,7 +150,8 @@ struct FrameRecord {
   int grants = 0;                   // tasks with cycles
   int outcomes = 0;
   int requirements = 0, requirements_met = 0;
-  int deadline_misses = 0;
+  int deadline_misses = 0;          // deadlines missed as planned, and outcomes missing
+  int outcomes_missing = 0;         // grants whose outcome did not arrive in time (config.outcome_grace_s)
   int shortened = 0;                // revisions that cut cycles
   bool complete() const { return outcomes >= grants; }
 };
@@ -175,8 +184,13 @@ class SchedulerCore {
   // of liveliness does, but leaves the task alive (its requests and outcomes
   // are still judged). Ignored for a task without a profile.
   void SetGrantReader(const std::string& task, bool matched, double now_s);
-  // Starts every frame whose start has passed (plans the latest of them).
+  // Starts every frame whose start has passed (plans the latest of them);
+  // checks for missing outcomes first (CheckOutcomes).
   void OnTime(double now_s);
+  // Marks every grant whose outcome is overdue at `now_s` (its end plus
+  // config.outcome_grace_s) as missing (logged). Also called by OnTime.
+  void CheckOutcomes(double now_s);
+  int64_t outcomes_missing() const { return outcomes_missing_; }
 
   double next_frame_start_s() const;
   // Grants and revisions decided since the last call, in decision order.
@@ -203,6 +217,8 @@ class SchedulerCore {
   void Plan(double now_s, const char* why);
   void Issue(GrantRecord& g);
   void Summarise(FrameRecord& fr);
+  // Marks the frame's overdue grants missing; `aged`: every grant without an outcome.
+  bool MarkMissing(FrameRecord& fr, double now_s, bool aged);
   void ReportFrames(bool force_all);
   FrameRecord* FindFrame(uint64_t frame);
 
@@ -217,6 +233,8 @@ class SchedulerCore {
   std::vector<CycleGrant> outbox_;
   std::vector<Rejection> rejections_;
   std::function<void(const FrameRecord&)> sink_;
+  double latest_now_s_ = -1e300;  // the latest time CheckOutcomes saw
+  int64_t outcomes_missing_ = 0;
 };
 
 }  // namespace verge::sched

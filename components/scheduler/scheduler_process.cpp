@@ -24,6 +24,7 @@
 #include "dds/validate.h"
 #include "scheduler/frame_log.h"
 #include "scheduler/grant_reader_gate.h"
+#include "scheduler/task_owners.h"
 
 namespace verge::sched {
 namespace {
@@ -52,7 +53,7 @@ constexpr double kPxPerColumn = 8.0;
 SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   RejectUnknownKeys(root, {"scheduler", "time_scale", "frames", "duration_s", "first_frame_s", "request_grace_s",
-                           "grant_reader_report_s", "grant_reader_settle_s", "csv", "qos_profile",
+                           "grant_reader_report_s", "grant_reader_settle_s", "outcome_grace_s", "csv", "qos_profile",
                            "clock_skew_tolerance_s"},
                     path);
   SchedulerProcessOptions o;
@@ -69,6 +70,8 @@ SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& pat
                                            0, 3600, path + ": grant_reader_report_s");
   o.grant_reader_settle_s = RequireInRange(YamlGet<double>(root, "grant_reader_settle_s", path, o.grant_reader_settle_s),
                                            0, 10, path + ": grant_reader_settle_s");
+  o.outcome_grace_s = RequireInRange(YamlGet<double>(root, "outcome_grace_s", path, o.outcome_grace_s), 0, 3600,
+                                     path + ": outcome_grace_s");
   o.csv_path = YamlGet<std::string>(root, "csv", path, o.csv_path);
   o.qos_profile = YamlGet<std::string>(root, "qos_profile", path, o.qos_profile);
   o.clock_skew_tolerance_s = dds::CheckClockSkewTolerance(
@@ -90,8 +93,14 @@ struct SchedulerProcess::Impl {
   std::map<std::string, std::set<std::string>> task_writers;
   struct Pending {
     TaskRequest request;
+    std::string participant;  // of its writer
     EventLoop::TimerId timer = 0;
   };
+  TaskOwners owners;  // which participant serves each task (loop thread)
+  // Profiles of claimants, held back: task -> participant -> policy|condition -> (profile, meta).
+  std::map<std::string, std::map<std::string, std::map<std::string, std::pair<PerformanceProfile, dds::SampleMeta>>>>
+      held;
+  std::map<std::string, int64_t> conflicts_of;  // "what|task|participant" -> count (for the log)
   std::map<std::string, Pending> pending_requests;  // waiting for the task's first profile
   GrantReaderGate gate;  // which tasks the grant writer reaches (loop thread; clock seconds)
   std::map<std::string, double> reachable_since;  // task -> when the gate last opened for it (clock s)
@@ -127,6 +136,7 @@ struct SchedulerProcess::Impl {
     c.epoch = static_cast<uint32_t>(static_cast<uint64_t>(UnixTimeNow() * 1000.0) & 0xffffffffULL);
     if (c.epoch == 0) c.epoch = 1;
     c.require_grant_reader = true;  // grants only to tasks whose grant reader matched (the gate)
+    c.outcome_grace_s = o.outcome_grace_s * o.time_scale;
     return c;
   }
 
@@ -242,11 +252,57 @@ struct SchedulerProcess::Impl {
     Pump();
   }
 
+  // A sample naming `task` from a participant that does not own it: logged
+  // (the first of each kind and participant, then every 1000th) and counted.
+  bool Conflict(const char* what, const std::string& task, const std::string& participant) {
+    if (!owners.Conflicts(task, participant)) return false;
+    ++summary.conflicts;
+    const int64_t n = ++conflicts_of[std::string(what) + "|" + task + "|" + participant];
+    if (n == 1 || n % 1000 == 0) {
+      Log()->warn("conflict {} task={} participant={} owner={} count={} msg=\"the task is served by another "
+                  "participant; ignored\"",
+                  what, task, participant, owners.owner(task).value_or("-"), n);
+    }
+    return true;
+  }
+
+  // A claimant's profile, kept (bounded) for a handover.
+  void Hold(const PerformanceProfile& p, const dds::SampleMeta& meta) {
+    owners.Claim(p.task, meta.participant);
+    auto& mine = held[p.task][meta.participant];
+    constexpr size_t kMaxHeld = 64;
+    const std::string key = p.policy + "|" + p.condition;
+    if (mine.size() < kMaxHeld || mine.count(key)) mine[key] = {p, meta};
+    for (auto it = held[p.task].begin(); it != held[p.task].end();) {  // claimants TaskOwners dropped
+      const auto c = owners.claimants(p.task);
+      it = std::find(c.begin(), c.end(), it->first) == c.end() ? held[p.task].erase(it) : std::next(it);
+    }
+  }
+
+  // A participant left: the tasks it owned pass to their latest claimant
+  // (its held profiles are replayed) or are free.
+  void OnPeerGone(const std::string& participant) {
+    for (const TaskOwners::Handover& h : owners.OnParticipantGone(participant)) {
+      std::map<std::string, std::pair<PerformanceProfile, dds::SampleMeta>> replay;
+      if (!h.to.empty()) replay = std::move(held[h.task][h.to]);
+      held.erase(h.task);
+      Log()->warn("task owner left task={} participant={} now={} msg=\"{}\"", h.task, h.from,
+                  h.to.empty() ? "-" : h.to, h.to.empty() ? "the task is free" : "the latest claimant serves it");
+      for (const auto& [key, entry] : replay) OnProfile(entry.first, entry.second);
+    }
+    for (auto& [task, by_participant] : held) by_participant.erase(participant);
+  }
+
   void OnProfile(const PerformanceProfile& p, const dds::SampleMeta& meta) {
     const double now = loop->Now();
+    if (Conflict("profile", p.task, meta.participant)) {
+      Hold(p, meta);
+      return;
+    }
     const Verdict v = core.OnProfile(p, now, std::min(now, FromUnix(meta.source_timestamp_unix_s)));
     CountCoreVerdict(v);
     if (v.accepted) {
+      owners.Own(p.task, meta.participant);
       Remember(meta.writer, p.task);
       gate.OnProfileWriter(p.task, meta.participant, now);
       SyncGate();
@@ -255,8 +311,9 @@ struct SchedulerProcess::Impl {
       if (auto it = pending_requests.find(p.task); it != pending_requests.end()) {
         loop->Cancel(it->second.timer);
         const TaskRequest r = it->second.request;
+        const std::string from = it->second.participant;
         pending_requests.erase(it);
-        CountCoreVerdict(core.OnRequest(r, now));
+        if (!Conflict("request", r.task, from)) CountCoreVerdict(core.OnRequest(r, now));
       }
     }
     Pump();
@@ -279,21 +336,25 @@ struct SchedulerProcess::Impl {
     return r;
   }
 
-  void OnRequest(const dds::msg::CycleRequest& m, const std::string& writer) {
+  void OnRequest(const dds::msg::CycleRequest& m, const dds::SampleMeta& meta) {
     const TaskRequest r = Convert(m);
     const double now = loop->Now();
+    if (Conflict("request", r.task, meta.participant)) return;
+    const std::string& writer = meta.writer;
     if (!core.PlanningProfile(r.task, now)) {
       // The profile may still be on its way (the topics are not ordered).
       auto& pending = pending_requests[r.task];
       if (pending.timer) loop->Cancel(pending.timer);
       pending.request = r;
+      pending.participant = meta.participant;
       const std::string task = r.task;
       pending.timer = loop->CallAfter(opt.request_grace_s * opt.time_scale, [this, task] {
         auto it = pending_requests.find(task);
         if (it == pending_requests.end()) return;
         const TaskRequest late = it->second.request;
+        const std::string from = it->second.participant;
         pending_requests.erase(it);
-        CountCoreVerdict(core.OnRequest(late, loop->Now()));  // rejected unless the task appeared
+        if (!Conflict("request", task, from)) CountCoreVerdict(core.OnRequest(late, loop->Now()));  // rejected unless the task appeared
         Pump();
       });
       return;
@@ -304,8 +365,10 @@ struct SchedulerProcess::Impl {
     Pump();
   }
 
-  void OnOutcome(const dds::msg::TaskOutcome& m, const std::string& writer) {
+  void OnOutcome(const dds::msg::TaskOutcome& m, const dds::SampleMeta& meta) {
     const std::string task = m.task().to_string();
+    const std::string& writer = meta.writer;
+    if (Conflict("outcome", task, meta.participant)) return;
     if (m.grant_id().epoch() > std::numeric_limits<uint32_t>::max()) {
       Log()->warn("rejected outcome task={} reason=\"grant epoch {} is not one of this scheduler's\"", task,
                   m.grant_id().epoch());
@@ -345,6 +408,8 @@ struct SchedulerProcess::Impl {
 
   void OnProfileGone(const dds::msg::PerformanceProfile& key, dds::InstanceGone why) {
     if (why != dds::InstanceGone::kDisposed || !key.condition().to_string().empty()) return;
+    owners.Release(key.task().to_string());
+    held.erase(key.task().to_string());
     core.OnTaskLeft(key.task().to_string(), loop->Now());
     Pump();
   }
@@ -380,6 +445,10 @@ struct SchedulerProcess::Impl {
     po.profile = opt.qos_profile;
     po.name = "scheduler";
     participant = std::make_unique<dds::Participant>(po);
+    participant->OnPeerEvent([this](const dds::PeerEvent& e) {
+      if (e.kind == dds::PeerEvent::Kind::kDiscovered) return;
+      loop->Post([this, p = dds::NormaliseGuidPrefix(e.guid_prefix)] { OnPeerGone(p); });
+    });
     dds::Writer<dds::msg::CycleGrant>::Options grant_options;
     grant_options.on_matched = [this](const dds::MatchEvent& e) { loop->Post([this, e] { OnGrantReader(e); }); };
     grants = std::make_unique<dds::Writer<dds::msg::CycleGrant>>(*participant, std::move(grant_options));
@@ -418,7 +487,7 @@ struct SchedulerProcess::Impl {
                                 skew.ObserveNow({m.task().to_string(), "verge/cycle_request", "sent_at_unix_s",
                                                  dds::kOnlyFutureStamps},
                                                 m.sent_at_unix_s());
-                                loop->Post([this, m, meta] { OnRequest(m, meta.writer); });
+                                loop->Post([this, m, meta] { OnRequest(m, meta); });
                               },
                           .on_liveliness = liveliness,
                           .on_rejected = on_rejected});
@@ -428,7 +497,7 @@ struct SchedulerProcess::Impl {
                               [this](const dds::msg::TaskOutcome& m, const dds::SampleMeta& meta) {
                                 skew.ObserveNow({m.task().to_string(), "verge/task_outcome", "finished_at_unix_s"},
                                                 m.finished_at_unix_s());
-                                loop->Post([this, m, meta] { OnOutcome(m, meta.writer); });
+                                loop->Post([this, m, meta] { OnOutcome(m, meta); });
                               },
                           .on_liveliness = liveliness,
                           .on_rejected = on_rejected});
@@ -468,16 +537,19 @@ SchedulerRunSummary SchedulerProcess::run() {
   m.loop->CallAt(m.core.next_frame_start_s(), [&m] { m.FrameTick(); });
   if (m.opt.duration_s > 0) m.loop->CallAfter(m.opt.duration_s * m.opt.time_scale, [&m] { m.loop->Stop(); });
   m.loop->Run();
+  m.core.CheckOutcomes(m.loop->Now());
   m.core.Finish();
   m.summary.rejected_samples = m.rejected_samples.load();
+  m.summary.outcomes_missing = m.core.outcomes_missing();
   m.summary.calibration_flagged = m.core.calibration().flagged_tasks();
   std::string flagged;
   for (const auto& t : m.summary.calibration_flagged) flagged += (flagged.empty() ? "" : ",") + t;
   Log()->info("stop frames={} grants_published={} grants_repeated={} grant_write_failures={} outcomes={} rejected_samples={} "
-              "rejected_by_core={} grant_reader_waits={} predicted_utility_mean={:.4f} realised_utility_mean={:.4f} "
-              "calibration_flagged={}",
+              "rejected_by_core={} grant_reader_waits={} conflicts={} outcomes_missing={} predicted_utility_mean={:.4f} "
+              "realised_utility_mean={:.4f} calibration_flagged={}",
               m.summary.frames, m.summary.grants_published, m.summary.grants_repeated, m.summary.grant_write_failures, m.summary.outcomes_accepted,
-              m.summary.rejected_samples, m.summary.rejected_by_core, m.summary.grant_reader_waits,
+              m.summary.rejected_samples, m.summary.rejected_by_core, m.summary.grant_reader_waits, m.summary.conflicts,
+              m.summary.outcomes_missing,
               m.summary.frames ? m.summary.predicted_sum / double(m.summary.frames) : 0.0,
               m.summary.frames ? m.summary.realised_sum / double(m.summary.frames) : 0.0, flagged.empty() ? "-" : flagged);
   for (const auto& line : m.skew.Summary()) Log()->info("clock {}", line);

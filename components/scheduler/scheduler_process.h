@@ -30,6 +30,17 @@
 // seconds is logged (`no grant reader task=...`) and counted; it keeps
 // waiting. A task whose last grant reader goes away is not granted until one
 // matches again.
+//
+// Task owners (scheduler/task_owners.h): the participant whose profile made
+// a task owns it; profiles, requests and outcomes naming the task from any
+// other participant are logged (`conflict <what> task=...`) and counted, and
+// change neither the plan nor the grant-reader gate. When the owner leaves,
+// the latest conflicting participant still alive takes over with the
+// profiles it sent meanwhile.
+//
+// Missing outcomes: a grant whose outcome has not arrived `outcome_grace_s`
+// wall seconds after its end is a miss, in the frame log's deadline_misses
+// and in the run's outcomes_missing (SchedulerCore::CheckOutcomes).
 #pragma once
 
 #include <atomic>
@@ -53,6 +64,7 @@ struct SchedulerProcessOptions {
   // task is granted (the reader's side of the match may come later than the
   // writer's: scheduler/grant_reader_gate.h).
   double grant_reader_settle_s = 0.25;
+  double outcome_grace_s = 1.0;  // wall seconds after a grant's end its outcome may take
   std::string csv_path;          // frame log (CSV), "" none
   int domain_id = 0;
   std::string qos_profile = "loopback";
@@ -62,7 +74,8 @@ struct SchedulerProcessOptions {
 
   // Reads a scheduler YAML file (deploy/config/scheduler.yaml): `scheduler:`
   // (SchedulerConfig::FromYaml) and time_scale, frames, duration_s,
-  // first_frame_s, request_grace_s, grant_reader_report_s, grant_reader_settle_s, csv, qos_profile. Relative `csv` paths
+  // first_frame_s, request_grace_s, grant_reader_report_s, grant_reader_settle_s, outcome_grace_s, csv,
+  // qos_profile, clock_skew_tolerance_s. Relative `csv` paths
   // are relative to the working folder. Throws InputError naming the file and key.
   static SchedulerProcessOptions FromYaml(const std::string& path);
 };
@@ -77,6 +90,8 @@ struct SchedulerRunSummary {
   int64_t rejected_samples = 0;  // refused by DDS validation (bad fields)
   int64_t rejected_by_core = 0;  // refused by the core (unknown task or grant, k > max_k, ...)
   int64_t grant_reader_waits = 0;  // live tasks logged as waiting grant_reader_report_s for their grant reader
+  int64_t conflicts = 0;          // samples for a task from another participant than its owner
+  int64_t outcomes_missing = 0;   // grants whose outcome did not arrive by their end + outcome_grace_s
   double predicted_sum = 0, realised_sum = 0;
   std::vector<std::string> calibration_flagged;
 };

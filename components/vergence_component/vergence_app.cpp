@@ -99,8 +99,16 @@ Learned TrainAndEvaluate(const TrainConfig& t, const std::string& task, MatcherK
 }
 
 VergenceApp::VergenceApp(VergenceConfig config)
-    : config_(std::move(config)), matcher_(FoveaConfigFor(config_.matcher)), tracker_(config_.task) {
+    : config_(std::move(config)),
+      matcher_(FoveaConfigFor(config_.matcher)),
+      tracker_(config_.task),
+      pin_(config_.grants.scheduler_participant) {
   ValidateVergenceConfig(config_, "vergence_component configuration");
+  limits_ = dds::GrantLimits{.period_s = config_.executor.tick_period_s / config_.time_scale,
+                             .period_tolerance = config_.grants.period_tolerance,
+                             .max_duration_s = config_.grants.max_duration_s,
+                             .max_start_ahead_s = config_.grants.max_start_ahead_s,
+                             .max_pending = static_cast<size_t>(config_.grants.max_pending)};
   LoadOrTrain();
   // After training (its evaluator threads must not run SCHED_FIFO), before
   // the loop, DDS and CAN threads exist: they inherit the policy.
@@ -122,10 +130,16 @@ VergenceApp::VergenceApp(VergenceConfig config)
   outcome_writer_ = std::make_unique<dds::Writer<dds::msg::TaskOutcome>>(*participant_);
   telemetry_writer_ = std::make_unique<dds::Writer<dds::msg::VergenceTelemetry>>(*participant_);
   BootAxes();
+  // Peer names first (the known ones are replayed now): the pin needs them.
+  participant_->OnPeerEvent([this](const dds::PeerEvent& e) {
+    pin_.OnPeer(e.name, e.guid_prefix, e.kind == dds::PeerEvent::Kind::kDiscovered);
+  });
   // The grant reader last: no grant arrives before everything that serves it exists.
   grant_reader_ = std::make_unique<dds::Reader<dds::msg::CycleGrant>>(
-      *participant_, dds::Reader<dds::msg::CycleGrant>::Options{
-                         .on_sample = [this](const dds::msg::CycleGrant& g, const dds::SampleMeta&) { OnGrant(g); }});
+      *participant_,
+      dds::Reader<dds::msg::CycleGrant>::Options{
+          .on_sample = [this](const dds::msg::CycleGrant& g, const dds::SampleMeta& meta) { OnGrant(g, meta); },
+          .on_matched = [this](const dds::MatchEvent& e) { pin_.OnWriter(e.participant, e.peer, e.matched); }});
   Log()->info("up task={} bus={} domain={} time_scale={} K={} profiles={} camera={} scheduling='{}'", config_.task,
               bus_->name(), config_.domain_id, config_.time_scale, max_k_, profiles_.size(), config_.camera_source,
               sched);
@@ -237,19 +251,45 @@ void VergenceApp::PublishConditionalProfile(const MatchResult& latest) {
   }
 }
 
-void VergenceApp::OnGrant(const dds::msg::CycleGrant& grant) {
+void VergenceApp::RejectGrant(const dds::msg::CycleGrant& grant, const std::string& why) {
+  const uint64_t n = ++rejected_;
+  // The first 20, then every 1000th: a flood must not flood the log.
+  if (n <= 20 || n % 1000 == 0) {
+    Log()->warn("grant {} rev {} rejected (#{}): {}", dds::ToString(grant.id()), grant.revision(), n, why);
+  }
+  loop_->Post([this] { stats_.grants_rejected = rejected_.load(); });
+}
+
+void VergenceApp::OnGrant(const dds::msg::CycleGrant& grant, const dds::SampleMeta& meta) {
   const double received = UnixTimeNow();
+  if (grant.task().to_string() != config_.task) {  // another task's: not ours to judge
+    loop_->Post([this] { ++stats_.grants_ignored; });
+    return;
+  }
+  if (const std::string why = pin_.Check(meta.participant); !why.empty()) return RejectGrant(grant, why);
   skew_->Observe({"scheduler", "verge/cycle_grant", "issued_at_unix_s"}, grant.issued_at_unix_s(), received);
-  const auto r = tracker_.Accept(grant, received);
+  const auto r = tracker_.Accept(grant, received, meta.writer);
+  if (r.decision == dds::GrantTracker::Decision::kRejectForeignWriter) return RejectGrant(grant, r.reason);
   if (!r.acts()) {
-    if (r.decision != dds::GrantTracker::Decision::kIgnoreOtherTask) {
-      Log()->info("grant {} rev {} ignored: {} {}", dds::ToString(grant.id()), grant.revision(), ToString(r.decision),
-                  r.reason);
-    }
+    Log()->info("grant {} rev {} ignored: {} {}", dds::ToString(grant.id()), grant.revision(), ToString(r.decision),
+                r.reason);
     loop_->Post([this] { ++stats_.grants_ignored; });
     return;
   }
   loop_->Post([this, grant, r, received] { ApplyDecision(grant, r, received); });
+}
+
+// A new grant or a larger revision beyond the `grants:` limits is refused; a
+// refused new grant gets its one outcome (nothing executed, the reason).
+bool VergenceApp::RefusedByLimits(const dds::msg::CycleGrant& grant, bool revision, double received) {
+  const std::string why = dds::CheckGrantLimits(grant, limits_, received, queue_.size(), revision);
+  if (why.empty()) return false;
+  RejectGrant(grant, why);
+  if (!revision) {
+    Pending p{grant, grant.cycles(), grant.revision(), received};
+    PublishOutcome(p, 0, 0, grant.cycles(), nullptr, "grant refused: " + why);
+  }
+  return true;
 }
 
 int VergenceApp::RunBudgetFor(int total) const {
@@ -259,6 +299,7 @@ int VergenceApp::RunBudgetFor(int total) const {
 void VergenceApp::ApplyDecision(const dds::msg::CycleGrant& grant, dds::GrantTracker::Result r, double received) {
   using D = dds::GrantTracker::Decision;
   const auto key = dds::KeyOf(grant.id());
+  if (r.decision != D::kRevoke && RefusedByLimits(grant, r.decision == D::kRevise, received)) return;
   if (r.decision == D::kStart) {
     ++stats_.grants_started;
     queue_.push_back(Pending{grant, r.cycles, grant.revision(), received});
@@ -568,8 +609,10 @@ int VergenceApp::Run() {
   }
   // Drives stopped: disable every axis (the drive decelerates to standstill).
   for (auto it = axes_.rbegin(); it != axes_.rend(); ++it) (*it)->Disable(0.5);
-  Log()->info("stopped grants={} ignored={} revisions={} outcomes={} telemetry={}", stats_.grants_started,
-              stats_.grants_ignored, stats_.revisions, stats_.outcomes, stats_.telemetry);
+  stats_.grants_rejected = rejected_.load();
+  Log()->info("stopped grants={} ignored={} rejected={} source_conflicts={} revisions={} outcomes={} telemetry={}",
+              stats_.grants_started, stats_.grants_ignored, stats_.grants_rejected, pin_.conflicts(), stats_.revisions,
+              stats_.outcomes, stats_.telemetry);
   for (const auto& line : skew_->Summary()) Log()->info("clock {}", line);
   return kExitOk;
 }

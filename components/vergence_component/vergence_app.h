@@ -12,6 +12,14 @@
 //    for k > K the length-K policy and the rest returned in the outcome (or,
 //    with online learning, spent exploring). A later revision shortens the
 //    grant under way (SetBudget: the short-cut behaviour); 0 revokes it.
+//  - Serves only its scheduler (docs/COMPONENTS.md, "Whose grants are
+//    served"): grants from the DDS participant named `grants.
+//    scheduler_participant` that matched first (GrantSourcePin), revisions
+//    only from the writer of the grant's first revision (GrantTracker), and
+//    grants within `grants:` limits (CheckGrantLimits: the period, the length
+//    in time, the start ahead, the queue). A refused new grant from the
+//    scheduler gets an outcome with no cycle executed and the reason;
+//    everything refused is logged with the reason and counted.
 //  - Publishes exactly one TaskOutcome per grant and one VergenceTelemetry per
 //    cycle (executed, dropped or invalid).
 //  - The hardware: CiA 402 axis clients (pan, tilt, vergence) on the
@@ -67,6 +75,15 @@ struct OnlineLearningConfig {
   double republish_min_interval_s = 10.0;  // wall seconds
 };
 
+// Which grants are served (key `grants:`; docs/COMPONENTS.md).
+struct GrantsConfig {
+  std::string scheduler_participant = "scheduler";  // DDS participant name of the scheduler
+  double period_tolerance = 0.05;   // relative, against executor.tick_period_s / time_scale
+  double max_duration_s = 120.0;    // wall seconds: cycles x period_s
+  double max_start_ahead_s = 60.0;  // wall seconds a grant may start after its receipt
+  int max_pending = 16;             // grants waiting, not under way
+};
+
 struct VergenceConfig {
   std::string task = "vergence";
   std::string bus = "udp:127.0.0.1:29001:29000";
@@ -87,6 +104,7 @@ struct VergenceConfig {
   VideoCameraConfig video;
   ExecutorConfig executor;
   OnlineLearningConfig online;
+  GrantsConfig grants;
   // Field runs: SCHED_FIFO for every thread and locked memory (docs/COMPONENTS.md).
   RealtimeConfig realtime;
   int opencv_threads = 1;  // cv::setNumThreads: the match works on small strips, one thread is fastest
@@ -108,6 +126,9 @@ Learned TrainAndEvaluate(const TrainConfig& train, const std::string& task, Matc
 // Counters, for logs and tests.
 struct VergenceStats {
   uint64_t grants_started = 0, grants_ignored = 0, revisions = 0, outcomes = 0, telemetry = 0;
+  // Refused: not from the pinned scheduler participant, a revision from
+  // another writer, or beyond the `grants:` limits.
+  uint64_t grants_rejected = 0;
   uint64_t profile_publications = 0, checkpoints = 0;
 };
 
@@ -131,7 +152,9 @@ class VergenceApp {
   void BootAxes();
   void PublishProfiles();
   void PublishConditionalProfile(const MatchResult& latest);
-  void OnGrant(const dds::msg::CycleGrant& grant);                 // DDS thread
+  void OnGrant(const dds::msg::CycleGrant& grant, const dds::SampleMeta& meta);  // DDS thread
+  void RejectGrant(const dds::msg::CycleGrant& grant, const std::string& why);   // any thread: logged, counted
+  bool RefusedByLimits(const dds::msg::CycleGrant& grant, bool revision, double received);  // loop
   void ApplyDecision(const dds::msg::CycleGrant& grant, dds::GrantTracker::Result r, double received);  // loop
   void Execute(Pending pending);
   void PublishOutcome(const Pending& p, int executed, int dropped, int returned, const BudgetOutcome* out,
@@ -172,6 +195,9 @@ class VergenceApp {
   std::unique_ptr<dds::Writer<dds::msg::TaskOutcome>> outcome_writer_;
   std::unique_ptr<dds::Writer<dds::msg::VergenceTelemetry>> telemetry_writer_;
   dds::GrantTracker tracker_;
+  dds::GrantSourcePin pin_;
+  dds::GrantLimits limits_;
+  std::atomic<uint64_t> rejected_{0};  // grants refused (stats_.grants_rejected on the loop thread)
   std::unique_ptr<dds::Reader<dds::msg::CycleGrant>> grant_reader_;
   // Loop-thread state of the grants.
   std::deque<Pending> queue_;

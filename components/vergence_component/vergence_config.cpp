@@ -50,6 +50,13 @@ void ValidateVergenceConfig(const VergenceConfig& c, const std::string& where) {
   RequireInRange(c.online.window, 1, 1e6, where + ": online_learning.window");
   RequireInRange(c.online.min_trials, 1, 1e6, where + ": online_learning.min_trials");
   RequireInRange(c.online.republish_min_interval_s, 0.0, 86400.0, where + ": online_learning.republish_min_interval_s");
+  if (c.grants.scheduler_participant.empty() || c.grants.scheduler_participant.size() > 255) {
+    throw InputError(where, "grants.scheduler_participant: must name the scheduler's DDS participant (1..255 characters)");
+  }
+  RequireInRange(c.grants.period_tolerance, 0.0, 1.0, where + ": grants.period_tolerance");
+  RequireInRange(c.grants.max_duration_s, 0.01, 86400.0, where + ": grants.max_duration_s");
+  RequireInRange(c.grants.max_start_ahead_s, 0.0, 86400.0, where + ": grants.max_start_ahead_s");
+  RequireInRange(c.grants.max_pending, 1, 4096, where + ": grants.max_pending");
   ValidateRealtimeConfig(c.realtime, where);
   RequireInRange(c.opencv_threads, 0, 64, where + ": opencv_threads");
 }
@@ -58,7 +65,7 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const std::string dir = fs::path(path).parent_path().string();
   RejectUnknownKeys(root, {"task", "bus", "time_scale", "domain", "axes", "vergence_dynamics", "boot_wait_s", "clock_skew_tolerance_s",
-                           "sync_period_s", "qtable", "profiles", "train", "camera", "executor", "online_learning",
+                           "sync_period_s", "qtable", "profiles", "train", "camera", "executor", "online_learning", "grants",
                            "realtime", "opencv_threads", "log_level", "matcher"},
                     path);
   VergenceConfig c;
@@ -125,6 +132,17 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
     c.online.min_trials = YamlGet<int>(o, "min_trials", w, c.online.min_trials);
     c.online.republish_min_interval_s =
         YamlGet<double>(o, "republish_min_interval_s", w, c.online.republish_min_interval_s);
+  }
+  if (const auto g = root["grants"]) {
+    const std::string w = path + ": grants";
+    RejectUnknownKeys(g, {"scheduler_participant", "period_tolerance", "max_duration_s", "max_start_ahead_s",
+                          "max_pending"},
+                      w);
+    c.grants.scheduler_participant = YamlGet<std::string>(g, "scheduler_participant", w, c.grants.scheduler_participant);
+    c.grants.period_tolerance = YamlGet<double>(g, "period_tolerance", w, c.grants.period_tolerance);
+    c.grants.max_duration_s = YamlGet<double>(g, "max_duration_s", w, c.grants.max_duration_s);
+    c.grants.max_start_ahead_s = YamlGet<double>(g, "max_start_ahead_s", w, c.grants.max_start_ahead_s);
+    c.grants.max_pending = YamlGet<int>(g, "max_pending", w, c.grants.max_pending);
   }
   if (const auto r = root["realtime"]) {
     const std::string w = path + ": realtime";

@@ -23,8 +23,14 @@ camera:
   # video:  {left: /dev/video0, right: /dev/video1, calibration_left: cal_l.yaml,
   #          calibration_right: cal_r.yaml, sync_tolerance_s: 0.005, rate_hz: 30}
 executor:
-  tick_period_s: 0.7              # used when a grant names no period
+  tick_period_s: 0.7              # the cycle period; a grant's period_s must be tick_period_s / time_scale (wall s)
   move_timeout_s: 4.0
+grants:                           # whose grants are served, and how large (docs/COMPONENTS.md); refusals logged, counted
+  scheduler_participant: scheduler  # DDS participant name of the scheduler; the first one matched is pinned, others are conflicts
+  period_tolerance: 0.05          # relative: period_s within 5% of tick_period_s / time_scale
+  max_duration_s: 120             # wall seconds: cycles x period_s at most
+  max_start_ahead_s: 60           # wall seconds a grant may start after its receipt
+  max_pending: 16                 # grants waiting behind the one under way
 online_learning:
   enabled: false                  # off for field runs
   min_alpha: 0.05                 # fixed minimum step size while adapting

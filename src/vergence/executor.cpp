@@ -111,7 +111,11 @@ BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double sta
 
   for (int tick = 0; tick < out.budget_final; ++tick) {
     const double tick_s = t0 + tick * config_.tick_period_s;
-    loop_.RunUntil(move_faulted, tick_s);  // wait for the tick (or a fault of the move under way)
+    // Wait for the tick, a fault of the move under way, or a new total that
+    // ends the budget before this tick (SetBudget(0) on shutdown ends the
+    // wait at once, however long the period).
+    const auto cut_here = [&] { return pending_budget_.has_value() && *pending_budget_ <= tick; };
+    loop_.RunUntil([&] { return move_faulted() || cut_here(); }, tick_s);
     if (move_faulted()) {
       out.failure = move_failure();
       log->warn("budget ended before tick {}: {}", tick, out.failure);

@@ -356,6 +356,52 @@ TEST(Utility, AnOutcomeWithNoCycleExecutedAchievesUZero) {
   EXPECT_EQ(frames[0].realised_utility, 0.0);
 }
 
+// A grant whose outcome never arrives is a miss once its end plus the grace
+// has passed (the process sets outcome_grace_s), in the frame's
+// deadline_misses and outcomes_missing; an outcome in time is none.
+TEST(SchedulerCore, AMissingOutcomeCountsAsADeadlineMiss) {
+  SchedulerConfig c = Config(10);
+  c.outcome_grace_s = 0.5;
+  SchedulerCore core(c);
+  std::vector<FrameRecord> frames;
+  core.SetFrameSink([&](const FrameRecord& f) { frames.push_back(f); });
+  core.OnProfile(Profile("a", kConcave), 0);
+  core.OnProfile(Profile("b", kConcave), 0);
+  core.OnTime(0);
+  const auto gs = core.TakeGrants();
+  ASSERT_EQ(gs.size(), 2u);
+  const CycleGrant& a = *Find(gs, "a");
+  const CycleGrant& b = *Find(gs, "b");
+  ASSERT_TRUE(core.OnOutcome({.task = "a", .grant = a.id, .cycles_executed = a.cycles, .success = true}, a.deadline_s).accepted);
+  core.CheckOutcomes(b.deadline_s + 0.4);  // within the grace
+  EXPECT_EQ(core.outcomes_missing(), 0);
+  core.CheckOutcomes(b.deadline_s + 0.6);
+  EXPECT_EQ(core.outcomes_missing(), 1);
+  core.CheckOutcomes(b.deadline_s + 0.7);  // counted once
+  EXPECT_EQ(core.outcomes_missing(), 1);
+  core.OnTime(10);
+  core.OnTime(20);
+  core.OnTime(30);  // frame 0 is two frames old: reported without b's outcome
+  ASSERT_GE(frames.size(), 1u);
+  EXPECT_EQ(frames[0].frame, 0u);
+  EXPECT_EQ(frames[0].outcomes, 1);
+  EXPECT_EQ(frames[0].outcomes_missing, 1);
+  EXPECT_EQ(frames[0].deadline_misses, 1);
+}
+
+TEST(SchedulerCore, OffOnAVirtualClockUnlessAGraceIsSet) {
+  SchedulerCore core(Config(10));  // outcome_grace_s < 0
+  std::vector<FrameRecord> frames;
+  core.SetFrameSink([&](const FrameRecord& f) { frames.push_back(f); });
+  core.OnProfile(Profile("a", kConcave), 0);
+  core.OnTime(0);
+  ASSERT_EQ(core.TakeGrants().size(), 1u);
+  for (double t : {10.0, 20.0, 30.0}) core.OnTime(t);
+  ASSERT_GE(frames.size(), 1u);
+  EXPECT_EQ(frames[0].deadline_misses, 0);
+  EXPECT_EQ(core.outcomes_missing(), 0);
+}
+
 // The scheduler process's gating (SchedulerConfig::require_grant_reader): a
 // task is planned only while its grant reader is known to be matched.
 const std::vector<double> kShort = {0.5, 0.67, 0.75, 0.8, 0.83};
