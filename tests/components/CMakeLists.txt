@@ -23,6 +23,18 @@ gtest_discover_tests(test_components DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 LABELS components
                                 FIXTURES_REQUIRED components_learned)
 
+# Forged samples from a second participant (tests/components/test_rogue_writers.cpp).
+add_executable(test_rogue_writers test_rogue_writers.cpp)
+target_link_libraries(test_rogue_writers PRIVATE verge_dds verge_common GTest::gtest_main Threads::Threads)
+target_include_directories(test_rogue_writers PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_rogue_writers PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                      VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                                                      COMPONENTS_LEARNED_DIR="${_learned}")
+add_dependencies(test_rogue_writers sim_head vergence_component)
+gtest_discover_tests(test_rogue_writers DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 LABELS components
+                                FIXTURES_REQUIRED components_learned)
+
 # The real-camera path with files (no DDS, no child processes).
 verge_add_test(test_video_camera
   SOURCES test_video_camera.cpp

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -120,11 +121,28 @@ inline bool EnsureLearnedFiles(const std::string& learned_dir, const std::string
   return present();
 }
 
+// Writes a vergence_component configuration to `path` (returned) that serves
+// grants of `grant_period_s` wall seconds at `time_scale`: the component
+// accepts only grants whose period is executor.tick_period_s / time_scale
+// (grants.period_tolerance), so the tick is grant_period_s * time_scale.
+// `axes_dir`: the folder of pan.yaml, tilt.yaml and vergence.yaml; `extra`:
+// more top-level YAML (whole lines).
+inline std::string ComponentConfig(const std::string& path, const std::string& axes_dir, double grant_period_s,
+                                   double time_scale, const std::string& extra = "") {
+  std::ofstream out(path);
+  out << "axes: [" << axes_dir << "/pan.yaml, " << axes_dir << "/tilt.yaml, " << axes_dir << "/vergence.yaml]\n"
+      << "executor:\n  tick_period_s: " << grant_period_s * time_scale << "\n"
+      << extra;
+  return path;
+}
+
 // The scheduler's side: grants out; profiles, outcomes and telemetry in.
+// Its participant is named "scheduler", the name the component serves
+// (grants.scheduler_participant).
 class SchedulerPeer {
  public:
   explicit SchedulerPeer(int domain)
-      : participant_(dds::ParticipantOptions{.domain_id = domain, .name = "test-scheduler"}),
+      : participant_(dds::ParticipantOptions{.domain_id = domain, .name = "scheduler"}),
         outcomes_(participant_, {.on_sample = [this](const dds::msg::TaskOutcome& o, const dds::SampleMeta&) {
                     std::lock_guard lock(mutex_);
                     outcomes_seen_.push_back(o);

@@ -3,6 +3,7 @@
 // test participant in the scheduler's role.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -48,8 +49,15 @@ class Components : public ::testing::Test {
     fs::remove_all(dir_, ec);
   }
 
-  // Starts both processes at `time_scale` and waits for the component's profiles.
-  void Start(double time_scale, std::vector<std::string> head_args = {}, std::vector<std::string> comp_args = {}) {
+  // Starts both processes at `time_scale` and waits for the component's
+  // profiles. Unless `comp_args` give a --config, the component serves
+  // grants of `grant_period_s` wall seconds (ComponentConfig).
+  void Start(double time_scale, std::vector<std::string> head_args = {}, std::vector<std::string> comp_args = {},
+             double grant_period_s = 0.7) {
+    if (std::find(comp_args.begin(), comp_args.end(), "--config") == comp_args.end()) {
+      comp_args.push_back("--config");
+      comp_args.push_back(ComponentConfig((dir_ / "component.yaml").string(), Axes(), grant_period_s, time_scale));
+    }
     const std::string scale = std::to_string(time_scale);
     std::vector<std::string> h = {Bin("sim_head"), "--bus", sim_bus_, "--domain", std::to_string(domain_),
                                   "--time-scale", scale, "--log-level", "info"};
@@ -90,14 +98,12 @@ class Components : public ::testing::Test {
 
   // A component configuration with online learning on, checkpointing to
   // `checkpoint`; `settings` adds online_learning keys (indented lines).
+  // Grants of 0.7 wall seconds at time scale 10.
   std::string OnlineConfig(const fs::path& checkpoint, const std::string& settings) {
-    const std::string axes = std::string(VERGE_SOURCE_DIR) + "/deploy/axes/";
-    const fs::path path = dir_ / "online_config.yaml";
-    std::ofstream(path) << "axes: [" << axes << "pan.yaml, " << axes << "tilt.yaml, " << axes << "vergence.yaml]\n"
-                        << "online_learning:\n  enabled: true\n  checkpoint: " << checkpoint.string() << "\n"
-                        << settings;
-    return path.string();
+    return ComponentConfig((dir_ / "online_config.yaml").string(), Axes(), 0.7, 10.0,
+                           "online_learning:\n  enabled: true\n  checkpoint: " + checkpoint.string() + "\n" + settings);
   }
+  static std::string Axes() { return std::string(VERGE_SOURCE_DIR) + "/deploy/axes"; }
 
   std::vector<dds::msg::TaskOutcome> AwaitOutcome(SchedulerPeer& peer, uint64_t seq, double timeout_s = 60.0) {
     WaitUntil([&] { return !peer.OutcomesOf(seq).empty(); }, timeout_s);
@@ -246,7 +252,7 @@ TEST_F(Components, ServesAGainTableWithTheFilesActions) {
 }
 
 TEST_F(Components, ShortenedGrantStopsEarly) {
-  Start(4.0);
+  Start(4.0, {}, {}, /*grant_period_s=*/2.0);
   SchedulerPeer peer(domain_);
   WaitForService(peer);
   // Ticks every 2 clock seconds (0.5 s at time scale 4): the revision arrives

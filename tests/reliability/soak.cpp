@@ -132,7 +132,9 @@ int main(int argc, char** argv) {
     Child comp({Bin("vergence_component"), "--bus",
                 "udp:127.0.0.1:" + std::to_string(port + 1) + ":" + std::to_string(port), "--domain",
                 std::to_string(domain), "--time-scale", s, "--task", vtask, "--qtable", learned + "/qtable.yaml",
-                "--profiles", learned + "/profiles.yaml"},
+                "--profiles", learned + "/profiles.yaml", "--config",
+                ComponentConfig(dir + "/vergence.yaml", std::string(VERGE_SOURCE_DIR) + "/deploy/axes",
+                                vergence_period, scale)},
                dir + "/vergence.log");
     std::vector<Task> tasks;
     {
@@ -165,7 +167,7 @@ int main(int argc, char** argv) {
       tasks[1 + i].quota = rest / anytime + (i < rest % anytime ? 1 : 0);
     }
 
-    verge::dds::Participant participant(verge::dds::ParticipantOptions{.domain_id = domain, .name = "soak-scheduler"});
+    verge::dds::Participant participant(verge::dds::ParticipantOptions{.domain_id = domain, .name = "scheduler"});
     Seen seen;
     verge::dds::Reader<verge::dds::msg::TaskOutcome> outcomes(
         participant, {.on_sample = [&](const verge::dds::msg::TaskOutcome& o, const verge::dds::SampleMeta&) {

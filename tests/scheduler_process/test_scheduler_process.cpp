@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -232,7 +233,8 @@ TEST(SchedulerProcess, RejectsBadRequestsAndProfilesAndKeepsServing) {
       "max_cycles: 65535 exceeds the maximum 1000",
       "rejected request task=" + known + " reason=\"max_k 500 is not in -1..16\"",
       "rejected request task=ghost-" + sfx + " reason=\"unknown task",
-      "rejected outcome task=" + dep.task_a + " reason=\"unknown grant",
+      // Another participant's outcome for a task it does not serve: a conflict (scheduler/task_owners.h).
+      "conflict outcome task=" + dep.task_a + " participant=",
   };
   const bool all = WaitUntil([&] {
     const std::string log = dep.scheduler->Log();
@@ -250,6 +252,101 @@ TEST(SchedulerProcess, RejectsBadRequestsAndProfilesAndKeepsServing) {
   EXPECT_TRUE(WaitUntil([&] { return FramesServingBoth(dep.Frames(), dep.task_a, dep.task_b, last + 1) >= 2; }, 10.0))
       << dep.Diagnostics();
   EXPECT_TRUE(dep.scheduler->running());
+}
+
+// A second participant publishes a profile, a request and an outcome for a
+// task another participant serves: each is a logged conflict, the task's
+// planning curve stays its owner's, it keeps its grants (the grant-reader
+// gate stays with its owner) while the forger is there and after it left.
+TEST(SchedulerProcess, ASecondParticipantCannotTakeOverAServedTask) {
+  Deployment dep("rogue");
+  dep.Start(/*frames=*/30);
+  ASSERT_TRUE(WaitUntil([&] { return FramesServingBoth(dep.Frames(), dep.task_a, dep.task_b) >= 1; }, 20.0))
+      << dep.Diagnostics();
+  std::vector<double> curve;
+  for (const auto& f : dep.Frames())
+    if (const TaskPlan* tp = PlanOf(f, dep.task_a)) curve = tp->utility;
+  ASSERT_FALSE(curve.empty());
+  auto last_frame = [&] {
+    uint64_t last = 0;
+    for (const auto& f : dep.Frames()) last = std::max(last, f.frame);
+    return last;
+  };
+  {
+    dds::ParticipantOptions po;
+    po.domain_id = dep.domain;
+    po.name = "rogue";
+    dds::Participant rogue(po);
+    dds::Writer<dds::msg::PerformanceProfile> profiles(rogue);
+    dds::Writer<dds::msg::CycleRequest> requests(rogue);
+    dds::Writer<dds::msg::TaskOutcome> outcomes(rogue);
+    ASSERT_TRUE(profiles.WaitForReaders(1, 5.0));
+    ASSERT_TRUE(requests.WaitForReaders(1, 5.0));
+    ASSERT_TRUE(outcomes.WaitForReaders(1, 5.0));
+    auto forged = dds::testing::MakeProfile(dep.task_a, "specialised", "", 3);
+    for (auto& b : forged.budgets()) b.success_rate(0.999);  // a better curve than the real one
+    ASSERT_TRUE(profiles.Write(forged));
+    ASSERT_TRUE(requests.Write(dds::testing::MakeRequest(dep.task_a)));
+    ASSERT_TRUE(outcomes.Write(dds::testing::MakeOutcome(dep.task_a, 1)));
+    const std::vector<std::string> conflicts{"conflict profile task=" + dep.task_a,
+                                             "conflict request task=" + dep.task_a,
+                                             "conflict outcome task=" + dep.task_a};
+    ASSERT_TRUE(WaitUntil([&] {
+      const std::string log = dep.scheduler->Log();
+      for (const auto& c : conflicts)
+        if (log.find(c) == std::string::npos) return false;
+      return true;
+    }, 8.0)) << dep.Diagnostics();
+    // While the forger is there: both tasks served, with the owner's curve.
+    const uint64_t from = last_frame() + 1;
+    ASSERT_TRUE(WaitUntil([&] { return FramesServingBoth(dep.Frames(), dep.task_a, dep.task_b, from) >= 2; }, 10.0))
+        << dep.Diagnostics();
+    for (const auto& f : dep.Frames()) {
+      if (f.frame < from) continue;
+      if (const TaskPlan* tp = PlanOf(f, dep.task_a)) EXPECT_EQ(tp->utility, curve) << "frame " << f.frame;
+    }
+  }  // the forger leaves
+  const uint64_t after = last_frame() + 1;
+  EXPECT_TRUE(WaitUntil([&] { return FramesServingBoth(dep.Frames(), dep.task_a, dep.task_b, after) >= 2; }, 12.0))
+      << dep.Diagnostics();
+  EXPECT_TRUE(dep.scheduler->running());
+}
+
+// A task that takes its grants and never answers: each grant's outcome is
+// missing after its end plus outcome_grace_s, a miss in the frame log's
+// deadline_misses (and logged).
+TEST(SchedulerProcess, MissingOutcomesAreDeadlineMisses) {
+  Deployment dep("mute");
+  dep.Start(/*frames=*/30);
+  ASSERT_TRUE(WaitUntil([&] { return FramesServingBoth(dep.Frames(), dep.task_a, dep.task_b) >= 1; }, 20.0))
+      << dep.Diagnostics();
+  dds::ParticipantOptions po;
+  po.domain_id = dep.domain;
+  po.name = "mute";
+  dds::Participant mute(po);
+  const std::string task = "mute-" + dep.pid_suffix;
+  std::atomic<int> grants{0};
+  dds::Reader<dds::msg::CycleGrant> reader(mute, {.on_sample = [&](const dds::msg::CycleGrant& g, const dds::SampleMeta&) {
+    if (g.task().to_string() == task && g.cycles() > 0) ++grants;
+  }});
+  dds::Writer<dds::msg::PerformanceProfile> profiles(mute);
+  ASSERT_TRUE(profiles.WaitForReaders(1, 5.0));
+  ASSERT_TRUE(profiles.Write(dds::testing::MakeProfile(task, "specialised", "", 3)));
+  ASSERT_TRUE(WaitUntil([&] { return grants.load() >= 1; }, 15.0)) << dep.Diagnostics();
+  auto missed = [&] {
+    for (const auto& f : dep.Frames()) {
+      const TaskPlan* tp = PlanOf(f, task);
+      if (tp && tp->cycles > 0 && !tp->realised && f.deadline_misses >= 1) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(WaitUntil(missed, 15.0)) << dep.Diagnostics();
+  EXPECT_NE(dep.scheduler->Log().find("outcome missing task=" + task), std::string::npos) << dep.Diagnostics();
+  // The tasks that answer have none.
+  for (const auto& f : dep.Frames()) {
+    const TaskPlan* tp = PlanOf(f, task);
+    if (!tp || tp->cycles == 0) EXPECT_EQ(f.deadline_misses, 0) << "frame " << f.frame;
+  }
 }
 
 }  // namespace
