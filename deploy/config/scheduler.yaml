@@ -17,6 +17,9 @@ first_frame_s: 1.0           # clock time of frame 0 (discovery)
 request_grace_s: 2.0         # wall seconds a request waits for its task's first profile
 grant_reader_report_s: 2.0   # wall seconds a task may wait for its grant reader to match before it is logged (docs/SCHEDULER.md)
 grant_reader_settle_s: 0.25  # wall seconds a grant reader is matched before its task is granted (the reader's side of the match may come later)
+outcome_grace_s: 1.0         # wall seconds after a grant's end its outcome may take; later it is a deadline miss (docs/SCHEDULER.md)
+# Task owners: samples for a task from another DDS participant than the one whose profile made it are
+# logged conflicts and ignored, until that participant leaves (docs/SCHEDULER.md, "Task owners").
 csv: ""                      # frame log, one row per frame ("" none)
 qos_profile: loopback        # deploy/qos/<profile>.xml
 clock_skew_tolerance_s: 0.02 # warn when a task's profile/request/outcome stamps show its clock off by more (0: off)
