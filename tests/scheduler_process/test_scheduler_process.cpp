@@ -303,7 +303,9 @@ TEST(SchedulerProcess, ASecondParticipantCannotTakeOverAServedTask) {
         << dep.Diagnostics();
     for (const auto& f : dep.Frames()) {
       if (f.frame < from) continue;
-      if (const TaskPlan* tp = PlanOf(f, dep.task_a)) EXPECT_EQ(tp->utility, curve) << "frame " << f.frame;
+      if (const TaskPlan* tp = PlanOf(f, dep.task_a)) {
+        EXPECT_EQ(tp->utility, curve) << "frame " << f.frame;
+      }
     }
   }  // the forger leaves
   const uint64_t after = last_frame() + 1;
@@ -345,7 +347,9 @@ TEST(SchedulerProcess, MissingOutcomesAreDeadlineMisses) {
   // The tasks that answer have none.
   for (const auto& f : dep.Frames()) {
     const TaskPlan* tp = PlanOf(f, task);
-    if (!tp || tp->cycles == 0) EXPECT_EQ(f.deadline_misses, 0) << "frame " << f.frame;
+    if (!tp || tp->cycles == 0) {
+      EXPECT_EQ(f.deadline_misses, 0) << "frame " << f.frame;
+    }
   }
 }
 
