@@ -954,9 +954,10 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   add([&](CycleGrant& g) { g.issued_at_unix_s(nan); }, "issued_at_unix_s: NaN");
   add([&](CycleGrant& g) { g.deadline_unix_s(g.start_unix_s() - 1); }, "deadline_unix_s: before start_unix_s");
   for (const auto& b : bad_grants) ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, b.g));
-  // Valid grants the component must ignore or tolerate: an unknown task (at the
-  // 64-character bound), and one grant of a foreign epoch (not the
-  // scheduler's: its outcome is refused there) repeated and revised out of order.
+  // Valid grants the component must ignore or refuse: an unknown task (at the
+  // 64-character bound), and one grant of a foreign epoch repeated and revised
+  // out of order: this participant is not the scheduler's, so none of them is
+  // served (grants.scheduler_participant, docs/COMPONENTS.md).
   ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, Grant(long_name, epoch, 1, 0, 3)));
   ASSERT_NO_FATAL_FAILURE(WriteOrFail(grants, Grant("ghost-" + rig.sfx, epoch, 2, 0, 3)));
   const uint64_t foreign = (1ull << 40) + static_cast<uint64_t>(::getpid());
@@ -1059,8 +1060,9 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   for (const auto& b : bad_grants) component_says.push_back(b.reason);
   component_says.insert(component_says.end(),
                         {"rejected sample topic=verge/cycle_grant",
-                         "grant " + std::to_string(foreign) + ":1 rev 0 ignored: ignore-repeated",
-                         "rev 2 ignored: ignore-",  // older, or finished if it already ran
+                         "grant " + std::to_string(foreign) + ":1 rev 0 rejected",
+                         "grant " + std::to_string(foreign) + ":1 rev 3 rejected",
+                         "not the scheduler participant 'scheduler'",
                          "rejected sample topic=verge/stereo_frame", "width x height: 640 x 480",
                          "left_exposure_unix_s: NaN", "undecodable sample type=" + std::string(CycleGrantPubSubType().getName())});
   scheduler_says = {"budgets[1].success_rate: NaN",
@@ -1072,8 +1074,8 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
                     "rejected request task=ghost-" + rig.sfx + " reason=\"unknown task",
                     "utility: NaN",
                     "failure: byte 0 (0x07) is not printable ASCII",
-                    "rejected outcome task=" + v + " reason=\"unknown grant",
-                    "rejected outcome task=" + v + " reason=\"grant epoch " + std::to_string(foreign),
+                    // Outcomes for the component's task from this participant: conflicts (task owners).
+                    "conflict outcome task=" + v + " participant=",
                     "undecodable sample type=" + std::string(TaskOutcomePubSubType().getName())};
   auto all_in = [](ChildProcess& c, const std::vector<std::string>& needles) {
     const std::string log = c.Log();
@@ -1105,11 +1107,11 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   std::cout << "both tasks served again " << Now() - t_after << " s after the garbage\n";
   ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_left + 2.0, epoch); }, 20.0)) << rig.Diagnostics();
   EXPECT_EQ(rig.scheduler->Log().find("liveliness lost task=" + v), std::string::npos) << rig.Diagnostics();
-  // The foreign-epoch grant was executed (valid) with exactly one outcome.
+  // The foreign-epoch grant, valid but not the scheduler's, was not executed: no outcome.
   int foreign_outcomes = 0;
   for (const auto& o : rig.obs->Outcomes(v))
     if (o.sample.grant_id().epoch() == foreign) ++foreign_outcomes;
-  EXPECT_EQ(foreign_outcomes, 1);
+  EXPECT_EQ(foreign_outcomes, 0);
   EXPECT_FALSE(rig.obs->OutcomeOf(later.id()).has_value()) << "the grant an hour ahead ran already";
 
   // Counters at a clean stop.
@@ -1119,9 +1121,9 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   ASSERT_TRUE(s && c) << rig.Diagnostics();
   EXPECT_TRUE(WIFEXITED(*s) && WEXITSTATUS(*s) == 0) << rig.Diagnostics();
   EXPECT_TRUE(WIFEXITED(*c) && WEXITSTATUS(*c) == 0) << rig.Diagnostics();
-  // The grant an hour ahead still had its one outcome, at the stop.
-  ASSERT_TRUE(WaitUntil([&] { return rig.obs->OutcomeOf(later.id()).has_value(); }, 3.0));
-  EXPECT_EQ(rig.obs->OutcomeOf(later.id())->sample.failure().to_string(), "component shutting down");
+  // The grant an hour ahead, not the scheduler's, was never queued: no outcome at the stop either.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_FALSE(rig.obs->OutcomeOf(later.id()).has_value());
   std::smatch m;
   const std::string sl = rig.scheduler->Log(), cl = rig.component->Log();
   ASSERT_TRUE(std::regex_search(sl, m, std::regex("rejected_samples=(\\d+) rejected_by_core=(\\d+)")))
@@ -1131,7 +1133,9 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   EXPECT_GE(rejected_by_core, 3);
   ASSERT_TRUE(std::regex_search(cl, m, std::regex("stopped grants=(\\d+) ignored=(\\d+)"))) << cl;
   const int ignored = std::stoi(m[2]);
-  EXPECT_GE(ignored, 4);  // the unknown tasks, the repeated and the older revision (plus the anytime task's grants)
+  EXPECT_GE(ignored, 2);  // the unknown tasks (plus the anytime task's grants)
+  ASSERT_TRUE(std::regex_search(cl, m, std::regex("stopped grants=\\d+ ignored=\\d+ rejected=(\\d+)"))) << cl;
+  EXPECT_GE(std::stoi(m[1]), 5);  // the foreign grant's four revisions and the one an hour ahead
   const std::regex rej("rejected sample topic=verge/cycle_grant rejected=(\\d+)");
   int component_rejected = 0;
   for (auto it = std::sregex_iterator(cl.begin(), cl.end(), rej); it != std::sregex_iterator(); ++it)
