@@ -96,7 +96,8 @@ int main(int argc, char** argv) {
     std::map<uint64_t, double> written;
     for (int i = 0; i < grants; ++i) {
       const uint64_t seq = 100 + i;
-      auto g = SchedulerPeer::MakeGrant(task, seq, 1);
+      // The component's default tick (0.7 s) in wall seconds: the period it accepts.
+      auto g = SchedulerPeer::MakeGrant(task, seq, 1, 0.7 / scale);
       written[seq] = UnixTimeNow();
       peer.grants().Write(g);
       if (!WaitUntil([&] { return !peer.OutcomesOf(seq).empty(); }, 30.0)) {
