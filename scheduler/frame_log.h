@@ -4,6 +4,9 @@
 //   frame,start_s,policy,plans,predicted_utility,realised_utility,grants,outcomes,
 //   requirements,requirements_met,deadline_misses,shortened,decision_us,tasks
 //
+// deadline_misses: grants planned past their task's deadline, and grants whose
+// outcome did not arrive in time (SchedulerConfig::outcome_grace_s; the
+// scheduler process logs those as `outcomes_missing`).
 // decision_us: the wall-clock time of every plan of the frame, ';'-separated.
 // tasks: "name:cycles:realised:condition:weight:utility" per task,
 // ';'-separated; realised is the weighted realised utility or '-' when no
