@@ -547,6 +547,16 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
   std::ofstream(dir / "bad_sched.yaml") << "grant_reader_report_s: -1\n";
   std::ofstream(dir / "bad_settle.yaml") << "grant_reader_settle_s: 11\n";
   std::ofstream(dir / "bad_matcher.yaml") << "matcher: sparse\n";
+  const std::string axes = std::string(VERGE_SOURCE_DIR) + "/deploy/axes";
+  const std::string served = "axes: [" + axes + "/pan.yaml, " + axes + "/tilt.yaml, " + axes +
+                             "/vergence.yaml]\nqtable: q.yaml\nprofiles: p.yaml\n";
+  std::ofstream(dir / "bad_pending.yaml") << served << "grants: {max_pending: 0}\n";
+  std::ofstream(dir / "bad_tolerance.yaml") << served << "grants: {period_tolerance: 2}\n";
+  std::ofstream(dir / "bad_ahead.yaml") << served << "grants: {max_start_ahead_s: -1}\n";
+  std::ofstream(dir / "bad_duration.yaml") << served << "grants: {max_duration_s: 0}\n";
+  std::ofstream(dir / "bad_source.yaml") << served << "grants: {scheduler_participant: \"\"}\n";
+  std::ofstream(dir / "bad_grants_key.yaml") << served << "grants: {max_pendnig: 3}\n";
+  std::ofstream(dir / "bad_grace.yaml") << "outcome_grace_s: -1\n";
   const std::vector<Case> cases = {
       {{Bin("sim_head"), "--time-scale", "0"}, "time_scale"},
       {{Bin("sim_head"), "--config", (dir / "bad.yaml").string()}, "bogus_key"},
@@ -569,6 +579,14 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
       {{Bin("vergence_component"), "--config", (dir / "bad_matcher.yaml").string()}, "matcher: must be fixed or dense"},
       {{Bin("verge_reliability_study"), "--matcher", "sparse"}, "--matcher"},
       {{Bin("anytime_task"), "--time-scale", "-1"}, "--time-scale"},
+      // The grant limits (docs/COMPONENTS.md, "Whose grants are served") and the outcome grace.
+      {{Bin("vergence_component"), "--config", (dir / "bad_pending.yaml").string()}, "grants.max_pending"},
+      {{Bin("vergence_component"), "--config", (dir / "bad_tolerance.yaml").string()}, "grants.period_tolerance"},
+      {{Bin("vergence_component"), "--config", (dir / "bad_ahead.yaml").string()}, "grants.max_start_ahead_s"},
+      {{Bin("vergence_component"), "--config", (dir / "bad_duration.yaml").string()}, "grants.max_duration_s"},
+      {{Bin("vergence_component"), "--config", (dir / "bad_source.yaml").string()}, "grants.scheduler_participant"},
+      {{Bin("vergence_component"), "--config", (dir / "bad_grants_key.yaml").string()}, "max_pendnig"},
+      {{Bin("scheduler"), "--config", (dir / "bad_grace.yaml").string()}, "outcome_grace_s"},
   };
   for (const auto& c : cases) {
     const std::string log = (dir / "out.log").string();
