@@ -55,7 +55,7 @@ TEST(TaskOwners, WhenTheOwnerLeavesTheLatestClaimantTakesOver) {
 TEST(TaskOwners, ClaimantsAreBounded) {
   TaskOwners owners;
   owners.Own("t", "owner");
-  for (int i = 0; i < 100; ++i) owners.Claim("t", "p" + std::to_string(i));
+  for (int i = 0; i < 100; ++i) owners.Claim("t", std::string("p").append(std::to_string(i)));
   const auto c = owners.claimants("t");
   ASSERT_EQ(c.size(), 8u);
   EXPECT_EQ(c.back(), "p99");
