@@ -602,13 +602,17 @@ int VergenceApp::Run() {
     queue_.pop_front();
   }
   grant_reader_.reset();
-  outcome_writer_->WaitForAcknowledgments(1.0);
+  const auto t_stop = std::chrono::steady_clock::now();
+  auto since_stop = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stop).count(); };
+  const bool acked = outcome_writer_->WaitForAcknowledgments(1.0);
+  Log()->info("shutdown: outcomes acknowledged={} after {:.3f} s", acked, since_stop());
   if (config_.online.enabled && learner_) {
     learner_->explorer_rng = explorer_->SaveRng();
     SaveLearnerState(config_.online.checkpoint, *learner_);
   }
   // Drives stopped: disable every axis (the drive decelerates to standstill).
   for (auto it = axes_.rbegin(); it != axes_.rend(); ++it) (*it)->Disable(0.5);
+  Log()->info("shutdown: axes disabled after {:.3f} s", since_stop());
   stats_.grants_rejected = rejected_.load();
   Log()->info("stopped grants={} ignored={} rejected={} source_conflicts={} revisions={} outcomes={} telemetry={}",
               stats_.grants_started, stats_.grants_ignored, stats_.grants_rejected, pin_.conflicts(), stats_.revisions,

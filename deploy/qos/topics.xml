@@ -172,6 +172,12 @@
         </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <!-- Heartbeats every 0.1 s (default 3 s): a lost outcome is repaired at
+           once, and a task shutting down has its last outcomes acknowledged
+           within a second (vergence_component waits for the acknowledgement). -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="task_outcome.reader">
       <topic>

@@ -41,7 +41,7 @@ class RogueWriters : public ::testing::Test {
       std::cerr << "---- vergence.log ----\n" << text << "\n";
     }
     std::error_code ec;
-    fs::remove_all(dir_, ec);
+    if (!HasFailure() || !std::getenv("VERGE_KEEP_TEST_LOGS")) fs::remove_all(dir_, ec);
   }
 
   // sim_head and vergence_component at `time_scale`, serving grants of
@@ -208,6 +208,7 @@ TEST_F(RogueWriters, SigtermEndsAGrantUnderWayAndExitsWithinASecond) {
   EXPECT_FALSE(component_->needed_sigkill());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
   EXPECT_LT(wall_s, 1.0) << "exit took " << wall_s << " s";
+  std::cerr << "SIGTERM to exit: " << wall_s << " s wall\n";
   ASSERT_TRUE(WaitUntil([&] { return !peer.OutcomesOf(70).empty(); }, 2.0)) << "no outcome";
   const auto outs = peer.OutcomesOf(70);
   ASSERT_EQ(outs.size(), 1u);
