@@ -284,7 +284,11 @@ TEST(SchedulerProcess, ASecondParticipantCannotTakeOverAServedTask) {
     ASSERT_TRUE(requests.WaitForReaders(1, 5.0));
     ASSERT_TRUE(outcomes.WaitForReaders(1, 5.0));
     auto forged = dds::testing::MakeProfile(dep.task_a, "specialised", "", 3);
-    for (auto& b : forged.budgets()) b.success_rate(0.999);  // a better curve than the real one
+    for (auto& b : forged.budgets()) {  // a better curve than the real one
+      b.success_rate(0.99);
+      b.success_ci_low(0.98);
+      b.success_ci_high(1.0);
+    }
     ASSERT_TRUE(profiles.Write(forged));
     ASSERT_TRUE(requests.Write(dds::testing::MakeRequest(dep.task_a)));
     ASSERT_TRUE(outcomes.Write(dds::testing::MakeOutcome(dep.task_a, 1)));
