@@ -1126,11 +1126,13 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   EXPECT_FALSE(rig.obs->OutcomeOf(later.id()).has_value());
   std::smatch m;
   const std::string sl = rig.scheduler->Log(), cl = rig.component->Log();
-  ASSERT_TRUE(std::regex_search(sl, m, std::regex("rejected_samples=(\\d+) rejected_by_core=(\\d+)")))
+  ASSERT_TRUE(std::regex_search(
+      sl, m, std::regex("rejected_samples=(\\d+) rejected_by_core=(\\d+) grant_reader_waits=\\d+ conflicts=(\\d+)")))
       << sl.substr(sl.size() > 2000 ? sl.size() - 2000 : 0);
-  const int rejected_samples = std::stoi(m[1]), rejected_by_core = std::stoi(m[2]);
+  const int rejected_samples = std::stoi(m[1]), rejected_by_core = std::stoi(m[2]), conflicts = std::stoi(m[3]);
   EXPECT_GE(rejected_samples, 10);
-  EXPECT_GE(rejected_by_core, 3);
+  EXPECT_GE(rejected_by_core, 1);  // the ghost's request
+  EXPECT_GE(conflicts, 2);         // the raw participant's outcomes for the component's task
   ASSERT_TRUE(std::regex_search(cl, m, std::regex("stopped grants=(\\d+) ignored=(\\d+)"))) << cl;
   const int ignored = std::stoi(m[2]);
   EXPECT_GE(ignored, 2);  // the unknown tasks (plus the anytime task's grants)
