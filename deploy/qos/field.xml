@@ -14,8 +14,16 @@
 
       deploy/launch/make_qos_dir.sh --discovery-server 10.0.0.5:11811 OUT/qos
 
-  (it rewrites the two lines marked VERGE_DISCOVERY_* and links topics.xml);
-  point VERGE_QOS_DIR at OUT/qos. A client talks to the server and, for user
+  (it rewrites the two lines marked VERGE_DISCOVERY_ADDRESS / _PORT and links
+  topics.xml); point VERGE_QOS_DIR at OUT/qos. Without a discovery server,
+
+      deploy/launch/make_qos_dir.sh --initial-peers 10.0.0.5,10.0.0.6 --address 10.0.0.6 OUT/qos
+
+  (one folder per host) replaces the lines between VERGE_DISCOVERY_CLIENT_BEGIN
+  and _END by SIMPLE discovery and puts, at VERGE_INITIAL_PEERS, unicast
+  initial peers (the hosts' addresses; participant ids 0..7 on each, the
+  range set at VERGE_INITIAL_PEERS_RANGE) and this host's address as the
+  metatraffic locator, so that no multicast locator is made. A client talks to the server and, for user
   data, directly to the peers the server told it about; no multicast anywhere.
 
   Transport: UDPv4 on every interface of the host (the addresses announced to
@@ -50,6 +58,7 @@
         <type>UDPv4</type>
         <sendBufferSize>4194304</sendBufferSize>
         <receiveBufferSize>4194304</receiveBufferSize>
+        <!-- VERGE_INITIAL_PEERS_RANGE -->
       </transport_descriptor>
     </transport_descriptors>
 
@@ -62,6 +71,7 @@
         </userTransports>
         <builtin>
           <discovery_config>
+            <!-- VERGE_DISCOVERY_CLIENT_BEGIN -->
             <discoveryProtocol>CLIENT</discoveryProtocol>
             <discoveryServersList>
               <RemoteServer prefix="44.53.00.5f.45.50.52.4f.53.49.4d.41">
@@ -75,6 +85,7 @@
                 </metatrafficUnicastLocatorList>
               </RemoteServer>
             </discoveryServersList>
+            <!-- VERGE_DISCOVERY_CLIENT_END -->
             <clientAnnouncementPeriod>
               <sec>0</sec>
               <nanosec>250000000</nanosec>
@@ -89,6 +100,7 @@
             </leaseAnnouncement>
           </discovery_config>
           <avoid_builtin_multicast>true</avoid_builtin_multicast>
+          <!-- VERGE_INITIAL_PEERS -->
         </builtin>
       </rtps>
     </participant>
