@@ -1,11 +1,15 @@
 #!/bin/sh
 # Makes a QoS folder for one deployment site (docs/DEPLOY.md, "Field"):
-#   make_qos_dir.sh [--discovery-server ADDRESS:PORT] OUT_DIR
+#   make_qos_dir.sh [--discovery-server ADDRESS:PORT [--address ADDRESS]] OUT_DIR
 #   make_qos_dir.sh --initial-peers ADDRESS[,ADDRESS...] --address ADDRESS OUT_DIR
 # OUT_DIR gets field.xml and links to topics.xml and loopback.xml of
 # deploy/qos. Point VERGE_QOS_DIR at it.
 #   --discovery-server: every participant a client of that server (server id
-#     0); the default is the reference network's 192.168.50.1:11811.
+#     0); the default is the reference network's 192.168.50.1:11811. With
+#     --address (this host's address) the clients' discovery locator is that
+#     unicast address; without it Fast DDS also gives them its default
+#     metatraffic multicast locator (they join 239.255.0.1). One folder per
+#     host then.
 #   --initial-peers: no discovery server; SIMPLE discovery sent by unicast to
 #     the hosts' addresses (participant ids 0..7 on each host); --address is
 #     this host's address on that network, its metatraffic (discovery)
@@ -13,7 +17,7 @@
 #     is, which no peer can reach); no multicast locator. One folder per host.
 set -eu
 usage() {
-  echo "usage: $0 [--discovery-server ADDRESS:PORT] OUT_DIR" >&2
+  echo "usage: $0 [--discovery-server ADDRESS:PORT [--address ADDRESS]] OUT_DIR" >&2
   echo "       $0 --initial-peers ADDRESS[,ADDRESS...] --address ADDRESS OUT_DIR" >&2
   exit 2
 }
@@ -40,7 +44,9 @@ done
   echo "$0: --discovery-server and --initial-peers exclude each other" >&2; exit 2; }
 [ -z "$peers" ] || [ -n "$self" ] || {
   echo "$0: --initial-peers needs --address (this host's address on the field network)" >&2; exit 2; }
-[ -n "$peers" ] || [ -z "$self" ] || { echo "$0: --address goes with --initial-peers" >&2; exit 2; }
+[ -n "$peers" ] || [ -n "$server" ] || [ -z "$self" ] || {
+  echo "$0: --address goes with --initial-peers or --discovery-server" >&2; exit 2; }
+[ -z "$self" ] || is_ipv4 "$self" || { echo "$0: --address: '$self' is not an IPv4 address" >&2; exit 2; }
 out="$1"
 src="$(cd "$(dirname "$0")/../qos" && pwd)"
 mkdir -p "$out"
@@ -55,7 +61,6 @@ if [ -n "$peers" ]; then
   for p in $(echo "$peers" | tr ',' ' '); do
     is_ipv4 "$p" || { echo "$0: --initial-peers: '$p' is not an IPv4 address" >&2; exit 2; }
   done
-  is_ipv4 "$self" || { echo "$0: --address: '$self' is not an IPv4 address" >&2; exit 2; }
   # SIMPLE discovery in place of the client block, the peers and the
   # metatraffic locator at VERGE_INITIAL_PEERS, a wider port range.
   awk -v peers="$peers" -v self="$self" '
@@ -88,11 +93,22 @@ if [ -n "$peers" ]; then
 else
   sed -e "s|<address>[^<]*</address><!-- VERGE_DISCOVERY_ADDRESS -->|<address>$address</address><!-- VERGE_DISCOVERY_ADDRESS -->|" \
       -e "s|<port>[^<]*</port><!-- VERGE_DISCOVERY_PORT -->|<port>$port</port><!-- VERGE_DISCOVERY_PORT -->|" \
-      "$src/field.xml" > "$out/field.xml.tmp"
+      "$src/field.xml" | awk -v self="$self" '
+    /<!-- VERGE_INITIAL_PEERS -->/ && self != "" {
+      print "          <metatrafficUnicastLocatorList>"
+      print "            <locator><udpv4><address>" self "</address></udpv4></locator><!-- this host -->"
+      print "          </metatrafficUnicastLocatorList>"
+      done_self = 1; next
+    }
+    { print }
+    END { if (self != "" && !done_self) exit 3 }
+  ' > "$out/field.xml.tmp" || {
+    rm -f "$out/field.xml.tmp"
+    echo "$0: $src/field.xml lacks the VERGE_INITIAL_PEERS marker" >&2; exit 1; }
   grep -q "<address>$address</address><!-- VERGE_DISCOVERY_ADDRESS -->" "$out/field.xml.tmp" || {
     rm -f "$out/field.xml.tmp"
     echo "$0: $src/field.xml has no VERGE_DISCOVERY_ADDRESS line" >&2; exit 1; }
-  what="discovery server $address:$port"
+  what="discovery server $address:$port${self:+, this host $self}"
 fi
 mv "$out/field.xml.tmp" "$out/field.xml"
 for f in topics.xml loopback.xml; do ln -sfn "$src/$f" "$out/$f"; done

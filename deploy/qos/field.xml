@@ -15,7 +15,11 @@
       deploy/launch/make_qos_dir.sh --discovery-server 10.0.0.5:11811 OUT/qos
 
   (it rewrites the two lines marked VERGE_DISCOVERY_ADDRESS / _PORT and links
-  topics.xml); point VERGE_QOS_DIR at OUT/qos. Without a discovery server,
+  topics.xml); point VERGE_QOS_DIR at OUT/qos. As it is, a client also gets
+  Fast DDS's default metatraffic multicast locator (it joins 239.255.0.1,
+  though discovery goes through the server); `--address <this host>` puts
+  the host's unicast address at VERGE_INITIAL_PEERS instead, one folder per
+  host. Without a discovery server,
 
       deploy/launch/make_qos_dir.sh --initial-peers 10.0.0.5,10.0.0.6 --address 10.0.0.6 OUT/qos
 

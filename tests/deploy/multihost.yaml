@@ -11,9 +11,9 @@
 #                                                    namespace's own 127.0.0.1)
 #   a task's host     VERGE_NETNS_TASK   10.231.N.3  anytime_task (task watch)
 #
-# Each host's QoS folder (VERGE_QOS_DIR_*) is made by deploy/launch/make_qos_dir.sh:
-# one folder with --discovery-server 10.231.N.1:11811 for all three, or one per
-# host with --initial-peers 10.231.N.1,10.231.N.2,10.231.N.3 --address <its own>.
+# Each host's QoS folder (VERGE_QOS_DIR_*) is made by deploy/launch/make_qos_dir.sh,
+# --discovery-server 10.231.N.1:11811 or --initial-peers 10.231.N.1,10.231.N.2,10.231.N.3,
+# with --address <the host's own> (no multicast locator).
 # The test also sets VERGE_DDS_DOMAIN, VERGE_MULTIHOST_OUT (scheduler.yaml
 # written there, frames.csv written there), VERGE_LEARNED (the Q-table and
 # profiles of the ctest fixture components_learn) and VERGE_TIME_SCALE.

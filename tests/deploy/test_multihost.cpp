@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -44,6 +45,17 @@ double UnixNow() {
 }
 
 int Sh(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }
+
+// The standard output of `command`.
+std::string ShOut(const std::string& command) {
+  std::string out;
+  if (FILE* p = ::popen((command + " 2>/dev/null").c_str(), "r")) {
+    char buf[512];
+    for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+    ::pclose(p);
+  }
+  return out;
+}
 
 bool CiRun() {
   const char* ci = std::getenv("CI");
@@ -216,8 +228,10 @@ class Multihost : public ::testing::TestWithParam<bool> {  // true: with a disco
     for (int h = 0; h < 3; ++h) {
       const std::string out = dir_->path() + "/qos_" + Network::kHosts[h];
       std::vector<std::string> argv = {"/bin/sh", std::string(VERGE_SOURCE_DIR) + "/deploy/launch/make_qos_dir.sh"};
+      // --address: the host's own unicast discovery locator, so that no
+      // participant gets Fast DDS's default multicast one (checked below).
       if (GetParam()) {
-        argv.insert(argv.end(), {"--discovery-server", net_->address(0) + ":11811"});
+        argv.insert(argv.end(), {"--discovery-server", net_->address(0) + ":11811", "--address", net_->address(h)});
       } else {
         argv.insert(argv.end(), {"--initial-peers", net_->addresses(), "--address", net_->address(h)});
       }
@@ -277,6 +291,20 @@ TEST_P(Multihost, RealProcessesServeBothTasksALinkCutIsNoticedAndTheTaskRejoins)
     const std::regex own("^" + p + " *\\| .*qos_profile=field \\(VERGE_QOS_PROFILE\\)");
     for (const auto& line : LinesWith(launch_->output(), "qos_profile=")) field |= std::regex_search(line, own);
     EXPECT_TRUE(field) << p << " did not start on the field profile\n" << Output();
+  }
+
+  // No multicast: no process joined a group on a host's interface (the
+  // kernel's own 224.0.0.1 aside; Fast DDS's default would be 239.255.0.1).
+  for (const std::string host : Network::kHosts) {
+    const std::string groups = ShOut("ip -n " + net_->ns(host) + " maddr show dev eth0");
+    static const std::regex inet(R"(inet +([0-9.]+))");
+    int all_hosts = 0;
+    for (auto it = std::sregex_iterator(groups.begin(), groups.end(), inet); it != std::sregex_iterator(); ++it) {
+      const std::string group = (*it)[1];
+      all_hosts += group == "224.0.0.1";
+      EXPECT_EQ(group, "224.0.0.1") << host << " joined a multicast group:\n" << groups;
+    }
+    EXPECT_GT(all_hosts, 0) << "could not read the groups of " << host << ":\n" << groups;
   }
 
   // 2. Cut the task host's link: the scheduler notices within the lease (the
