@@ -267,6 +267,30 @@ class Multihost : public ::testing::TestWithParam<bool> {  // true: with a disco
                                  "VERGE_MULTIHOST_OUT=" + dir_->path(), "VERGE_LEARNED=" + learned_,
                                  "VERGE_TIME_SCALE=" + std::to_string(TimeScale()), "SKIP_DEFAULT_XML_FILE=1"});
   }
+
+  // Every process started on the field profile; none joined a multicast
+  // group on a host's interface (the kernel's own 224.0.0.1 aside; Fast
+  // DDS's default would be 239.255.0.1).
+  void ExpectFieldProfileAndNoMulticast() {
+    for (const std::string p : {"sim_head", "vergence", "watch", "scheduler"}) {
+      bool field = false;  // launcher prefix: the name padded with spaces, then "| "
+      const std::regex own("^" + p + " *\\| .*qos_profile=field \\(VERGE_QOS_PROFILE\\)");
+      for (const auto& line : LinesWith(launch_->output(), "qos_profile=")) field |= std::regex_search(line, own);
+      EXPECT_TRUE(field) << p << " did not start on the field profile\n" << Output();
+    }
+    for (const std::string host : Network::kHosts) {
+      const std::string groups = ShOut("ip -n " + net_->ns(host) + " maddr show dev eth0");
+      static const std::regex inet(R"(inet +([0-9.]+))");
+      int all_hosts = 0;
+      for (auto it = std::sregex_iterator(groups.begin(), groups.end(), inet); it != std::sregex_iterator(); ++it) {
+        const std::string group = (*it)[1];
+        all_hosts += group == "224.0.0.1";
+        EXPECT_EQ(group, "224.0.0.1") << host << " joined a multicast group:\n" << groups;
+      }
+      EXPECT_GT(all_hosts, 0) << "could not read the groups of " << host << ":\n" << groups;
+    }
+  }
+
   std::string csv() const { return dir_->path() + "/frames.csv"; }
   std::string Output() const { return launch_ ? Tail(launch_->output()) : ""; }
 
@@ -276,7 +300,7 @@ class Multihost : public ::testing::TestWithParam<bool> {  // true: with a disco
   std::unique_ptr<BackgroundProcess> discovery_, launch_;
 };
 
-TEST_P(Multihost, RealProcessesServeBothTasksALinkCutIsNoticedAndTheTaskRejoins) {
+TEST_P(Multihost, ServeBothTasksNoticeALinkCutAndRediscoverTheTask) {
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_NO_FATAL_FAILURE(Start());
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
@@ -286,26 +310,7 @@ TEST_P(Multihost, RealProcessesServeBothTasksALinkCutIsNoticedAndTheTaskRejoins)
                         45.0))
       << Output();
   const double served_s = elapsed();
-  for (const std::string p : {"sim_head", "vergence", "watch", "scheduler"}) {
-    bool field = false;  // launcher prefix: the name padded with spaces, then "| "
-    const std::regex own("^" + p + " *\\| .*qos_profile=field \\(VERGE_QOS_PROFILE\\)");
-    for (const auto& line : LinesWith(launch_->output(), "qos_profile=")) field |= std::regex_search(line, own);
-    EXPECT_TRUE(field) << p << " did not start on the field profile\n" << Output();
-  }
-
-  // No multicast: no process joined a group on a host's interface (the
-  // kernel's own 224.0.0.1 aside; Fast DDS's default would be 239.255.0.1).
-  for (const std::string host : Network::kHosts) {
-    const std::string groups = ShOut("ip -n " + net_->ns(host) + " maddr show dev eth0");
-    static const std::regex inet(R"(inet +([0-9.]+))");
-    int all_hosts = 0;
-    for (auto it = std::sregex_iterator(groups.begin(), groups.end(), inet); it != std::sregex_iterator(); ++it) {
-      const std::string group = (*it)[1];
-      all_hosts += group == "224.0.0.1";
-      EXPECT_EQ(group, "224.0.0.1") << host << " joined a multicast group:\n" << groups;
-    }
-    EXPECT_GT(all_hosts, 0) << "could not read the groups of " << host << ":\n" << groups;
-  }
+  ExpectFieldProfileAndNoMulticast();
 
   // 2. Cut the task host's link: the scheduler notices within the lease (the
   // writers' liveliness or the participant lease), the head is still served.
