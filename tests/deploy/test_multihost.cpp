@@ -16,7 +16,8 @@
 // "grant timing" lines give grant received -> first set-point (p50, p99;
 // docs/BENCHMARKS.md, "Field profile across namespaces").
 // Without `ip netns` (not root, no iproute2, no bridge) the test skips with
-// the reason; under CI=true a skip is a failure. The namespaces go in the
+// the reason; under CI=true, as full root, a skip is a failure (a root
+// without CAP_SYS_ADMIN, as in a container, skips with that reason). The namespaces go in the
 // destructor, and namespaces left by a killed run of this test are removed
 // at the start of the next.
 // VERGE_MULTIHOST_GRANTS=N (default 30) collects N vergence grants for the
@@ -61,6 +62,23 @@ bool CiRun() {
   const char* ci = std::getenv("CI");
   return ci && std::string(ci) == "true";
 }
+
+// The effective capability `cap` (CAP_NET_ADMIN 12, CAP_SYS_ADMIN 21) of
+// this process, from /proc/self/status.
+bool HasCapability(int cap) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("CapEff:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> cap) & 1ULL;
+  }
+  return false;
+}
+
+// Under CI=true a missing environment is a failure where it could have been
+// made: root with the capabilities that `ip netns add` needs (CI runs as full
+// root). A root with a container's default capabilities cannot make network
+// namespaces at all: the test says so and skips.
+bool MustRun() { return CiRun() && ::geteuid() == 0 && HasCapability(12) && HasCapability(21); }
 
 // Namespaces "vgmh_<pid>_<role>" whose pid is gone: left by a killed run.
 void RemoveStaleNamespaces() {
@@ -192,7 +210,7 @@ class Multihost : public ::testing::TestWithParam<bool> {  // true: with a disco
  protected:
   void SetUp() override {
     if (::geteuid() != 0 || Sh("command -v ip") != 0 || Sh("command -v fast-discovery-server") != 0) {
-      if (CiRun()) FAIL() << "multi-host test needs root, iproute2 and fastdds-tools under CI";
+      if (MustRun()) FAIL() << "multi-host test needs root, iproute2 and fastdds-tools under CI";
       GTEST_SKIP() << "needs root (ip netns), iproute2 and fastdds-tools (fast-discovery-server)";
     }
     learned_ = std::string(VERGE_BINARY_DIR) + "/components_learned";
@@ -200,8 +218,12 @@ class Multihost : public ::testing::TestWithParam<bool> {  // true: with a disco
         << "no Q-table and profiles in " << learned_ << ": run the ctest fixture first (ctest -R components_learn)";
     RemoveStaleNamespaces();
     net_ = std::make_unique<Network>(1 + ::getpid() % 250);
+    if (!HasCapability(12) || !HasCapability(21)) {
+      GTEST_SKIP() << "network namespaces cannot be made here: this root lacks CAP_NET_ADMIN/CAP_SYS_ADMIN "
+                      "(a container's default capabilities)";
+    }
     if (const std::string failed = net_->Create(); !failed.empty()) {
-      if (CiRun()) FAIL() << "cannot set up network namespaces: '" << failed << "' failed";
+      if (MustRun()) FAIL() << "cannot set up network namespaces: '" << failed << "' failed";
       GTEST_SKIP() << "network namespaces are not available here: '" << failed << "' failed";
     }
     dir_ = std::make_unique<ScratchDir>(GetParam() ? "multihost_ds" : "multihost_peers");
