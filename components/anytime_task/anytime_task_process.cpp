@@ -244,6 +244,18 @@ struct AnytimeTaskProcess::Impl {
                                                  g.issued_at_unix_s());
                                 if (g.task().to_string() != opt.task) return;
                                 loop->Post([this, g] { OnGrant(g); });
+                              },
+                          // A scheduler's grant writer matched (again, after a link cut longer
+                          // than the lease both sides dropped each other for): it has
+                          // forgotten this task, and a durable sample already written is not
+                          // delivered twice to the same reader. Profile and request again.
+                          .on_matched =
+                              [this](const dds::MatchEvent& e) {
+                                if (!e.matched) return;
+                                loop->Post([this] {
+                                  Publish(task.overall_profile());
+                                  PublishRequest();
+                                });
                               }});
   }
 };

@@ -138,7 +138,14 @@ VergenceApp::VergenceApp(VergenceConfig config)
       *participant_,
       dds::Reader<dds::msg::CycleGrant>::Options{
           .on_sample = [this](const dds::msg::CycleGrant& g, const dds::SampleMeta& meta) { OnGrant(g, meta); },
-          .on_matched = [this](const dds::MatchEvent& e) { pin_.OnWriter(e.participant, e.peer, e.matched); }});
+          .on_matched =
+              [this](const dds::MatchEvent& e) {
+                pin_.OnWriter(e.participant, e.peer, e.matched);
+                // A grant writer matched (again, after a cut longer than the
+                // lease): that scheduler has forgotten this task; the profiles
+                // again (a durable sample is not delivered twice to one reader).
+                if (e.matched) loop_->Post([this] { PublishProfiles(); });
+              }});
   Log()->info("up task={} bus={} {} time_scale={} K={} profiles={} camera={} scheduling='{}'", config_.task,
               bus_->name(), dds::Describe(config_.dds), config_.time_scale, max_k_, profiles_.size(), config_.camera_source,
               sched);
