@@ -1,4 +1,4 @@
-// The allocation problem of one scheduling frame (issue 7; paper sections 1, 3, 6).
+// The allocation problem of one scheduling frame (paper sections 1, 3, 6).
 //
 // A frame offers H cycle slots (one slot per perception-action cycle period).
 // Task i has a utility curve U_i(k), k = 0..K_i, a weight w_i, optionally a

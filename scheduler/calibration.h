@@ -1,4 +1,4 @@
-// Calibration tracking (issue 7): for each task and budget k, the success
+// Calibration tracking: for each task and budget k, the success
 // rate its profile predicted against the outcomes observed. A task is flagged
 // when, for some k with at least `min_outcomes` outcomes, the observed rate
 // differs from the mean predicted rate by more than `margin` plus 1.96

@@ -1,4 +1,4 @@
-// Scheduler-policy experiments (issue 7): synthetic anytime tasks (and
+// Scheduler-policy experiments: synthetic anytime tasks (and
 // profiles read from files) compete for the cycles of each frame; the same
 // SchedulerCore as the scheduler process decides, on a virtual clock.
 // `verge experiment FILE.yaml` reads an ExperimentSpec and prints the table.

@@ -1,4 +1,4 @@
-// GrantReaderGate: which tasks the scheduler's grant writer can reach (issue 9).
+// GrantReaderGate: which tasks the scheduler's grant writer can reach.
 //
 // The grant topic is volatile: a grant written before the grant writer has
 // matched a task's grant reader never reaches that reader. A task announces

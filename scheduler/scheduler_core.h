@@ -1,4 +1,4 @@
-// SchedulerCore: the scheduler without DDS (issue 7). The scheduler process
+// SchedulerCore: the scheduler without DDS. The scheduler process
 // is a thin shell around it: it turns DDS samples and liveliness changes into
 // the On*() calls below, calls OnTime() at next_frame_start_s() (and whenever
 // it likes), and publishes what TakeGrants() returns. Experiments drive the

@@ -1,4 +1,4 @@
-// Synthetic anytime tasks (issue 7): a profile from YAML (concave, convex,
+// Synthetic anytime tasks: a profile from YAML (concave, convex,
 // step-shaped, a table, or a profiles file) and outcomes drawn consistently
 // with it. The `anytime_task` DDS process and the experiments wrap this.
 //

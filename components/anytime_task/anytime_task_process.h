@@ -1,4 +1,4 @@
-// anytime_task: a synthetic anytime task as a DDS process (issue 7).
+// anytime_task: a synthetic anytime task as a DDS process.
 //
 // Its profile comes from YAML (scheduler/synthetic_task.h: concave, convex,
 // step, table, a profiles file, or several states with conditional

@@ -1,5 +1,5 @@
 // anytime_task: a synthetic anytime task competing for the scheduler's cycles
-// over DDS (issue 7). See anytime_task_process.h.
+// over DDS. See anytime_task_process.h.
 //
 //   anytime_task [--config deploy/config/anytime_concave.yaml] [--task NAME] [--domain N]
 #include <CLI/CLI.hpp>

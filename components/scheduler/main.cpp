@@ -1,5 +1,5 @@
 // scheduler: allocates perception-action cycles among the tasks on the DDS
-// domain (issue 7). See scheduler_process.h and docs/SCHEDULER.md.
+// domain. See scheduler_process.h and docs/SCHEDULER.md.
 //
 //   scheduler [--config deploy/config/scheduler.yaml] [--domain N] [--time-scale X]
 //             [--frames N] [--policy NAME] [--csv FILE] [--log-level info]

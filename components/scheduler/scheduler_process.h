@@ -1,4 +1,4 @@
-// The scheduler process (issue 7): SchedulerCore served over Fast DDS.
+// The scheduler process: SchedulerCore served over Fast DDS.
 //
 // Subscribes to performance profiles, cycle requests and task outcomes (and
 // the liveliness of their writers), publishes cycle grants, and runs the core

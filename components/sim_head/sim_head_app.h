@@ -1,4 +1,4 @@
-// sim_head: the simulated stereo head as a process (issue 6). It stands in
+// sim_head: the simulated stereo head as a process. It stands in
 // for the hardware behind the same interfaces a real head has:
 //  - CiA 402 drive emulators for pan, tilt and vergence (can::DriveEmulator on
 //    an in-memory bus, bridged to the configured CAN transport: CAN over UDP

@@ -138,7 +138,7 @@ void RunEvaluate(EvalArgs& a) {
   const int K = learner.table.config().max_cycles;
   std::cerr << "[evaluate] " << a.qtable << ": " << learner.table.config().actions.Describe() << "\n";
   // Like `train --fresh`: a new profiles file replaces only a valid one, never
-  // an unreadable one (issue 9); LoadProfiles throws InputError naming it.
+  // an unreadable one; LoadProfiles throws InputError naming it.
   if (std::filesystem::exists(a.out + "/profiles.yaml")) LoadProfiles(a.out + "/profiles.yaml");
   std::filesystem::create_directories(a.out);
   if (a.opt.budget != 0 && (a.opt.budget < 1 || a.opt.budget > K)) {
@@ -174,7 +174,7 @@ void RunEvaluate(EvalArgs& a) {
   std::map<std::pair<std::string, int>, std::vector<const TrialRecord*>> groups;
   for (const auto& t : trials) groups[{t.policy, t.budget}].push_back(&t);
   for (const auto& p : profiles) {
-    // The summary is per policy; the conditional profiles (issue 7) are in
+    // The summary is per policy; the conditional profiles are in
     // profiles.yaml only (their ground-truth columns would be the policy's).
     if (!p.condition.empty()) continue;
     for (const auto& b : p.budgets) {

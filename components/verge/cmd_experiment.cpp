@@ -1,4 +1,4 @@
-// `verge experiment FILE.yaml`: a scheduler-policy experiment (issue 7) on the
+// `verge experiment FILE.yaml`: a scheduler-policy experiment on the
 // virtual clock, with the same allocation code as the scheduler process.
 // Prints a table per policy, writes summary.csv / frames.csv and plots.
 //

@@ -1,4 +1,4 @@
-// `verge record`: records a run from the DDS graph (issue 8, record and
+// `verge record`: records a run from the DDS graph (record and
 // replay): grants, outcomes, telemetry and profiles as CSV files, and with
 // --frames the stereo frames (frames.csv index + frames.bin pixels) that
 // `verge replay` publishes again.

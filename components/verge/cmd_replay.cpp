@@ -1,6 +1,6 @@
 // `verge replay`: publishes the StereoFrames of a recording (`verge record
 // --frames`) again, with their recorded timing, so that a field run's images
-// can be fed to a vergence component offline (issue 8, record and replay).
+// can be fed to a vergence component offline (record and replay).
 //
 //   verge replay --in out/demo/record                # as recorded
 //   verge replay --in run1 --speed 2 --wait-for-subscriber 5

@@ -1,4 +1,4 @@
-// `verge top`: a live one-screen view of this system's DDS graph (issue 8):
+// `verge top`: a live one-screen view of this system's DDS graph:
 // the participants, and per task its profiles, request, grants, outcomes and
 // telemetry, refreshed every --interval seconds.
 //

@@ -245,7 +245,7 @@ void VergenceApp::PublishProfiles() {
 }
 
 void VergenceApp::PublishConditionalProfile(const MatchResult& latest) {
-  // Issue 7: the profile conditioned on the state of the latest valid frame,
+  // The profile conditioned on the state of the latest valid frame,
   // published (freshly timestamped) whenever that state changes.
   const std::string label = ConditionLabel(PQuantizer::Default().Bin(std::abs(latest.p_px)), latest.reliable);
   if (label == last_condition_) return;

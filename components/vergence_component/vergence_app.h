@@ -1,5 +1,5 @@
 // vergence_component: the learned, time-constrained vergence task as a
-// process (issue 6).
+// process.
 //
 //  - Loads the Q-table and the performance profiles (or trains first on the
 //    in-process rig and evaluates, when asked), publishes every profile

@@ -1,5 +1,5 @@
 // Run-time check of the peers' clocks from the timestamps their samples carry
-// (issue 8, time synchronisation). Every sample type names a time on its
+// (time synchronisation). Every sample type names a time on its
 // writer's clock: a grant when it was issued, a profile when it was computed,
 // an outcome when its grant finished, a request when it was sent, a frame its
 // exposure. For each stream (peer, topic, field) the monitor keeps

@@ -1,4 +1,4 @@
-// Idempotent delivery of CycleGrant revisions (issue 6): a grant id is the
+// Idempotent delivery of CycleGrant revisions: a grant id is the
 // scheduler epoch and a sequence number; each later revision of the same id
 // sets a new total of cycles (a shortened grant) and 0 revokes it; a repeated
 // or older revision is ignored. The task's reader feeds every validated grant

@@ -1,4 +1,4 @@
-// Validation of every incoming DDS sample (issue 9, "bad input"). Each
+// Validation of every incoming DDS sample ("bad input"). Each
 // Validate() returns "" for a sample that may travel inward, or a reason that
 // names the field and what is wrong with it, e.g.
 //   "budgets[3].success_rate: NaN"
@@ -16,7 +16,7 @@
 namespace verge::dds {
 
 // Largest number of cycles one grant or request may name. The scheduler's
-// largest frame is H = 1000 slots (issue 7).
+// largest frame is H = 1000 slots.
 inline constexpr int kMaxCyclesPerGrant = 1000;
 // Largest plausible |p| in pixels and columns: half a frame width and then some.
 inline constexpr double kMaxAbsPPx = 1024.0;

@@ -15,7 +15,7 @@
 // minima (0.614 .. 0.631 s) lie 2..19 ms below 19 frames (0.633 s).
 //
 // Every model models only its own part; SimulateCycles() composes them as the
-// executor (issue 5) does on the event loop, for `verge sim timing` and tests.
+// executor does on the event loop, for `verge sim timing` and tests.
 #pragma once
 
 #include <cstdint>

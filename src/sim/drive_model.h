@@ -40,13 +40,13 @@ struct SettlingModel {
   double position_error_sd = 0.0;    // reached position = target + N(0, sd) (deg)
   double slow_move_probability = 0.0;  // a rare slow move (e.g. a stiction recovery)
   double slow_move_extra_s = 0.0;      // + uniform [0, extra] seconds when it happens
-  // Additions (issue 3); the defaults keep the behaviour above.
+  // Additions; the defaults keep the behaviour above.
   double stiction_extra_s = 0.0;        // extra bound for small moves (see E above)
   double stiction_scale = 1.0;          // axis units (deg) over which it decays
   double slow_move_tail_exponent = 1.0; // 1: uniform; > 1: short stalls more common
   // The transmission between the motor (whose encoder the drive reports in
   // 0x6064 and whose target-reached bit it sets) and the load (the camera):
-  // issue 5, docs/SIMULATOR.md "Drive imperfection". The defaults (0) make
+  // docs/SIMULATOR.md "Drive imperfection". The defaults (0) make
   // the load follow the motor exactly.
   //   output(t) = anchor_out + (1 + G) (motor(t) - anchor_motor)
   //   load(t)   = play(output(t), backlash_deg): the load stays put while the

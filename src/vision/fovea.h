@@ -86,15 +86,15 @@ struct FoveaConfig {
   int block = 4;         // B: each level is a B x B block of cells
   int cell_px = 8;       // side of a finest-level cell in full-resolution pixels
   int search_px = 64;    // symmetric search range: column centres c in [-search_px, +search_px]
-  // Added by the vision part of issue 2 (defaults documented in docs/VISION.md):
+  // Matcher options (defaults documented in docs/VISION.md):
   double sigma_cells = 0.5;       // filter sigma as a fraction of a cell side (4 level px here)
   double min_feature_rms = 0.05;  // a column vector whose RMS (mean removed) is below this is flat
-  // Added by issue 5 (docs/VISION.md "Columns counted from the peak"): true
+  // docs/VISION.md "Columns counted from the peak": true
   // scores every integer offset and counts the columns from the best one (p'
   // is the best window one, two, ... columns away from the peak), so whether
   // p and p' are adjacent does not depend on where the peak falls inside its
   // column. false: the fixed column grid, each column scored at
-  // `column_samples` offsets (the behaviour before issue 5).
+  // `column_samples` offsets (the earlier behaviour).
   bool peak_aligned_columns = true;
   int column_samples = 2;  // fixed grid only: offsets scored per column (evenly spaced inside it); 1 = its centre only
   // Weight of level l's features in a column vector: level_gain^l. Above 1
@@ -103,7 +103,7 @@ struct FoveaConfig {
   // the neighbour when the match is right (the paper's reliability argument,
   // section 4), while the fine levels still place p.
   double level_gain = 1.5;
-  // Added by issue 5 (docs/REPRODUCTION.md "Three more attempts"): false (the
+  // docs/REPRODUCTION.md "Three more attempts": false (the
   // default) slides every level's block with the candidate offset, so a match
   // at 60 px uses the finest level as a match at 0 px does. true: level l
   // contributes to the column pair at offset c only while both of its cells

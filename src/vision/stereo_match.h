@@ -20,7 +20,7 @@
 // right image has true offset s (disparity x_left - x_right = 2 s).
 //
 // The match, step by step (FoveaConfig::peak_aligned_columns = true, the
-// default since issue 5):
+// the default):
 //  1. Coarse: score the symmetric pair by the normalised cross-correlation
 //     (NCC) of the two concatenated column vectors (fovea.h) at every integer
 //     offset c in [-R - 1, R + 1], R = K * cell_px + cell_px / 2 - 1,
@@ -38,7 +38,7 @@
 //     (the outcome the bit predicts) is a separate question the caller asks.
 //  3. Refinement: a parabola through c* and its two neighbours gives p_px
 //     (sub-pixel; |p_px| <= R + 0.5).
-// With peak_aligned_columns = false (the fixed grid of issue 2): each column
+// With peak_aligned_columns = false (the earlier fixed grid): each column
 // k in [-K, K] is scored at `column_samples` offsets evenly spaced inside it
 // (default 2: c = k * cell_px -+ cell_px / 4; 1: the column centre only, as in
 // the paper), p_col is the best column, p2_col the second best, reliable when
@@ -78,7 +78,7 @@ struct MatchResult {
                           // fixed matcher with FixedTies::kGroup: adjacent runs of columns)
   double score = 0.0;     // NCC of the best pair
   double score2 = 0.0;    // NCC of the second-best pair
-  // Added by the vision part of issue 2:
+  // Matcher options:
   bool textured = false;  // at least two columns had feature vectors above min_feature_rms
 };
 

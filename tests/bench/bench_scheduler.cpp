@@ -1,4 +1,4 @@
-// Decision latency of the allocation policies (issue 7): the exact policy
+// Decision latency of the allocation policies: the exact policy
 // must decide a frame within 50 us for 20 tasks, K = 10, H = 100, and within
 // 10 ms for 200 tasks, K = 20, H = 1000. Figures: docs/BENCHMARKS.md.
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// Simulator speed (issue 3): a 512 x 480 stereo pair (target plane, background
+// Simulator speed: a 512 x 480 stereo pair (target plane, background
 // plane, sensor noise) must render in at most 2.5 ms median on one core.
 // Baseline for comparison: cv::warpPerspective per plane + cv::randn. The
 // clutter scene (7 planes) must render at least 2x faster than that baseline

@@ -1,5 +1,5 @@
 // Foveate-both-and-match (refinement included) against OpenCV's dense block
-// matchers on the same 512 x 480 pair, one thread (issue 2; docs/BENCHMARKS.md).
+// matchers on the same 512 x 480 pair, one thread (docs/BENCHMARKS.md).
 #include <benchmark/benchmark.h>
 
 #include <opencv2/calib3d.hpp>

@@ -1,4 +1,4 @@
-// Multi-process tests of issue 6: sim_head and vergence_component as child
+// Multi-process tests: sim_head and vergence_component as child
 // processes, each test with its own DDS domain and UDP ports for CAN, and a
 // test participant in the scheduler's role.
 #include <gtest/gtest.h>
@@ -350,7 +350,7 @@ TEST_F(Components, ThousandGrantsNoneLostOrDuplicated) {
   std::cerr << "1000 grants in " << wall_s << " s wall, telemetry samples " << peer.telemetry_count() << "\n";
 }
 
-// Online learning (issue 6): the component keeps learning from the grants it
+// Online learning: the component keeps learning from the grants it
 // executes (fixed minimum alpha), checkpoints the Q-table atomically,
 // re-evaluates the serving profile from the recent outcomes and republishes
 // it at a bounded rate; a grant of more than K cycles is spent, not returned.
@@ -450,7 +450,7 @@ TEST_F(Components, OnlineLearningLearnsCheckpointsAndRepublishes) {
   EXPECT_EQ(original.trials_done, before.trials_done);
 }
 
-// Persistence while learning online (issue 9): the component is SIGKILLed
+// Persistence while learning online: the component is SIGKILLed
 // right after checkpoints while grants run; every read of the checkpoint
 // loads and never goes back; a restart resumes from the last checkpoint.
 TEST_F(Components, OnlineLearningSigkillResumesFromTheLastCheckpoint) {

@@ -1,4 +1,4 @@
-// DDS Security (issue 8): with the material of deploy/security/make_certs.sh
+// DDS Security: with the material of deploy/security/make_certs.sh
 // and the secure_<identity> profiles, a participant without valid credentials
 // (its own CA, or no security at all) and one whose permissions do not allow
 // it (the monitor identity, subscribe-only) try to publish grants and

@@ -1,4 +1,4 @@
-// Stereo-head geometry (issue 3): pinhole projection, fixation, the sign
+// Stereo-head geometry: pinhole projection, fixation, the sign
 // conventions shared with MatchResult::p_px.
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>

@@ -1,4 +1,4 @@
-// Soak of the deployment (issue 9; docs/RELIABILITY.md "Soak"): real
+// Soak of the deployment (docs/RELIABILITY.md "Soak"): real
 // processes -- sim_head, vergence_component and one or two anytime_task --
 // served by a scheduler-role participant that sends N grants in all (k = 1..3
 // cycles, at most --window outstanding per task). Checks that every grant gets

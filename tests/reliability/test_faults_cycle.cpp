@@ -1,4 +1,4 @@
-// Faults inside a perception-action cycle (issue 9): the REAL BudgetExecutor
+// Faults inside a perception-action cycle: the REAL BudgetExecutor
 // drives the real Cia402Axis over a CanOpenMaster and a DriveEmulator on the
 // in-memory CAN bus (the master's port wrapped by the fault-injecting bus),
 // all on one virtual clock, with a scripted StereoCamera and the real foveal

@@ -1,4 +1,4 @@
-// Faults across processes (issue 9, "Faults"): the real sim_head,
+// Faults across processes ("Faults"): the real sim_head,
 // vergence_component, scheduler and one anytime_task as child processes on a
 // private DDS domain (1 + pid % 230), every process at time scale 5 (a frame
 // of 10 slots x 0.7 s lasts 1.4 s wall). The test sits on the CAN link as a

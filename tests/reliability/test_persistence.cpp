@@ -1,4 +1,4 @@
-// Persistence (issue 9): a `verge train` killed with SIGKILL restarts from its
+// Persistence: a `verge train` killed with SIGKILL restarts from its
 // last good checkpoint, and the checkpoint file is never seen torn; a corrupt
 // or truncated Q-table or profiles file is refused (exit 2, a message naming
 // the file) and its bytes are left as they were.

@@ -1,4 +1,4 @@
-// The full deployment of issue 7 as child processes: scheduler, sim_head,
+// The full deployment as child processes: scheduler, sim_head,
 // vergence_component (serving the Q-table and profiles of the ctest fixture
 // components_learn) and two anytime tasks, on a private DDS domain
 // (1 + pid % 230) and private CAN ports (31000 + 2 (pid % 15000), +1), every

@@ -1,4 +1,4 @@
-// The start-up grant race (issue 9; docs/RELIABILITY.md, "Faults: processes"):
+// The start-up grant race (docs/RELIABILITY.md, "Faults: processes"):
 // the real scheduler process, and in this process task-like peers, one at a
 // time, each a new DDS participant that creates its grant reader and
 // publishes its first profile. The grant topic is volatile, so a grant the

@@ -1,4 +1,4 @@
-// Multi-process tests of the scheduler (issue 7): the scheduler and anytime
+// Multi-process tests of the scheduler: the scheduler and anytime
 // task processes on a private DDS domain, time-scaled (clock x 5: a frame of
 // 10 slots x 0.7 s takes 1.4 s of wall time). Every child is SIGKILLed at the
 // end of its test, pass or fail (ChildProcess), and dies with the test process.

@@ -1,4 +1,4 @@
-// Drive dynamics (issue 3): trapezoidal profile, settling, reached-position
+// Drive dynamics: trapezoidal profile, settling, reached-position
 // error, the rare slow move and the presets.
 #include <gtest/gtest.h>
 
@@ -51,7 +51,7 @@ TEST(DriveModelTest, VergencePresetSettlesWithASmallErrorAndRareSlowMoves) {
   EXPECT_GT(max_settle_small, max_settle_large + 0.3);
 }
 
-// The transmission (issue 5): the camera (load) is behind a play of
+// The transmission: the camera (load) is behind a play of
 // backlash_deg and turns (1 + G) times what the motor turns.
 TEST(DriveModelTest, BacklashAndGainErrorActOnTheLoadOnly) {
   DriveLimits lim{250, 30000, 30000};

@@ -1,4 +1,4 @@
-// The foveal matcher (issue 2) on rendered scenes (issue 3): on textured
+// The foveal matcher on rendered scenes: on textured
 // scenes at random distances and vergence errors within the search range,
 // p_px agrees with the true per-image offset within 1 px in >= 95 % and
 // within one column in >= 98 % of >= 500 cases; the sign of the vergence
@@ -125,12 +125,12 @@ TEST(MatcherOnRenders, NaturalScenesMeetTheAccuracyFiguresAndPeriodicAndLowContr
 }
 
 }  // namespace
-// Issue 5: the reliability bit against where the true offset falls, on
+// The reliability bit against where the true offset falls, on
 // rendered photographs (the textured scenario's eight) and natural textures,
 // the gaze up to 6 deg off the target's centre, |offset| uniform in 0..8 px.
 // With columns counted from the peak (the default) a centred target
 // (|offset| < 1 px) is as often reliable as one 2-5 px off; the fixed grid of
-// issue 2 is printed beside it (0.91 against 0.99-1.00 on the photographs).
+// the earlier fixed grid is printed beside it (0.91 against 0.99-1.00 on the photographs).
 TEST(MatcherOnRenders, ReliabilityDoesNotDropWhenThePhotographIsCentred) {
   const std::string dir = DefaultTextureDir();
   if (const std::string missing = PhotoPoseSet::MissingPhoto(dir); !missing.empty())

@@ -1,4 +1,4 @@
-// The stereo renderer (issue 3): exact perspective, bilinear sampling,
+// The stereo renderer: exact perspective, bilinear sampling,
 // occlusion, sensor noise and gain/offset.
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>

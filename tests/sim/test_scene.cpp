@@ -1,4 +1,4 @@
-// Scene files and parameters (issue 3): bad input gives an InputError naming
+// Scene files and parameters: bad input gives an InputError naming
 // the file, the key and the problem; the shipped scenes load.
 #include <gtest/gtest.h>
 

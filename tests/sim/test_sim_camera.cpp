@@ -1,4 +1,4 @@
-// The simulated StereoCamera on an EventLoop (issue 3).
+// The simulated StereoCamera on an EventLoop.
 #include <gtest/gtest.h>
 
 #include <random>

@@ -1,4 +1,4 @@
-// Cycle timing (issue 3): over 10,000 cycles the minimum per adjustment size
+// Cycle timing: over 10,000 cycles the minimum per adjustment size
 // is within 5 % of the paper's Table 1 and the maximum within 25 %; cycles
 // begin at frame times (Figure 6) and the drive side rises with move size.
 #include <gtest/gtest.h>

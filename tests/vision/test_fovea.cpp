@@ -85,7 +85,7 @@ TEST(FoveaLayout, DefaultGeometryMatchesThePaper) {
   EXPECT_LT(r.area(), 512 * 480 * 3 / 4);
 }
 
-// Issue 5's option: with image_centred_levels a level takes part in the pair
+// The option image_centred_levels: a level takes part in the pair
 // at offset c only while both of its cells lie inside that level's
 // image-centred block (half-widths 16, 32, 64, 128 px; cells 8, 16, 32, 64 px,
 // two per column), so the vector starts after the levels that cannot: level 0

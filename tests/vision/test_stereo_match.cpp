@@ -1,5 +1,5 @@
 // The symmetric column match on synthetic pairs with a known symmetric shift
-// (issue 2's numbers), ambiguous and textureless scenes, brightness changes,
+// (the matcher's targets), ambiguous and textureless scenes, brightness changes,
 // odd and bad sizes.
 #include "vision/stereo_match.h"
 
@@ -23,7 +23,7 @@ cv::Mat Texture(uint64_t seed, cv::Size frame = kFrame) {
   return MakeNaturalTexture({frame.width + 160, frame.height + 16}, seed);
 }
 
-// Issue 2: p within one column in >= 99 % and p_px within 1 px in >= 95 % of
+// Targets: p within one column in >= 99 % and p_px within 1 px in >= 95 % of
 // >= 200 natural-texture pairs, shifts spread over the whole search range.
 TEST(FovealMatcher, FindsKnownShiftsAcrossTheWholeSearchRange) {
   const FovealMatcher matcher;
@@ -52,7 +52,7 @@ TEST(FovealMatcher, FindsKnownShiftsAcrossTheWholeSearchRange) {
   EXPECT_GE(reliable, 0.75 * n);
 }
 
-// With image_centred_levels (issue 5) a far candidate is matched on the coarse
+// With image_centred_levels a far candidate is matched on the coarse
 // levels only: shifts over the whole range are still found within a column,
 // and near the centre, where every level takes part, within 1 px.
 TEST(FovealMatcher, ImageCentredLevelsStillFindShiftsAcrossTheRange) {
@@ -228,7 +228,7 @@ TEST(FovealMatcher, TraceHoldsTheScoreCurves) {
 
 TEST(FovealMatcher, FixedGridTraceHoldsTheScoreCurves) {
   FoveaConfig fixed;
-  fixed.peak_aligned_columns = false;  // the behaviour before issue 5
+  fixed.peak_aligned_columns = false;  // the earlier behaviour
   const FovealMatcher matcher(fixed);
   MatchTrace t;
   const MatchResult m = TracedMatch(matcher, &t);
@@ -243,7 +243,7 @@ TEST(FovealMatcher, FixedGridTraceHoldsTheScoreCurves) {
   for (double s : t.fine_scores) EXPECT_LE(s, 1.0 + 1e-9);
 }
 
-// Issue 5: whether p and p' are adjacent must not depend on where the true
+// Whether p and p' are adjacent must not depend on where the true
 // offset falls inside its column. On fine-grained (1/f, beta = 1) textures the
 // fixed grid scored a centred peak's neighbour columns 6 px from it, so a
 // converged verge (|p| < 1 px) was less often reliable than one 3 px off
