@@ -62,6 +62,10 @@ add_subdirectory(src)
 add_subdirectory(scheduler)
 add_subdirectory(components)
 
+# `cmake --install` and `cpack -G DEB` (docs/DEPLOY.md, "Install").
+include(cmake/Install.cmake)
+include(cmake/Packaging.cmake)
+
 if(VERGE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

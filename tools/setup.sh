@@ -20,6 +20,7 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   python3 python3-matplotlib python3-numpy python3-yaml
   qemu-system-x86 busybox-static cpio kmod openssl iproute2 can-utils
+  dpkg-dev file
 )
 
 missing=()

@@ -9,6 +9,7 @@
 #include <regex>
 #include <set>
 
+#include "common/data_dir.h"
 #include "common/error.h"
 #include "common/yaml_util.h"
 
@@ -220,6 +221,8 @@ LaunchConfig ParseLaunchConfig(const YAML::Node& root, const std::string& path, 
   vars["VERGE_LAUNCH_DIR"] = base_dir;
   vars["VERGE_BIN_DIR"] = context.bin_dir;
   vars["VERGE_SOURCE_DIR"] = context.source_dir;
+  const std::string data_dir = context.data_dir.empty() ? DataDir() : context.data_dir;
+  vars["VERGE_DATA_DIR"] = data_dir;
 
   config.name = GetString(root, "name", path, vars, fs::path(path).stem().string());
   config.stop_timeout_s = GetNumber(root, "stop_timeout_s", path, 5.0, 0.0, 600.0);
@@ -274,7 +277,8 @@ LaunchConfig ParseLaunchConfig(const YAML::Node& root, const std::string& path, 
     }
     if (profile) {
       proc.qos_profile = *profile;
-      const std::string qos_dir = dir ? proc.qos_dir : (context.source_dir.empty() ? "" : context.source_dir + "/deploy/qos");
+      // Without qos.dir the process takes QosDir()'s default: the data folder's qos/.
+      const std::string qos_dir = dir ? proc.qos_dir : data_dir + "/qos";
       if (!qos_dir.empty()) {
         const std::string xml = qos_dir + "/" + proc.qos_profile + ".xml";
         if (!fs::exists(xml)) throw InputError(where + ": qos: profile", "'" + xml + "' does not exist");

@@ -16,7 +16,7 @@
 //
 // Every string of `command`, `args`, `environment`, `config`, `qos` and
 // `working_dir` may use ${NAME}: the launcher's variables (VERGE_LAUNCH_DIR,
-// VERGE_BIN_DIR, VERGE_SOURCE_DIR, VERGE_PROCESS), the variables it gives the
+// VERGE_BIN_DIR, VERGE_DATA_DIR, VERGE_SOURCE_DIR, VERGE_PROCESS), the variables it gives the
 // process (VERGE_QOS_PROFILE, VERGE_QOS_DIR, VERGE_DDS_DOMAIN, VERGE_CONFIG),
 // the launch file's `environment` and the launcher's own environment. `$$` is
 // a literal `$`. An unknown name is an error naming the file and the key.
@@ -66,10 +66,14 @@ struct LaunchConfig {
 };
 
 // Context of the expansion: folder of the verge_launch executable (for
-// ${VERGE_BIN_DIR}) and the launcher's environment.
+// ${VERGE_BIN_DIR}), the data folder (${VERGE_DATA_DIR}; empty: DataDir() of
+// common/data_dir.h, where a profile without qos.dir is looked for in qos/),
+// the source tree (${VERGE_SOURCE_DIR}, kept for older launch files; a build
+// tree's) and the launcher's environment.
 struct LoadContext {
   std::string bin_dir;
   std::string source_dir;
+  std::string data_dir;
   std::map<std::string, std::string> environment;  // empty: the process's own environ
 };
 

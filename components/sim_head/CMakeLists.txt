@@ -7,4 +7,3 @@ target_include_directories(verge_sim_head_app PUBLIC ${PROJECT_SOURCE_DIR}/src $
 target_link_libraries(verge_sim_head_app PUBLIC verge_rig verge_sim verge_can verge_dds verge_common)
 add_executable(sim_head main.cpp)
 target_link_libraries(sim_head PRIVATE verge_sim_head_app CLI11::CLI11)
-target_compile_definitions(sim_head PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

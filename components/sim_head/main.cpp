@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   using namespace verge;
   component::BlockProcessSignals();
   CLI::App app{"sim_head: the simulated stereo head (CiA 402 drives on CAN, StereoFrame over DDS)"};
-  std::string config_path = std::string(VERGE_SOURCE_DIR) + "/deploy/config/sim_head.yaml";
+  std::string config_path = DataPath("config/sim_head.yaml");
   std::optional<std::string> bus, scene, scenario, log_level;
   std::optional<double> time_scale, change_every, frame_rate;
   std::optional<int> domain;

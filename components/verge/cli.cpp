@@ -1,9 +1,11 @@
 #include "cli.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <stdexcept>
 
+#include "common/data_dir.h"
 #include "common/error.h"
 
 namespace verge::cli {
@@ -11,6 +13,15 @@ namespace {
 std::multimap<std::string, RegisterFn>& Registry() {
   static std::multimap<std::string, RegisterFn> registry;
   return registry;
+}
+
+// tools/plots/<script>: $VERGE_SOURCE_DIR's when set, else the installed
+// copy in the data folder (share/verge/plots), else the source tree's.
+std::string PlotScriptPath(const std::string& script) {
+  const std::string installed = DataPath("plots/" + script);
+  const char* env = std::getenv("VERGE_SOURCE_DIR");
+  if (!(env && *env) && std::filesystem::exists(installed)) return installed;
+  return SourceDir() + "/tools/plots/" + script;
 }
 
 std::string ShellQuote(const std::string& s) {
@@ -54,7 +65,7 @@ std::string SourceDir() {
 void RunPlotScript(const std::string& script, const std::vector<std::string>& args) {
   std::string python = "/usr/bin/python3";
   if (const char* env = std::getenv("VERGE_PYTHON"); env && *env) python = env;
-  std::string cmd = ShellQuote(python) + " " + ShellQuote(SourceDir() + "/tools/plots/" + script);
+  std::string cmd = ShellQuote(python) + " " + ShellQuote(PlotScriptPath(script));
   for (const auto& a : args) cmd += " " + ShellQuote(a);
   const int rc = std::system(cmd.c_str());
   if (rc != 0) throw std::runtime_error("plot script " + script + " failed (status " + std::to_string(rc) + ")");

@@ -30,6 +30,7 @@
 #include "can/memory_bus.h"
 #include "cli.h"
 #include "common/clock.h"
+#include "common/data_dir.h"
 #include "common/error.h"
 
 namespace {
@@ -331,7 +332,7 @@ verge::cli::Registrar reg("can", [](CLI::App& app) {
   // emulate
   {
     static Common c;
-    static std::string axes_dir = cli::SourceDir() + "/deploy/axes";
+    static std::string axes_dir = DataPath("axes");
     static double duration_s = 0;
     auto* cmd = can->add_subcommand("emulate", "Run one CiA 402 drive emulator per axis file on the bus");
     AddCommon(cmd, c);

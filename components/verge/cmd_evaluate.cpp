@@ -12,6 +12,7 @@
 #include "cli.h"
 #include "common/atomic_file.h"
 #include "common/clock.h"
+#include "common/data_dir.h"
 #include "common/error.h"
 #include "common/log.h"
 #include "learning/qtable_file.h"
@@ -31,7 +32,7 @@ std::string DefaultScenarioPath();
 namespace {
 
 // Hand calibration is made on a well-textured scene, as on a lab bench.
-std::string CalibrationScenarioPath() { return SourceDir() + "/deploy/scenarios/textured.yaml"; }
+std::string CalibrationScenarioPath() { return DataPath("scenarios/textured.yaml"); }
 
 RigConfig DefaultRig(uint64_t seed) {
   RigConfig rc;

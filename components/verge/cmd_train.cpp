@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli.h"
+#include "common/data_dir.h"
 #include "common/error.h"
 #include "learning/qtable_file.h"
 #include "progress.h"
@@ -16,7 +17,7 @@
 
 namespace verge::cli {
 
-std::string DefaultScenarioPath() { return SourceDir() + "/deploy/scenarios/default.yaml"; }
+std::string DefaultScenarioPath() { return DataPath("scenarios/default.yaml"); }
 
 namespace {
 

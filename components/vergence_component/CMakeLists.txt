@@ -11,4 +11,3 @@ target_link_libraries(verge_component PUBLIC verge_rig verge_vergence verge_lear
 verge_register_library(verge_component)
 add_executable(vergence_component main.cpp)
 target_link_libraries(vergence_component PRIVATE verge_component CLI11::CLI11)
-target_compile_definitions(vergence_component PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   using namespace verge;
   component::BlockProcessSignals();
   CLI::App app{"vergence_component: executes granted budgets of vergence cycles and publishes its profiles"};
-  std::string config_path = std::string(VERGE_SOURCE_DIR) + "/deploy/config/vergence_component.yaml";
+  std::string config_path = DataPath("config/vergence_component.yaml");
   std::optional<std::string> task, bus, qtable, profiles, camera, log_level, train_out, train_scenario, train_actions;
   std::vector<std::string> axes;
   std::optional<double> time_scale;

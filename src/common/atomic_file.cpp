@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/data_dir.h"
 #include "common/error.h"
 
 namespace verge {
@@ -64,7 +65,7 @@ void WriteFileAtomic(const std::string& path, std::string_view bytes) {
 
 std::string ReadFile(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file" + MissingDataFileNote(path));
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot be opened for reading");

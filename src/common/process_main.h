@@ -15,6 +15,7 @@
 #include <iostream>
 #include <string_view>
 
+#include "common/data_dir.h"  // DataPath() for the default --config of each process
 #include "common/error.h"
 
 namespace verge {

@@ -3,6 +3,5 @@
 add_library(verge_dds participant.cpp validate.cpp grant_tracker.cpp convert.cpp endpoint.cpp clock_skew.cpp)
 target_include_directories(verge_dds PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(verge_dds PUBLIC verge_idl verge_common verge_profiles fastrtps fastcdr)
-# Where the QoS XML lives when VERGE_QOS_DIR is not set: the source tree.
-target_compile_definitions(verge_dds PRIVATE VERGE_QOS_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/deploy/qos")
+# The QoS XML when VERGE_QOS_DIR is not set: DataPath("qos") (common/data_dir.h).
 verge_register_library(verge_dds)

@@ -11,12 +11,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/data_dir.h"
 #include "common/error.h"
 #include "common/log.h"
-
-#ifndef VERGE_QOS_DIR_DEFAULT
-#define VERGE_QOS_DIR_DEFAULT "deploy/qos"
-#endif
 
 namespace verge::dds {
 namespace {
@@ -47,7 +44,7 @@ std::string GuidPrefixString(const eprosima::fastrtps::rtps::GuidPrefix_t& prefi
 
 std::string QosDir() {
   if (const char* env = std::getenv("VERGE_QOS_DIR"); env && *env) return env;
-  return VERGE_QOS_DIR_DEFAULT;
+  return RequireDataPath("qos");  // the data folder's qos/ (common/data_dir.h)
 }
 
 int DomainIdFromEnvironment(int fallback) {

@@ -3,5 +3,4 @@
 file(GLOB _rig_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(verge_rig ${_rig_srcs})
 target_link_libraries(verge_rig PUBLIC verge_sim verge_can verge_vision verge_vergence verge_learning verge_profiles verge_common)
-target_compile_definitions(verge_rig PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 verge_register_library(verge_rig)

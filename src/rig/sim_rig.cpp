@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/data_dir.h"
 #include "common/log.h"
 #include "sim/drive_model.h"
 
@@ -30,7 +31,7 @@ void PlaceTarget(Scene& scene, double d0, double d, double t_s, double ax_deg = 
 }  // namespace
 
 can::AxisConfig DefaultRigAxis() {
-  const std::string file = std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml";
+  const std::string file = DataPath("axes/vergence.yaml");
   can::AxisConfig axis;
   if (std::filesystem::exists(file)) {
     axis = can::LoadAxisConfig(file);

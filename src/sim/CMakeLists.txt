@@ -12,6 +12,8 @@ if(_sim_srcs)
   verge_register_library(verge_sim)
 endif()
 if(TARGET verge_sim)
-  # DefaultTextureDir(): <source>/build/data/textures unless VERGE_TEXTURE_DIR is set.
-  target_compile_definitions(verge_sim PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # DefaultTextureDir(): $VERGE_TEXTURE_DIR, else DataPath("textures") when it
+  # exists (an installed tree), else the build tree's copy (tools/fetch_textures.sh).
+  set_property(SOURCE scene.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+               VERGE_BUILD_TEXTURE_DIR="${PROJECT_BINARY_DIR}/data/textures")
 endif()

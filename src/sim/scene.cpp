@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "common/atomic_file.h"
+#include "common/data_dir.h"
 #include "common/error.h"
 #include "common/yaml_util.h"
 #include "sim/depth_scene.h"
@@ -139,10 +140,14 @@ const char* ToString(NoiseClass c) {
   return "unknown";
 }
 
+// $VERGE_TEXTURE_DIR; else the data folder's textures/ (an installed tree:
+// share/verge/textures, copied from the build's data/textures); else the
+// build tree's copy (tools/fetch_textures.sh <build>/data/textures).
 std::string DefaultTextureDir() {
   if (const char* env = std::getenv("VERGE_TEXTURE_DIR"); env && *env) return env;
-#ifdef VERGE_SOURCE_DIR
-  return std::string(VERGE_SOURCE_DIR) + "/build/data/textures";
+  if (std::string installed = DataPath("textures"); std::filesystem::is_directory(installed)) return installed;
+#ifdef VERGE_BUILD_TEXTURE_DIR
+  return VERGE_BUILD_TEXTURE_DIR;
 #else
   return "build/data/textures";
 #endif

@@ -1,1 +1,1 @@
-verge_add_test(test_common SOURCES test_event_loop.cpp test_atomic_file.cpp test_yaml_util.cpp LIBS verge_common)
+verge_add_test(test_common SOURCES test_event_loop.cpp test_atomic_file.cpp test_yaml_util.cpp test_data_dir.cpp LIBS verge_common)

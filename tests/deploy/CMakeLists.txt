@@ -51,3 +51,16 @@ if(VERGE_WITH_DDS)
   set_tests_properties(test_clock_skew_warning PROPERTIES TIMEOUT 60 LABELS "deploy;dds"
                        ENVIRONMENT SKIP_DEFAULT_XML_FILE=1)
 endif()
+
+if(VERGE_WITH_DDS)
+  # The installed tree without the source tree (cmake --install, relocated,
+  # the source hidden by a tmpfs in a private mount namespace: a short train
+  # and the demo launch) and the .deb's dependencies (cpack -G DEB). About 60 s.
+  math(EXPR _install_launch_budget "100 * ${VERGE_TEST_TIME_FACTOR}")  # the demo launch's bound (s)
+  math(EXPR _install_timeout "240 * ${VERGE_TEST_TIME_FACTOR}")
+  add_test(NAME test_install
+           COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                   ${_install_launch_budget})
+  set_tests_properties(test_install PROPERTIES TIMEOUT ${_install_timeout} LABELS "deploy;install;dds" SKIP_RETURN_CODE 77
+                       ENVIRONMENT SKIP_DEFAULT_XML_FILE=1)
+endif()
