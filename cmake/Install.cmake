@@ -39,9 +39,11 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR
 # are made at install time for the prefix in use then (`--prefix`, or /usr
 # in the .deb): cmake/InstallUnits.cmake.
 file(GLOB _unit_templates CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/deploy/systemd/*.in)
+file(GLOB _unit_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/deploy/systemd/*.service
+                                        ${PROJECT_SOURCE_DIR}/deploy/systemd/*.target)
 install(CODE "
   set(VERGE_UNIT_TEMPLATES \"${_unit_templates}\")
-  set(VERGE_UNIT_FILES \"${PROJECT_SOURCE_DIR}/deploy/systemd/verge.target\")
+  set(VERGE_UNIT_FILES \"${_unit_files}\")
   set(VERGE_UNIT_WORK_DIR \"${PROJECT_BINARY_DIR}/install_units\")
   set(VERGE_REL_BINDIR \"${CMAKE_INSTALL_BINDIR}\")
   set(VERGE_REL_DATADIR \"${VERGE_INSTALL_DATADIR}\")")

@@ -11,12 +11,12 @@ set(CPACK_PACKAGE_CONTACT "verge maintainers <verge@localhost>")
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "verge maintainers <verge@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "learned, time-constrained binocular vergence served to a real-time scheduler over Fast DDS")
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
- A stereo head's vergence learned by reinforcement (Q-learning on a simulated
- rig), served as an anytime task to a scheduler that allocates processing
- cycles by performance profiles; CANopen (CiA 402) drives over SocketCAN or
- CAN over UDP, a simulated stereo head, a launcher and systemd units.
- Data (QoS, configuration, axes, scenarios, launch files) in /usr/share/verge.")
+# The extended description; CPack puts the summary above it and indents it.
+string(CONCAT CPACK_DEBIAN_PACKAGE_DESCRIPTION
+    "A stereo head's vergence learned by reinforcement (Q-learning on a simulated rig), served as an anytime "
+    "task to a scheduler that allocates processing cycles by performance profiles; CANopen (CiA 402) drives "
+    "over SocketCAN or CAN over UDP, a simulated stereo head, a launcher and systemd units. Data (QoS, "
+    "configuration, axes, scenarios, launch files) in /usr/share/verge.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
