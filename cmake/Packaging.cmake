@@ -18,6 +18,10 @@ string(CONCAT CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "over SocketCAN or CAN over UDP, a simulated stereo head, a launcher and systemd units. Data (QoS, "
     "configuration, axes, scenarios, launch files) in /usr/share/verge.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+# Install with DESTDIR and prefix /usr (not into a staging prefix), so that
+# the systemd units made at install time name /usr/bin (cmake/InstallUnits.cmake).
+set(CPACK_SET_DESTDIR ON)
+set(CPACK_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)

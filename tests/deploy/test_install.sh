@@ -18,10 +18,10 @@
 set -euo pipefail
 
 if [ "${1:-}" = --inside ]; then
-  # Runs with the source tree hidden. Args: --inside SOURCE_DIR PREFIX WORK PORT BUDGET_S
-  src=$2 prefix=$3 work=$4 port=$5 budget=$6
+  # Runs with the source tree hidden. Args: --inside SOURCE_DIR BINARY_DIR PREFIX WORK PORT BUDGET_S
+  src=$2 bin=$3 prefix=$4 work=$5 port=$6 budget=$7
   fail() { echo "FAIL (installed tree, source hidden): $*"; tail -40 "$work/out/launch.log" 2>/dev/null || true; exit 1; }
-  [ ! -e "$src/deploy" ] && [ ! -e "$src/build" ] || fail "$src is still visible"
+  [ ! -e "$src/deploy" ] && [ ! -e "$bin/bin" ] || fail "$src or $bin is still visible"
   unset VERGE_DATA_DIR VERGE_QOS_DIR VERGE_QOS_PROFILE VERGE_SOURCE_DIR VERGE_TEXTURE_DIR
   export SKIP_DEFAULT_XML_FILE=1
   # A missing data folder: exit 2, the path tried and how to set VERGE_DATA_DIR.
@@ -109,8 +109,13 @@ port=$((36000 + 3 * ($$ % 9000)))
 if ! unshare -m true 2>/dev/null; then skip "unshare -m is refused here (no mount namespace): cannot hide $src"; fi
 if ! unshare -m sh -c "mount -t tmpfs tmpfs '$src'" 2>/dev/null; then skip "mount in a private namespace is refused: cannot hide $src"; fi
 # Private propagation (unshare's default): the tmpfs is never seen outside.
-unshare -m --propagation private bash -c 'mount -t tmpfs -o size=1m tmpfs "$1" && shift && exec bash "$@"' \
-  _ "$src" "$work/inside.sh" --inside "$src" "$prefix" "$work" "$port" "$budget" || fail "the installed tree without the source tree"
+# The build tree too, when it is not inside the source tree.
+hide=$src
+case "$(cd "$bin" && pwd -P)/" in "$(cd "$src" && pwd -P)"/*) ;; *) hide=$bin ;; esac
+unshare -m --propagation private bash -c \
+  'mount -t tmpfs -o size=1m tmpfs "$1" && { [ "$2" = "$1" ] || mount -t tmpfs -o size=1m tmpfs "$2"; } && shift 2 && exec bash "$@"' \
+  _ "$src" "$hide" "$work/inside.sh" --inside "$src" "$bin" "$prefix" "$work" "$port" "$budget" \
+  || fail "the installed tree without the source tree"
 
 # -- 3. the Debian package ----------------------------------------------------------------
 command -v dpkg-shlibdeps >/dev/null || skip "dpkg-shlibdeps missing (package dpkg-dev)"
