@@ -130,10 +130,13 @@ grep -q "^ Package: verge$" "$work/info.txt" || fail "package name"
 depends=$(sed -n 's/^ Depends: //p' "$work/info.txt")
 [ -n "$depends" ] || fail "no Depends (dpkg-shlibdeps did not run)"
 names=$(echo "$depends" | tr ',|' '\n\n' | sed -E 's/\(.*\)//; s/[[:space:]]//g' | grep -v '^$' | sort -u)
+# A dependency dpkg-shlibdeps found is a package that owns one of the linked
+# libraries, or a name such a package provides (libspdlog1.10 provides libspdlog1.10-fmt9).
+provided=$(dpkg-query -W -f='${db:Status-Abbrev} ${Provides}\n' | awk '$1 == "ii" { $1 = ""; print }' \
+           | tr ',' '\n' | sed -E 's/\(.*\)//; s/[[:space:]]//g' | sort -u)
 for n in $names; do
-  # A dependency dpkg-shlibdeps found is a package that owns one of the linked libraries.
-  dpkg-query -W -f='${Status}' "$n" 2>/dev/null | grep -q "install ok installed" \
-    || fail "Depends names '$n', which is not an installed Debian package"
+  if dpkg-query -W -f='${Status}' "$n" 2>/dev/null | grep -q "install ok installed"; then continue; fi
+  echo "$provided" | grep -qx -- "$n" || fail "Depends names '$n', which no installed Debian package is or provides"
 done
 echo "$names" | grep -q '^libfastrtps' || fail "Depends lacks Fast DDS: $depends"
 echo "$names" | grep -q '^libc6$' || fail "Depends lacks libc6: $depends"
@@ -142,6 +145,11 @@ for r in openssl fastdds-tools; do
 done
 dpkg-deb --fsys-tarfile "$deb" | tar -xO ./usr/lib/systemd/system/verge-scheduler.service >"$work/unit.txt"
 grep -q "^ExecStart=/usr/bin/scheduler " "$work/unit.txt" || fail "packaged unit: $(grep Exec "$work/unit.txt")"
-dpkg-deb -c "$deb" | grep -q " ./usr/share/verge/config/vergence_component.yaml$" || fail "package lacks share/verge"
+dpkg-deb -c "$deb" >"$work/contents.txt"
+for f in ./usr/bin/verge_launch ./usr/share/verge/config/vergence_component.yaml ./usr/share/verge/qos/loopback.xml \
+         ./usr/lib/systemd/system/verge.target; do
+  grep -q " $f$" "$work/contents.txt" || fail "the package lacks $f"
+done
+grep "^ExecStart" "$work/unit.txt"
 echo "package $(basename "$deb"): $(echo "$names" | wc -l) dependencies, all Debian packages"
 echo "PASS"
