@@ -265,6 +265,30 @@ TEST(Launch, TheProjectsLaunchFilesAreValid) {
   EXPECT_GE(files, 1);
 }
 
+// ${VERGE_DATA_DIR} is the data folder (common/data_dir.h; here given), and a
+// QoS profile without qos.dir is looked for in its qos/, where the processes' default is.
+TEST(LaunchConfig, DataFolderVariableAndDefaultQosFolder) {
+  ScratchDir data("data");
+  data.Write("qos/mine.xml", "<dds/>\n");
+  LoadContext context;
+  context.data_dir = data.path();
+  context.environment = {{"PATH", "/usr/bin:/bin"}};
+  const auto parse = [&](const std::string& profile) {
+    const std::string yaml = "processes:\n  - name: a\n    command: sh\n    args: ['${VERGE_DATA_DIR}/config/a.yaml']\n"
+                             "    qos: {profile: " + profile + "}\n";
+    return ParseLaunchConfig(YAML::Load(yaml), "t.yaml", data.path(), context);
+  };
+  const LaunchConfig config = parse("mine");
+  ASSERT_EQ(config.processes.size(), 1u);
+  EXPECT_EQ(config.processes[0].args.at(0), data.path() + "/config/a.yaml");
+  try {
+    parse("loopback");
+    ADD_FAILURE() << "a profile missing from the data folder's qos/ was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(data.path() + "/qos/loopback.xml' does not exist"), std::string::npos) << e.what();
+  }
+}
+
 TEST(LaunchConfig, ExpandsVariablesAndRejectsUnknownOnes) {
   const std::map<std::string, std::string> vars{{"A", "x"}, {"B", "y"}};
   EXPECT_EQ(Expand("${A}/${B}-$$-$1", vars, "w"), "x/y-$-$1");
