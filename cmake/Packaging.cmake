@@ -13,10 +13,12 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
     "learned, time-constrained binocular vergence served to a real-time scheduler over Fast DDS")
 # The extended description; CPack puts the summary above it and indents it.
 string(CONCAT CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "A stereo head's vergence learned by reinforcement (Q-learning on a simulated rig), served as an anytime "
-    "task to a scheduler that allocates processing cycles by performance profiles; CANopen (CiA 402) drives "
-    "over SocketCAN or CAN over UDP, a simulated stereo head, a launcher and systemd units. Data (QoS, "
-    "configuration, axes, scenarios, launch files) in /usr/share/verge.")
+    "A stereo head's vergence learned by reinforcement (Q-learning on a\n"
+    "simulated rig), served as an anytime task to a scheduler that allocates\n"
+    "processing cycles by performance profiles; CANopen (CiA 402) drives over\n"
+    "SocketCAN or CAN over UDP, a simulated stereo head, a launcher and\n"
+    "systemd units. Data (QoS, configuration, axes, scenarios, launch files)\n"
+    "in /usr/share/verge.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 # Install with DESTDIR and prefix /usr (not into a staging prefix), so that
 # the systemd units made at install time name /usr/bin (cmake/InstallUnits.cmake).
@@ -26,6 +28,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_STRIP_FILES ON)  # as Debian ships executables
 # openssl: security/make_certs.sh; fastdds-tools: the discovery server unit
 # (fastdds discovery); python3-matplotlib/numpy: `verge` report figures (plots/).
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "openssl, fastdds-tools, python3, python3-matplotlib, python3-numpy")

@@ -55,7 +55,7 @@ endif()
 if(VERGE_WITH_DDS)
   # The installed tree without the source tree (cmake --install, relocated,
   # the source hidden by a tmpfs in a private mount namespace: a short train
-  # and the demo launch) and the .deb's dependencies (cpack -G DEB). About 60 s.
+  # and the demo launch) and the .deb's dependencies (cpack -G DEB). About 70 s.
   math(EXPR _install_launch_budget "100 * ${VERGE_TEST_TIME_FACTOR}")  # the demo launch's bound (s)
   math(EXPR _install_timeout "240 * ${VERGE_TEST_TIME_FACTOR}")
   add_test(NAME test_install
