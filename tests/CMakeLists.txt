@@ -35,7 +35,7 @@ endfunction()
 file(GLOB _test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${_test_dirs})
   get_filename_component(_name ${dir} NAME)
-  if(_name STREQUAL "dds" AND NOT VERGE_WITH_DDS)
+  if((_name STREQUAL "dds" OR _name STREQUAL "interop") AND NOT VERGE_WITH_DDS)
     continue()
   endif()
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT _name STREQUAL "bench")
@@ -46,3 +46,8 @@ endforeach()
 if(VERGE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# docs/architecture.dot (and so docs/ARCHITECTURE.md's picture) is the build's
+# current dependency graph (tools/architecture.py --check).
+add_test(NAME architecture_graph COMMAND ${VERGE_PYTHON} ${PROJECT_SOURCE_DIR}/tools/architecture.py --check)
+set_tests_properties(architecture_graph PROPERTIES LABELS docs TIMEOUT 180)

@@ -21,6 +21,7 @@ PACKAGES=(
   python3 python3-matplotlib python3-numpy python3-yaml
   qemu-system-x86 busybox-static cpio kmod openssl iproute2 can-utils
   dpkg-dev file
+  cyclonedds-dev cyclonedds-tools libcycloneddsidl0
 )
 
 missing=()

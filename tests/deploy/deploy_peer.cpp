@@ -11,10 +11,15 @@
 //   deploy_peer --role scheduler --task vergence [--period 0.2]
 //       publishes a grant for the task every period, reads outcomes, reports
 //       peers and the liveliness of the outcome writers.
-//   deploy_peer --role task --task vergence
-//       publishes its profile, answers every grant for it with an outcome.
-//   deploy_peer --role intruder --task vergence
-//       tries to publish grants for the task and a profile of its own.
+//   deploy_peer --role task --task vergence [--switch-partition P]
+//       publishes its profile, answers every grant for it with an outcome;
+//       --switch-partition: after 1 s moves its publisher into partition P
+//       (run time, Publisher::set_qos) and publishes the profile again as
+//       task "<task>-in-P" (docs/DEPLOY.md, "Partitions").
+//   deploy_peer --role intruder --task vergence [--forge-profile-task vergence]
+//       tries to publish grants for the task and a profile of its own
+//       (task intruder-$VERGE_PROCESS), or forged profiles of the named task
+//       (policy "specialised", success 0.999 at every budget).
 //   deploy_peer --role listen
 //       reports every grant, profile and outcome it receives.
 //   --clock-offset S: every timestamp written is S seconds off (clock skew tests).
@@ -45,6 +50,7 @@ std::atomic<bool> g_stop{false};
 std::mutex g_print_mutex;
 // Grants of intruders carry this epoch, so that a listener can tell them apart.
 constexpr uint64_t kIntruderEpoch = 42;
+std::string g_switch_partition;  // --switch-partition
 
 template <class... Args>
 void Event(const char* format, Args... args) {
@@ -141,6 +147,26 @@ int RunScheduler(Participant& participant, const std::string& task, double perio
   return 0;
 }
 
+// After a second, moves the participant's publisher (and so its writers)
+// into partition g_switch_partition at run time and publishes the profile
+// again as task "<task>-in-<partition>" (does access control see the move?).
+template <class ProfileWriter>
+void SwitchPartition(Participant& participant, ProfileWriter& profiles, const std::string& task) {
+  SleepUntilStopped(verge::UnixTimeNow() + 1.0);
+  auto* publisher = participant.core()->publisher();
+  fdds::PublisherQos qos = publisher->get_qos();
+  qos.partition().clear();
+  qos.partition().push_back(g_switch_partition.c_str());
+  const auto rc = publisher->set_qos(qos);
+  Event("event=partition_switched partition=%s rc=%d", g_switch_partition.c_str(), static_cast<int>(rc()));
+  SleepUntilStopped(verge::UnixTimeNow() + 1.0);
+  const std::string moved = task + "-in-" + g_switch_partition;
+  for (int i = 0; i < 5 && !g_stop; ++i) {
+    if (profiles.Write(MakeProfile(moved))) Event("event=profile_sent task=%s", moved.c_str());
+    SleepUntilStopped(verge::UnixTimeNow() + 0.2);
+  }
+}
+
 int RunTask(Participant& participant, const std::string& task, double end_s) {
   WatchPeers(participant);
   Writer<msg::PerformanceProfile> profiles(participant);
@@ -162,6 +188,7 @@ int RunTask(Participant& participant, const std::string& task, double end_s) {
       }});
   if (!profiles.Write(MakeProfile(task))) return 1;
   Event("event=profile_sent task=%s", task.c_str());
+  if (!g_switch_partition.empty()) SwitchPartition(participant, profiles, task);
   SleepUntilStopped(end_s);
   return 0;
 }
@@ -177,15 +204,29 @@ std::unique_ptr<Endpoint> TryCreate(const char* kind, const char* topic, Partici
   }
 }
 
-int RunIntruder(Participant& participant, const std::string& task, double end_s) {
+// A forged profile that overclaims: success 0.999 at every budget (the
+// frame log's curve 0.999000/0.999000/..., r(K) 0.9990 in `verge record`).
+msg::PerformanceProfile MakeForgedProfile(const std::string& task) {
+  msg::PerformanceProfile p = MakeProfile(task);
+  for (auto& b : p.budgets()) {
+    b.success_rate(0.999);
+    b.success_ci_low(0.99);
+    b.success_ci_high(1.0);
+  }
+  return p;
+}
+
+int RunIntruder(Participant& participant, const std::string& task, const std::string& forge_profile_task,
+                double end_s) {
   auto grants = TryCreate<Writer<msg::CycleGrant>>("writer", "cycle_grant", participant);
   auto profiles = TryCreate<Writer<msg::PerformanceProfile>>("writer", "performance_profile", participant);
-  const std::string own = "intruder-" + EnvOr("VERGE_PROCESS", "x");
+  const std::string own =
+      forge_profile_task.empty() ? "intruder-" + EnvOr("VERGE_PROCESS", "x") : forge_profile_task;
   uint64_t seq = 0;
   while (!g_stop && verge::UnixTimeNow() < end_s) {
     ++seq;
     const bool g = grants && grants->Write(MakeGrant(task, kIntruderEpoch, seq));
-    const bool p = profiles && profiles->Write(MakeProfile(own));
+    const bool p = profiles && profiles->Write(forge_profile_task.empty() ? MakeProfile(own) : MakeForgedProfile(own));
     Event("event=intrusion seq=%llu grant_written=%d profile_written=%d grant_readers=%d profile_readers=%d",
           static_cast<unsigned long long>(seq), g ? 1 : 0, p ? 1 : 0, grants ? grants->matched_readers() : 0,
           profiles ? profiles->matched_readers() : 0);
@@ -220,12 +261,15 @@ int RunListener(Participant& participant, double end_s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"deploy_peer: stand-in scheduler / task / intruder / listener for the deployment tests"};
-  std::string role, task = "vergence", name, profile;
+  std::string role, task = "vergence", name, profile, forge_profile_task;
   double period_s = 0.2, duration_s = 30;
   int domain = -1;
   app.add_option("--role", role, "scheduler, task, intruder or listen")
       ->required()->check(CLI::IsMember({"scheduler", "task", "intruder", "listen"}));
   app.add_option("--task", task, "task name the grants are for");
+  app.add_option("--forge-profile-task", forge_profile_task, "intruder: forge profiles of this task (default: its own)");
+  app.add_option("--switch-partition", g_switch_partition,
+                 "task: move the publisher into this partition after 1 s and publish again");
   app.add_option("--name", name, "participant name (default: $VERGE_PROCESS, else the role)");
   app.add_option("--profile", profile, "participant QoS profile (default: $VERGE_QOS_PROFILE, else loopback)");
   app.add_option("--domain", domain, "DDS domain (default: $VERGE_DDS_DOMAIN, else 0)")->check(CLI::Range(0, 232));
@@ -260,7 +304,7 @@ int main(int argc, char** argv) {
     int rc = 0;
     if (role == "scheduler") rc = RunScheduler(*participant, task, period_s, end_s);
     if (role == "task") rc = RunTask(*participant, task, end_s);
-    if (role == "intruder") rc = RunIntruder(*participant, task, end_s);
+    if (role == "intruder") rc = RunIntruder(*participant, task, forge_profile_task, end_s);
     if (role == "listen") rc = RunListener(*participant, end_s);
     Event("event=stopped role=%s", role.c_str());
     return rc;
