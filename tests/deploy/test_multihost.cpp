@@ -11,8 +11,8 @@
 // Each: the scheduler serves both tasks (its frame CSV: cycles granted and
 // outcomes realised for `vergence` and `watch`); the task host's link is cut
 // and the scheduler notices within the field lease while the head is still
-// served; the link comes back and the task is rediscovered (and, with the
-// discovery server, served again: see step 3); the component's
+// served; the link comes back and the task is rediscovered and served
+// again (see step 3); the component's
 // "grant timing" lines give grant received -> first set-point (p50, p99;
 // docs/BENCHMARKS.md, "Field profile across namespaces").
 // Without `ip netns` (not root, no iproute2, no bridge) the test skips with
@@ -352,12 +352,10 @@ TEST_P(Multihost, ServeBothTasksNoticeALinkCutAndRediscoverTheTask) {
   EXPECT_EQ(Served(Frames(csv()), "watch", cut_frame + 2), 0) << "served while cut off\n" << Output();
 
   // 3. Restore it: the task is rediscovered (the scheduler's grant writer
-  // matches its reader again) and, with the discovery server, served again.
-  // With initial peers both sides have dropped each other by then, and the
-  // scheduler does not serve the task again: it hears nothing from the task's
-  // writers (no profile, no liveliness) after the rematch, and the task writes
-  // nothing new until granted. A defect of the processes (docs/DEPLOY.md,
-  // "Multi-host"), not asserted away here: only the rediscovery is checked.
+  // matches its reader again) and served again, in both variants. With
+  // initial peers both sides have dropped each other by then; the task writes
+  // its profile and request again when a grant writer matches (a durable
+  // sample already written is not delivered twice to the same reader).
   const uint64_t up_frame = LastFrame(Frames(csv()));
   const size_t up_log = launch_->output().size();
   const auto up_at = std::chrono::steady_clock::now();
@@ -366,11 +364,8 @@ TEST_P(Multihost, ServeBothTasksNoticeALinkCutAndRediscoverTheTask) {
     return launch_->output().find("grant reader matched task=watch", up_log) != std::string::npos;
   }, 10.0)) << Output();
   const double rejoin_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - up_at).count();
-  double resume_s = -1;
-  if (GetParam()) {
-    ASSERT_TRUE(WaitUntil([&] { return Served(Frames(csv()), "watch", up_frame + 1) >= 2; }, 20.0)) << Output();
-    resume_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - up_at).count();
-  }
+  ASSERT_TRUE(WaitUntil([&] { return Served(Frames(csv()), "watch", up_frame + 1) >= 2; }, 20.0)) << Output();
+  const double resume_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - up_at).count();
 
   // 4. The grant timings of the vergence component.
   const int wanted = WantedGrants();
