@@ -1,5 +1,5 @@
 # verge_scheduler: allocation policies, utility, calibration, the DDS-free
-# scheduler core, synthetic anytime tasks and policy experiments (issue 7).
+# scheduler core, synthetic anytime tasks and policy experiments.
 # The scheduler knows performance profiles (verge_profiles), never Q-tables.
 file(GLOB _sched_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(_sched_srcs)

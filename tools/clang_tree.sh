@@ -1,5 +1,5 @@
-# Sourced by tools/sanitize.sh and tools/fuzz.sh: the one clang sanitizer tree
-# (issue 9). Installs Debian bookworm's clang-14 and libclang-rt-14-dev when
+# Sourced by tools/sanitize.sh and tools/fuzz.sh: the one clang sanitizer tree.
+# Installs Debian bookworm's clang-14 and libclang-rt-14-dev when
 # missing, then configures $BUILD_DIR (default build-fuzz/) with clang 14 and
 # -DVERGE_FUZZ=ON: every library and test compiled with
 # -fsanitize=fuzzer-no-link,address,undefined, linked with ASan + UBSan; the

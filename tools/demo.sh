@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job (issue 8) on the embedded default, by one command:
+# The main job on the embedded default, by one command:
 #
 #   tools/demo.sh
 #

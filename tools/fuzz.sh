@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# libFuzzer targets of tests/fuzz (issue 9): builds them with clang into
+# libFuzzer targets of tests/fuzz: builds them with clang into
 # build-fuzz/ (-DVERGE_FUZZ=ON: coverage, AddressSanitizer, UBSan) and runs
 # each for a bounded time on a copy of its seed corpus tests/fuzz/corpus/<target>.
 # Fails (status 1) when any target finds a crash, leak, sanitizer report or

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sanitizer builds of the project (issue 9; results in docs/RELIABILITY.md).
+# Sanitizer builds of the project (results in docs/RELIABILITY.md).
 #
 #   tools/sanitize.sh            AddressSanitizer + UBSan: the clang-14 tree of
 #                                tools/clang_tree.sh (build-fuzz/, shared with

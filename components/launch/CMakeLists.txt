@@ -1,4 +1,4 @@
-# verge_launch: the launcher of multi-process deployments (issue 8). The
+# verge_launch: the launcher of multi-process deployments. The
 # configuration and supervision code is a small library so that tests can
 # check the launch file parser directly; it is not a project library (the
 # `verge` tool does not link it).

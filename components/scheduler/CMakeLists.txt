@@ -1,4 +1,4 @@
-# scheduler: the scheduler process (issue 7), SchedulerCore over Fast DDS.
+# scheduler: the scheduler process, SchedulerCore over Fast DDS.
 if(VERGE_WITH_DDS)
   add_executable(scheduler main.cpp scheduler_process.cpp)
   target_include_directories(scheduler PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,4 @@
-# sim_head: the simulated stereo head as a process (issue 6).
+# sim_head: the simulated stereo head as a process.
 if(NOT VERGE_WITH_DDS)
   return()
 endif()

@@ -1,4 +1,4 @@
-# vergence_component: the learned vergence task as a DDS process (issue 6).
+# vergence_component: the learned vergence task as a DDS process.
 # verge_component: the process' parts (DDS camera, grant service, config),
 # shared with the component tests and the benchmark.
 if(NOT VERGE_WITH_DDS)

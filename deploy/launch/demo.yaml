@@ -1,4 +1,4 @@
-# The one-command demo of issue 8 on one host: sim_head, the vergence
+# The one-command demo on one host: sim_head, the vergence
 # component, the scheduler and two anytime tasks as separate processes over
 # DDS (loopback QoS: shared memory and UDP on 127.0.0.1 only), and a recorder.
 # tools/demo.sh runs it (docs/DEMO.md); by hand:

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  Participant profile `field`: a field run across hosts (issue 8). UDP unicast
+  Participant profile `field`: a field run across hosts. UDP unicast
   only, discovery through a Fast DDS discovery server started with
 
       fastdds discovery -i 0 -l <server address> -p 11811

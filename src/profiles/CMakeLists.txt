@@ -1,4 +1,4 @@
-# verge_profiles: evaluation runs and performance profiles (issue 5).
+# verge_profiles: evaluation runs and performance profiles.
 file(GLOB _prof_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(_prof_srcs)
   add_library(verge_profiles ${_prof_srcs})

@@ -1,4 +1,4 @@
-# Multi-process tests of sim_head and vergence_component (issue 6). Each test
+# Multi-process tests of sim_head and vergence_component. Each test
 # case is its own process (gtest_discover_tests): its own DDS domain and UDP
 # ports, children always killed. The Q-table and profiles they serve are
 # trained once by the fixture test components_learn (vergence_component

@@ -1,4 +1,4 @@
-# The demo pipeline of issue 8 in a short form (tools/demo.sh with few frames,
+# The demo pipeline in a short form (tools/demo.sh with few frames,
 # a high time scale and a tiny training): every task gets grants, outcomes come
 # back, the report's PNGs exist, no process is left behind. About 40 s.
 if(VERGE_WITH_DDS)

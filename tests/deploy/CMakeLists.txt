@@ -1,4 +1,4 @@
-# Deployment tests (issue 8): the launcher with small shell processes.
+# Deployment tests: the launcher with small shell processes.
 verge_add_test(test_launch
   SOURCES test_launch.cpp
   LIBS verge_launch_core

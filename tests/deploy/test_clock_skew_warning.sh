@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The run-time clock check at process level (issue 8): a stand-in scheduler
+# The run-time clock check at process level: a stand-in scheduler
 # (deploy_peer) whose clock runs 1 s ahead writes grants; the anytime task's
 # log shows the warning naming the peer, topic, offset and tolerance. With
 # the clocks in agreement, no warning. Args: BINARY_DIR. About 8 s.

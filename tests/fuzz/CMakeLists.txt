@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 9, "bad input"): built only with -DVERGE_FUZZ=ON and
+# libFuzzer targets ("bad input"): built only with -DVERGE_FUZZ=ON and
 # clang (see docs/RELIABILITY.md and tools/fuzz.sh). Nothing here is a ctest
 # test; tools/fuzz.sh runs each target for a bounded time on tests/fuzz/corpus/<target>.
 if(NOT VERGE_FUZZ)

@@ -1,4 +1,4 @@
-# Record and replay (issue 8): verge record --frames records sim_head's
+# Record and replay: verge record --frames records sim_head's
 # StereoFrames, verge replay publishes them again with their timing, and a
 # second recorder receives the same frames. About 15 s.
 if(VERGE_WITH_DDS)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Replay into the vergence component (issue 8): a short run of sim_head's
+# Replay into the vergence component: a short run of sim_head's
 # frames is recorded (verge record --frames, with the CAN monitor log), then
 # the vergence component runs against sim_head's drives with sim_head's
 # frames off (--no-frames): its DDS camera sees only what `verge replay`

@@ -1,4 +1,4 @@
-# Persistence under SIGKILL and bad files (issue 9): runs the real `verge`
+# Persistence under SIGKILL and bad files: runs the real `verge`
 # executable. docs/RELIABILITY.md lists what is tried.
 if(TARGET verge)
   verge_add_test(test_persistence SOURCES test_persistence.cpp LIBS verge_learning verge_profiles verge_common
@@ -22,13 +22,13 @@ if(VERGE_WITH_DDS AND TARGET sim_head AND TARGET vergence_component AND TARGET a
                        LABELS "reliability;multiprocess;dds" FIXTURES_REQUIRED components_learned)
 endif()
 
-# Faults inside a perception-action cycle (issue 9): the real BudgetExecutor,
+# Faults inside a perception-action cycle: the real BudgetExecutor,
 # Cia402Axis, CanOpenMaster and DriveEmulator on the in-memory (and
 # fault-injecting) bus, virtual clock, scripted camera.
 verge_add_test(test_faults_cycle SOURCES test_faults_cycle.cpp LIBS verge_vergence verge_can verge_vision
                LABELS reliability TIMEOUT 120)
 
-# Faults across processes (issue 9): the real sim_head, vergence_component,
+# Faults across processes: the real sim_head, vergence_component,
 # scheduler and anytime_task as children, killed (SIGKILL) mid-grant, and fed
 # garbage by raw DDS participants. Serves the Q-table of the ctest fixture
 # components_learn (tests/components); run alone it trains one if missing.

@@ -1,4 +1,4 @@
-# Multi-process tests of the scheduler (issue 7): the scheduler and anytime
+# Multi-process tests of the scheduler: the scheduler and anytime
 # task executables as child processes, each test on its own DDS domain.
 if(VERGE_WITH_DDS)
   verge_add_test(test_scheduler_process

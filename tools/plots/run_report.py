@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Report of one deployment run (issue 8, tools/demo.sh): PNG figures and a summary.
+"""Report of one deployment run (tools/demo.sh): PNG figures and a summary.
 
 Inputs, written by the C++ processes:
   --frames   the scheduler's frame log (scheduler --csv): one row per frame, the
