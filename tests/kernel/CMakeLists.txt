@@ -24,7 +24,7 @@ add_executable(verge_kernel_test
   ${VERGE_CAN_SOURCES}
   ${PROJECT_SOURCE_DIR}/src/sim/drive_model.cpp
   ${_common}/error.cpp ${_common}/log.cpp ${_common}/clock.cpp ${_common}/event_loop.cpp
-  ${_common}/yaml_util.cpp ${_common}/atomic_file.cpp)
+  ${_common}/yaml_util.cpp ${_common}/atomic_file.cpp ${_common}/data_dir.cpp)
 target_include_directories(verge_kernel_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(verge_kernel_test PRIVATE SPDLOG_COMPILED_LIB SPDLOG_FMT_EXTERNAL)
 target_link_libraries(verge_kernel_test PRIVATE ${VERGE_YAML_CPP_STATIC} Threads::Threads)
