@@ -33,7 +33,9 @@ namespace verge::dds {
 
 namespace fdds = eprosima::fastdds::dds;
 
-// Folder of the QoS XML: $VERGE_QOS_DIR if set, else the source tree's deploy/qos.
+// Folder of the QoS XML: $VERGE_QOS_DIR if set, else the data folder's qos/
+// (common/data_dir.h: $VERGE_DATA_DIR, an installed tree's share/verge, or
+// the source tree's deploy/).
 std::string QosDir();
 
 // Domain id from $VERGE_DDS_DOMAIN (0..232), else `fallback`. Throws InputError

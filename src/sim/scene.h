@@ -196,7 +196,8 @@ std::vector<cv::Mat> BuildMips(const cv::Mat& tex);
 // Makes the texture of a spec (procedural or photo); InputError naming `where`.
 cv::Mat MakeTexture(const TextureSpec& spec, const std::string& texture_dir, uint64_t seed, const std::string& where);
 
-// The default folder of photographs: $VERGE_TEXTURE_DIR, else <build>/data/textures.
+// The default folder of photographs: $VERGE_TEXTURE_DIR, else the data folder's
+// textures/ (an installed tree), else <build>/data/textures.
 std::string DefaultTextureDir();
 
 }  // namespace verge
