@@ -36,7 +36,8 @@ target_link_libraries(test_rogue_writers PRIVATE verge_dds verge_common GTest::g
 target_include_directories(test_rogue_writers PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_rogue_writers PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
-                                                      COMPONENTS_LEARNED_DIR="${_learned}")
+                                                      COMPONENTS_LEARNED_DIR="${_learned}"
+                                                      VERGE_TEST_TIME_FACTOR=${VERGE_TEST_TIME_FACTOR})
 add_dependencies(test_rogue_writers sim_head vergence_component)
 gtest_discover_tests(test_rogue_writers DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 LABELS components

@@ -207,7 +207,9 @@ TEST_F(RogueWriters, SigtermEndsAGrantUnderWayAndExitsWithinASecond) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_FALSE(component_->needed_sigkill());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
-  EXPECT_LT(wall_s, 1.0) << "exit took " << wall_s << " s";
+  // A sanitizer tree runs everything about 3 times slower (tests/CMakeLists.txt,
+  // VERGE_TEST_TIME_FACTOR): the second is the Release build's bound.
+  EXPECT_LT(wall_s, 1.0 * VERGE_TEST_TIME_FACTOR) << "exit took " << wall_s << " s";
   std::cerr << "SIGTERM to exit: " << wall_s << " s wall\n";
   ASSERT_TRUE(WaitUntil([&] { return !peer.OutcomesOf(70).empty(); }, 2.0)) << "no outcome";
   const auto outs = peer.OutcomesOf(70);

@@ -34,8 +34,9 @@ if(VERGE_WITH_DDS)
                                                            VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
                                                            VERGE_LAUNCH_BIN="$<TARGET_FILE:verge_launch>")
   add_dependencies(test_deploy_multihost verge_launch sim_head vergence_component scheduler anytime_task)
+  math(EXPR _multihost_timeout "150 * ${VERGE_TEST_TIME_FACTOR}")
   gtest_discover_tests(test_deploy_multihost DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 150 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 LABELS "deploy;dds;netns"
+                       PROPERTIES TIMEOUT ${_multihost_timeout} ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 LABELS "deploy;dds;netns"
                                   FIXTURES_REQUIRED components_learned)
 endif()
 
@@ -82,6 +83,7 @@ if(VERGE_WITH_DDS)
   add_dependencies(test_deploy_secure_deployment deploy_peer verge sim_head vergence_component scheduler anytime_task)
   # One test case: add_test (gtest_discover_tests's PROPERTIES keep only the first of several labels).
   add_test(NAME test_deploy_secure_deployment COMMAND test_deploy_secure_deployment)
-  set_tests_properties(test_deploy_secure_deployment PROPERTIES TIMEOUT 90 LABELS "deploy;security;dds"
+  math(EXPR _secure_timeout "90 * ${VERGE_TEST_TIME_FACTOR}")
+  set_tests_properties(test_deploy_secure_deployment PROPERTIES TIMEOUT ${_secure_timeout} LABELS "deploy;security;dds"
                        ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 FIXTURES_REQUIRED components_learned)
 endif()

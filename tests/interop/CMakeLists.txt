@@ -44,11 +44,12 @@ target_include_directories(test_cyclone_interop PRIVATE ${PROJECT_SOURCE_DIR}/sr
 target_compile_definitions(test_cyclone_interop PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                         CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>")
 add_dependencies(test_cyclone_interop cyclone_peer)
+math(EXPR _interop_timeout "30 * ${VERGE_TEST_TIME_FACTOR}")
 foreach(_case SamplesCrossBothWaysIntactAndACleanExitIsNoticed AKilledCyclonePeerIsNoticedFromItsLeaseAlone
               StereoFramesReachACyclonePeerIntact)
   add_test(NAME CycloneInterop.${_case} COMMAND test_cyclone_interop --gtest_filter=CycloneInterop.${_case})
   set_tests_properties(CycloneInterop.${_case} PROPERTIES
-    LABELS "dds;interop" TIMEOUT 30 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1
+    LABELS "dds;interop" TIMEOUT ${_interop_timeout} ENVIRONMENT SKIP_DEFAULT_XML_FILE=1
     # A renamed case would otherwise pass by running nothing.
     FAIL_REGULAR_EXPRESSION "0 tests from 0 test suites ran")
 endforeach()
