@@ -444,7 +444,7 @@ struct SchedulerProcess::Impl {
     participant = std::make_unique<dds::Participant>(dds::ParticipantOptionsFor(opt.dds, "scheduler"));
     participant->OnPeerEvent([this](const dds::PeerEvent& e) {
       if (e.kind == dds::PeerEvent::Kind::kDiscovered) return;
-      loop->Post([this, p = dds::NormaliseGuidPrefix(e.guid_prefix)] { OnPeerGone(p); });
+      loop->Post([this, p = e.guid_prefix] { OnPeerGone(p); });
     });
     dds::Writer<dds::msg::CycleGrant>::Options grant_options;
     grant_options.on_matched = [this](const dds::MatchEvent& e) { loop->Post([this, e] { OnGrantReader(e); }); };

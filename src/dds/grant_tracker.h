@@ -109,9 +109,9 @@ struct GrantLimits {
 std::string CheckGrantLimits(const msg::CycleGrant& grant, const GrantLimits& limits, double now_unix_s,
                              size_t pending, bool is_revision);
 
-// A remote DDS participant's GUID prefix as 24 lower-case hex digits, the
-// form of SampleMeta::participant and MatchEvent::participant; PeerEvent
-// prints it with dots ("01.0f.a2...."), which are dropped.
+// A GUID prefix as 24 lower-case hex digits, the form of
+// SampleMeta::participant, MatchEvent::participant and PeerEvent::guid_prefix;
+// also accepts Fast DDS's dotted print ("01.0f.a2...."), dropping the dots.
 std::string NormaliseGuidPrefix(const std::string& prefix);
 
 // The DDS participant whose grants a task serves. Thread-safe; times none.

@@ -34,10 +34,19 @@ void LoadXmlOnce(const std::string& path) {
   loaded.insert(path);
 }
 
+// 24 lower-case hex digits, the form of SampleMeta::participant and
+// MatchEvent::participant (endpoint.h), so that a peer event and a sample
+// name the same participant the same way.
 std::string GuidPrefixString(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) {
-  std::ostringstream out;
-  out << prefix;
-  return out.str();
+  static const char* kDigits = "0123456789abcdef";
+  std::string out;
+  out.reserve(2 * eprosima::fastrtps::rtps::GuidPrefix_t::size);
+  for (unsigned i = 0; i < eprosima::fastrtps::rtps::GuidPrefix_t::size; ++i) {
+    const auto byte = static_cast<unsigned char>(prefix.value[i]);
+    out += kDigits[byte >> 4];
+    out += kDigits[byte & 0xf];
+  }
+  return out;
 }
 
 }  // namespace
