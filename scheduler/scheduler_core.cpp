@@ -171,7 +171,7 @@ Verdict SchedulerCore::OnOutcome(const TaskOutcome& o, double now_s) {
   // cycle achieved nothing, whatever it reports.
   const bool success = o.success && o.cycles_executed > 0;
   if (calibration_.Record(o.task, g.grant.cycles, g.grant.predicted_success, success)) {
-    Log()->warn("calibration task={} worst_error={:.3f} margin={:.3f} msg=\"profile disagrees with outcomes\"", o.task,
+    Log()->warn("calibration task={} worst_error={:.3f} margin={:.3f} note=\"profile disagrees with outcomes\"", o.task,
                 calibration_.worst_error(o.task), calibration_.margin());
   }
   if (FrameRecord* fr = FindFrame(g.grant.frame)) {
@@ -235,7 +235,7 @@ bool SchedulerCore::MarkMissing(FrameRecord& fr, double now_s, bool aged) {
     g.missing = changed = true;
     ++outcomes_missing_;
     Log()->warn("outcome missing task={} grant={}.{} frame={} cycles={} ended_s_ago={:.3f} "
-                "msg=\"counted as a deadline miss\"",
+                "note=\"counted as a deadline miss\"",
                 g.grant.task, g.grant.id.epoch, g.grant.id.sequence, fr.frame, g.grant.cycles,
                 now_s - g.grant.deadline_s);
   }

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "common/clock.h"
+#include "common/clock_map.h"
 #include "common/error.h"
 #include "common/event_loop.h"
 #include "common/log.h"
@@ -75,7 +76,7 @@ struct AnytimeTaskProcess::Impl {
   AnytimeTaskOptions opt;
   SyntheticTask task;
   std::unique_ptr<EventLoop> loop = EventLoop::MakeReal(1.0);
-  double unix0 = 0, clock0 = 0;
+  std::optional<ClockMap> clock;  // loop clock <-> Unix time
   std::mt19937_64 state_rng, outcome_rng;
   dds::GrantTracker tracker;
   AnytimeTaskSummary summary;
@@ -106,7 +107,7 @@ struct AnytimeTaskProcess::Impl {
         outcome_rng(opt.seed * 2000029ULL + 2),
         tracker(opt.task) {}
 
-  double ClockOf(double unix_s) const { return clock0 + (unix_s - unix0); }
+  double ClockOf(double unix_s) const { return clock->ToLoop(unix_s); }
 
   void Publish(const PerformanceProfile& p) {
     PerformanceProfile stamped = p;
@@ -261,8 +262,7 @@ struct AnytimeTaskProcess::Impl {
 };
 
 AnytimeTaskProcess::AnytimeTaskProcess(AnytimeTaskOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {
-  impl_->unix0 = UnixTimeNow();
-  impl_->clock0 = impl_->loop->Now();
+  impl_->clock.emplace(*impl_->loop);
   impl_->CreateEndpoints();
 }
 
@@ -274,9 +274,9 @@ AnytimeTaskProcess::~AnytimeTaskProcess() {
   impl_->participant.reset();
 }
 
-void AnytimeTaskProcess::stop() { impl_->loop->Stop(); }
+void AnytimeTaskProcess::Stop() { impl_->loop->Stop(); }
 
-AnytimeTaskSummary AnytimeTaskProcess::run() {
+AnytimeTaskSummary AnytimeTaskProcess::Run() {
   Impl& m = *impl_;
   const PerformanceProfile& overall = m.task.overall_profile();
   Log()->info("start task={} {} policy={} K={} states={}", m.opt.task, dds::Describe(m.opt.dds), overall.policy,

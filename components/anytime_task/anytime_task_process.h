@@ -65,8 +65,8 @@ class AnytimeTaskProcess {
   AnytimeTaskProcess(const AnytimeTaskProcess&) = delete;
   AnytimeTaskProcess& operator=(const AnytimeTaskProcess&) = delete;
 
-  AnytimeTaskSummary run();
-  void stop();  // thread-safe
+  AnytimeTaskSummary Run();
+  void Stop();  // thread-safe
 
  private:
   struct Impl;

@@ -13,8 +13,7 @@
 #include "common/log.h"
 #include "common/process_main.h"
 #include "common/signals.h"
-#include "dds/clock_skew.h"
-#include "dds/dds_flags.h"
+#include "dds/process_flags.h"
 
 int main(int argc, char** argv) {
   using namespace verge;
@@ -22,44 +21,43 @@ int main(int argc, char** argv) {
   signals::Install();  // before any thread: see common/signals.h
   SignalThread signal_thread([&](int signo) {
     if (signo == SIGUSR1) return;
-    if (auto* p = process_ptr.load()) p->stop();
+    if (auto* p = process_ptr.load()) p->Stop();
   });
 
   CLI::App app{"anytime_task: a synthetic anytime task (profile from YAML) served by the scheduler over DDS"};
-  std::string config, task, log_level;
-  verge::dds::DdsFlags dds_flags;
-  double time_scale = 1.0, duration = 0.0;
+  std::string config, task;
+  verge::dds::ProcessFlags flags;
+  double duration = 0.0;
   uint64_t seed = 0;
-  std::optional<double> clock_skew_tolerance;
   app.add_option("--config", config, "task YAML (deploy/config/anytime_*.yaml); default: a concave profile, K = 10");
   app.add_option("--task", task, "task name (overrides the config's `task`)");
-  verge::dds::AddDdsFlags(app, dds_flags);
-  app.add_option("--time-scale", time_scale, "the scheduler's time scale (for state_period_s; default 1)");
+  verge::dds::AddProcessFlags(
+      app, flags,
+      {.time_scale_help = "the scheduler's time scale (for state_period_s; default 1)",
+       .clock_skew_help = "warn when the scheduler's grant stamps are off by more than S seconds (default 0.02; 0: off)"});
   app.add_option("--seed", seed, "random seed (overrides the config's)");
   app.add_option("--duration", duration, "stop after this many wall seconds (0: no limit)");
-  app.add_option("--clock-skew-tolerance", clock_skew_tolerance,
-                 "warn when the scheduler's grant stamps are off by more than S seconds (default 0.02; 0: off)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
   return RunMain("anytime_task", app, argc, argv, [&] {
-    log::Init("anytime_task", log_level);
+    log::Init("anytime_task", flags.log_level.value_or(""));
     sched::AnytimeTaskOptions options;
     if (!config.empty()) {
       options = sched::AnytimeTaskOptions::FromYaml(config, task);
     } else if (!task.empty()) {
       options.task = task;
     }
-    if (!(time_scale > 0 && time_scale <= 1000)) throw InputError("--time-scale", "must be in (0, 1000]");
     if (duration < 0) throw InputError("--duration", "must not be negative");
-    options.time_scale = time_scale;
+    options.time_scale = verge::dds::CheckTimeScale(flags.time_scale.value_or(1.0), "--time-scale");
     options.duration_s = duration;
     if (seed) options.seed = seed;
-    if (clock_skew_tolerance)
-      options.clock_skew_tolerance_s = verge::dds::CheckClockSkewTolerance(*clock_skew_tolerance, "--clock-skew-tolerance");
-    options.dds = verge::dds::ResolveDds(options.dds, dds_flags);
+    if (flags.clock_skew_tolerance) {
+      options.clock_skew_tolerance_s =
+          verge::dds::CheckClockSkewTolerance(*flags.clock_skew_tolerance, "--clock-skew-tolerance");
+    }
+    options.dds = verge::dds::ResolveDds(options.dds, flags.dds);
     sched::AnytimeTaskProcess process(std::move(options));
     process_ptr = &process;
     if (signals::StopRequested()) return kExitOk;
-    process.run();
+    process.Run();
     process_ptr = nullptr;
     return kExitOk;
   });

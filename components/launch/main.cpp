@@ -10,6 +10,7 @@
 
 #include "common/error.h"
 #include "common/log.h"
+#include "common/process_main.h"
 #include "launch_config.h"
 #include "supervisor.h"
 
@@ -45,7 +46,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 232));
   app.add_option("--qos-profile", qos_profile,
                  "QoS profile of every process (default: $VERGE_QOS_PROFILE, else the launch file's qos.profile)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
+  verge::AddLogLevelFlag(app, log_level);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,9 +12,8 @@
 #include "common/log.h"
 #include "common/process_main.h"
 #include "common/signals.h"
-#include "dds/dds_flags.h"
+#include "dds/process_flags.h"
 #include "scheduler/allocation.h"
-#include "dds/clock_skew.h"
 #include "scheduler_process.h"
 
 int main(int argc, char** argv) {
@@ -23,18 +22,19 @@ int main(int argc, char** argv) {
   signals::Install();  // before any thread: see common/signals.h
   SignalThread signal_thread([&](int signo) {
     if (signo == SIGUSR1) return;
-    if (auto* p = process_ptr.load()) p->stop();
+    if (auto* p = process_ptr.load()) p->Stop();
   });
 
   CLI::App app{"scheduler: allocates perception-action cycles among competing anytime tasks over DDS"};
-  std::string config, csv, policy, log_level;
+  std::string config, csv, policy;
   int frames = -1;
-  verge::dds::DdsFlags dds_flags;
-  double time_scale = 0, duration = -1;
-  std::optional<double> clock_skew_tolerance;
+  verge::dds::ProcessFlags flags;
+  double duration = -1;
   app.add_option("--config", config, "scheduler YAML (default: built-in defaults; see deploy/config/scheduler.yaml)");
-  verge::dds::AddDdsFlags(app, dds_flags);
-  app.add_option("--time-scale", time_scale, "clock seconds per wall second (default 1, or the config's)");
+  verge::dds::AddProcessFlags(
+      app, flags,
+      {.time_scale_help = "clock seconds per wall second (default 1, or the config's)",
+       .clock_skew_help = "warn when a task's timestamps are off by more than S seconds (default 0.02; 0: off)"});
   app.add_option("--frames", frames, "stop after N frames (0: until SIGINT/SIGTERM)");
   app.add_option("--duration", duration, "stop after this many wall seconds (0: no limit)");
   app.add_option("--policy", policy, "allocation policy: " + [] {
@@ -43,17 +43,11 @@ int main(int argc, char** argv) {
     return s;
   }());
   app.add_option("--csv", csv, "write the frame log (one CSV row per frame) to FILE");
-  app.add_option("--clock-skew-tolerance", clock_skew_tolerance,
-                 "warn when a task's timestamps are off by more than S seconds (default 0.02; 0: off)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
   return RunMain("scheduler", app, argc, argv, [&] {
-    log::Init("scheduler", log_level);
+    log::Init("scheduler", flags.log_level.value_or(""));
     sched::SchedulerProcessOptions options;
     if (!config.empty()) options = sched::SchedulerProcessOptions::FromYaml(config);
-    if (time_scale != 0) {
-      if (!(time_scale > 0 && time_scale <= 1000)) throw InputError("--time-scale", "must be in (0, 1000]");
-      options.time_scale = time_scale;
-    }
+    if (flags.time_scale) options.time_scale = verge::dds::CheckTimeScale(*flags.time_scale, "--time-scale");
     if (frames >= 0) options.frames = frames;
     if (duration >= 0) options.duration_s = duration;
     if (!policy.empty()) {
@@ -61,13 +55,15 @@ int main(int argc, char** argv) {
       options.scheduler.policy = policy;
     }
     if (!csv.empty()) options.csv_path = csv;
-    if (clock_skew_tolerance)
-      options.clock_skew_tolerance_s = verge::dds::CheckClockSkewTolerance(*clock_skew_tolerance, "--clock-skew-tolerance");
-    options.dds = verge::dds::ResolveDds(options.dds, dds_flags);
+    if (flags.clock_skew_tolerance) {
+      options.clock_skew_tolerance_s =
+          verge::dds::CheckClockSkewTolerance(*flags.clock_skew_tolerance, "--clock-skew-tolerance");
+    }
+    options.dds = verge::dds::ResolveDds(options.dds, flags.dds);
     sched::SchedulerProcess process(std::move(options));
     process_ptr = &process;
     if (signals::StopRequested()) return kExitOk;
-    process.run();
+    process.Run();
     process_ptr = nullptr;
     return kExitOk;
   });

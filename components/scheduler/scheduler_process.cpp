@@ -13,6 +13,7 @@
 
 #include "common/atomic_file.h"
 #include "common/clock.h"
+#include "common/clock_map.h"
 #include "common/error.h"
 #include "common/event_loop.h"
 #include "common/log.h"
@@ -84,7 +85,7 @@ struct SchedulerProcess::Impl {
   SchedulerProcessOptions opt;
   std::unique_ptr<EventLoop> loop;
   SchedulerCore core;
-  double unix0 = 0, clock0 = 0;  // the same instant on both clocks
+  std::optional<ClockMap> clock;  // loop clock <-> Unix time (made in the constructor)
   SchedulerRunSummary summary;
   std::ofstream csv;
   std::map<std::string, std::string> writer_task;  // writer GUID -> task (loop thread)
@@ -141,8 +142,8 @@ struct SchedulerProcess::Impl {
     return c;
   }
 
-  double ToUnix(double clock_s) const { return unix0 + (clock_s - clock0) / opt.time_scale; }
-  double FromUnix(double unix_s) const { return clock0 + (unix_s - unix0) * opt.time_scale; }
+  double ToUnix(double clock_s) const { return clock->ToUnix(clock_s); }
+  double FromUnix(double unix_s) const { return clock->ToLoop(unix_s); }
 
   void Pump() {
     for (const CycleGrant& g : core.TakeGrants()) {
@@ -220,7 +221,7 @@ struct SchedulerProcess::Impl {
         reachable_since[task] = now;
         Log()->info("grant reader matched task={}", task);
       } else {
-        Log()->warn("grant reader lost task={} msg=\"no grants until one matches again\"", task);
+        Log()->warn("grant reader lost task={} note=\"no grants until one matches again\"", task);
       }
       core.SetGrantReader(task, reachable, now);
     }
@@ -240,7 +241,7 @@ struct SchedulerProcess::Impl {
       // A task that is not alive any more (its writers were lost too) has had its own message.
       if (std::find(live.begin(), live.end(), o.task) == live.end()) continue;
       ++summary.grant_reader_waits;
-      Log()->warn("no grant reader task={} waited_s={:.2f} msg=\"not granted until its grant reader matches\"", o.task,
+      Log()->warn("no grant reader task={} waited_s={:.2f} note=\"not granted until its grant reader matches\"", o.task,
                   o.waited_s / opt.time_scale);
     }
     SyncGate();
@@ -260,7 +261,7 @@ struct SchedulerProcess::Impl {
     ++summary.conflicts;
     const int64_t n = ++conflicts_of[std::string(what) + "|" + task + "|" + participant];
     if (n == 1 || n % 1000 == 0) {
-      Log()->warn("conflict {} task={} participant={} owner={} count={} msg=\"the task is served by another "
+      Log()->warn("conflict kind={} task={} participant={} owner={} count={} note=\"the task is served by another "
                   "participant; ignored\"",
                   what, task, participant, owners.owner(task).value_or("-"), n);
     }
@@ -287,7 +288,7 @@ struct SchedulerProcess::Impl {
       std::map<std::string, std::pair<PerformanceProfile, dds::SampleMeta>> replay;
       if (!h.to.empty()) replay = std::move(held[h.task][h.to]);
       held.erase(h.task);
-      Log()->warn("task owner left task={} participant={} now={} msg=\"{}\"", h.task, h.from,
+      Log()->warn("task owner left task={} participant={} now={} note=\"{}\"", h.task, h.from,
                   h.to.empty() ? "-" : h.to, h.to.empty() ? "the task is free" : "the latest claimant serves it");
       for (const auto& [key, entry] : replay) OnProfile(entry.first, entry.second);
     }
@@ -510,8 +511,7 @@ SchedulerProcess::SchedulerProcess(SchedulerProcessOptions options) : impl_(std:
     m.csv.flush();
   }
   m.core.SetFrameSink([&m](const FrameRecord& f) { m.OnFrame(f); });
-  m.unix0 = UnixTimeNow();
-  m.clock0 = m.loop->Now();
+  m.clock.emplace(*m.loop);
   m.CreateEndpoints();
 }
 
@@ -524,9 +524,9 @@ SchedulerProcess::~SchedulerProcess() {
   impl_->participant.reset();
 }
 
-void SchedulerProcess::stop() { impl_->loop->Stop(); }
+void SchedulerProcess::Stop() { impl_->loop->Stop(); }
 
-SchedulerRunSummary SchedulerProcess::run() {
+SchedulerRunSummary SchedulerProcess::Run() {
   Impl& m = *impl_;
   Log()->info("start {} policy={} horizon_slots={} period_s={} time_scale={} epoch={} frames={}",
               dds::Describe(m.opt.dds), m.core.config().policy, m.core.config().horizon_slots, m.core.config().period_s,

@@ -104,10 +104,10 @@ class SchedulerProcess {
   SchedulerProcess(const SchedulerProcess&) = delete;
   SchedulerProcess& operator=(const SchedulerProcess&) = delete;
 
-  // Serves until stop(), `frames` frames or `duration_s`. Returns the summary.
-  SchedulerRunSummary run();
+  // Serves until Stop(), `frames` frames or `duration_s`. Returns the summary.
+  SchedulerRunSummary Run();
   // Thread-safe (e.g. from a signal thread).
-  void stop();
+  void Stop();
 
  private:
   struct Impl;

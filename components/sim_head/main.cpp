@@ -8,7 +8,7 @@
 #include "common/log.h"
 #include "common/process_main.h"
 #include "common/signals.h"
-#include "dds/dds_flags.h"
+#include "dds/process_flags.h"
 #include "sim_head/sim_head_app.h"
 
 int main(int argc, char** argv) {
@@ -16,9 +16,9 @@ int main(int argc, char** argv) {
   signals::Install();  // before any thread: see common/signals.h
   CLI::App app{"sim_head: the simulated stereo head (CiA 402 drives on CAN, StereoFrame over DDS)"};
   std::string config_path = DataPath("config/sim_head.yaml");
-  std::optional<std::string> bus, scene, scenario, log_level;
-  std::optional<double> time_scale, change_every, frame_rate;
-  verge::dds::DdsFlags dds_flags;
+  std::optional<std::string> bus, scene, scenario;
+  std::optional<double> change_every, frame_rate;
+  verge::dds::ProcessFlags flags;
   std::optional<uint64_t> seed;
   app.add_option("--config", config_path, "YAML configuration (deploy/config/sim_head.yaml)")->capture_default_str();
   app.add_option("--bus", bus, "CAN transport: udp:127.0.0.1:<local>:<remote> or socketcan:<ifname>");
@@ -28,10 +28,8 @@ int main(int argc, char** argv) {
   app.add_option("--frame-rate", frame_rate, "frames per clock second (default 30)");
   bool no_frames = false;
   app.add_flag("--no-frames", no_frames, "drives only: publish no StereoFrames (e.g. verge replay feeds the camera)");
-  app.add_option("--time-scale", time_scale, "run this many times faster than real time (default 1)");
-  verge::dds::AddDdsFlags(app, dds_flags);
+  verge::dds::AddProcessFlags(app, flags, {.clock_skew = false});
   app.add_option("--seed", seed, "seed of the scenes and the sensor noise");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
   return RunMain("sim_head", app, argc, argv, [&] {
     sim_head::SimHeadConfig c = sim_head::LoadSimHeadConfig(config_path);
     if (bus) c.bus = *bus;
@@ -43,10 +41,10 @@ int main(int argc, char** argv) {
       c.camera.frame_period_s = 1.0 / *frame_rate;
     }
     if (no_frames) c.publish_frames = false;
-    if (time_scale) c.time_scale = *time_scale;
-    c.dds = verge::dds::ResolveDds(c.dds, dds_flags);
+    if (flags.time_scale) c.time_scale = *flags.time_scale;
+    c.dds = verge::dds::ResolveDds(c.dds, flags.dds);
     if (seed) c.seed = *seed;
-    if (log_level) c.log_level = *log_level;
+    if (flags.log_level) c.log_level = *flags.log_level;
     log::Init("sim_head", c.log_level);
     sim_head::ValidateSimHeadConfig(c, config_path + " (with the command line)");
     sim_head::SimHeadApp head(std::move(c));

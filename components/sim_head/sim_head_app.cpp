@@ -40,7 +40,7 @@ SimHeadConfig LoadSimHeadConfig(const std::string& path) {
   c.time_scale = YamlGet<double>(root, "time_scale", path, 1.0);
   dds::ReadDdsKeys(root, path, c.dds);
   c.axes = YamlPathList(root, "axes", path, dir);
-  c.vergence_simulator_dynamics = component::YamlVergenceSimulatorDynamics(root, path);
+  c.vergence_simulator_dynamics = can::ParseVergenceDynamics(YamlGet<std::string>(root, "vergence_dynamics", path, std::string("simulator")), path);
   c.scene = ResolvePath(dir, YamlGet<std::string>(root, "scene", path, std::string()));
   c.scenario = ResolvePath(dir, YamlGet<std::string>(root, "scenario", path, std::string()));
   c.change_scene_every_s = YamlGet<double>(root, "change_scene_every_s", path, 0.0);
@@ -85,7 +85,7 @@ SimHeadApp::SimHeadApp(SimHeadConfig config)
   // The drives: one emulator per axis on an in-memory bus, bridged to the transport.
   hub_ = std::make_unique<can::MemoryBusHub>(*loop_, 1000000, "head");
   for (const std::string& file : config_.axes) {
-    can::AxisConfig axis = component::ScaleHeartbeats(can::LoadAxisConfig(file), config_.time_scale);
+    can::AxisConfig axis = can::ScaleHeartbeats(can::LoadAxisConfig(file), config_.time_scale);
     if (axis.name == "vergence" && config_.vergence_simulator_dynamics) {
       axis = WithSimulatorVergenceDynamics(std::move(axis));
     }

@@ -33,7 +33,8 @@
 #include "sim/camera_timing.h"
 #include "sim/renderer.h"
 #include "sim/scene.h"
-#include "vergence_component/process_util.h"
+#include "common/clock_map.h"
+#include "common/signals.h"
 
 namespace verge::sim_head {
 
@@ -85,7 +86,7 @@ class SimHeadApp {
 
   SimHeadConfig config_;
   std::unique_ptr<EventLoop> loop_;
-  std::optional<component::ClockMap> clock_;
+  std::optional<ClockMap> clock_;
   CameraTiming timing_;
   std::mt19937_64 rng_;
   // World side of the CAN bus: drives on an in-memory bus, bridged out.

@@ -32,6 +32,7 @@
 #include "cli.h"
 #include "common/error.h"
 #include "common/yaml_util.h"
+#include "dds/process_flags.h"
 #include "scheduler/experiment.h"
 #include "scheduler/frame_log.h"
 
@@ -290,7 +291,7 @@ verge::cli::Registrar reg("experiment", [](CLI::App& app) {
     verge::sched::ExperimentResult result;
     if (*live) {
       LiveOptions opt = *live_opt;
-      if (!(opt.time_scale > 0 && opt.time_scale <= 1000)) throw verge::InputError("--time-scale", "must be in (0, 1000]");
+      verge::dds::CheckTimeScale(opt.time_scale, "--time-scale");
       if (opt.attach && opt.domain < 0) throw verge::InputError("--attach", "needs --domain of the running deployment");
       if (opt.domain < 0) opt.domain = 1 + static_cast<int>(::getpid() % 230);
       opt.first_frame_s = opt.time_scale;  // one wall second for discovery

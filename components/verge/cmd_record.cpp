@@ -42,7 +42,7 @@
 #include "common/atomic_file.h"
 #include "common/clock.h"
 #include "common/error.h"
-#include "dds/dds_flags.h"
+#include "dds/process_flags.h"
 #include "dds/endpoint.h"
 
 namespace {

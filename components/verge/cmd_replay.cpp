@@ -30,7 +30,7 @@
 #include "common/signals.h"
 #include "common/clock.h"
 #include "common/error.h"
-#include "dds/dds_flags.h"
+#include "dds/process_flags.h"
 #include "dds/endpoint.h"
 
 namespace {

@@ -7,12 +7,13 @@
 #include "cli.h"
 #include "common/error.h"
 #include "common/log.h"
+#include "common/process_main.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"verge: learned real-time binocular vergence (match, sim, can, train, evaluate, report, ...)"};
   app.require_subcommand(1);
   std::string log_level;
-  app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
+  verge::AddLogLevelFlag(app, log_level);
   app.parse_complete_callback([&] { verge::log::Init("verge", log_level); });
   verge::cli::RegisterAll(app);
   try {

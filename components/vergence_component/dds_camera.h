@@ -13,7 +13,8 @@
 #include "dds/clock_skew.h"
 #include "dds/endpoint.h"
 #include "vergence/video_camera.h"
-#include "vergence_component/process_util.h"
+#include "common/clock_map.h"
+#include "common/signals.h"
 
 namespace verge::component {
 

@@ -8,7 +8,7 @@
 #include "common/log.h"
 #include "common/process_main.h"
 #include "common/signals.h"
-#include "dds/dds_flags.h"
+#include "dds/process_flags.h"
 #include "vergence_component/vergence_app.h"
 
 int main(int argc, char** argv) {
@@ -16,11 +16,10 @@ int main(int argc, char** argv) {
   signals::Install();  // before any thread: see common/signals.h
   CLI::App app{"vergence_component: executes granted budgets of vergence cycles and publishes its profiles"};
   std::string config_path = DataPath("config/vergence_component.yaml");
-  std::optional<std::string> task, bus, qtable, profiles, camera, log_level, train_out, train_scenario, train_actions;
+  std::optional<std::string> task, bus, qtable, profiles, camera, train_out, train_scenario, train_actions;
   std::vector<std::string> axes;
-  std::optional<double> time_scale;
   std::optional<int> realtime_priority;
-  verge::dds::DdsFlags dds_flags;
+  verge::dds::ProcessFlags flags;
   std::optional<int64_t> train_trials, eval_trials;
   bool train = false, train_only = false, online = false;
   app.add_option("--config", config_path, "YAML configuration (deploy/config/vergence_component.yaml)")->capture_default_str();
@@ -38,14 +37,12 @@ int main(int argc, char** argv) {
   app.add_option("--train-actions", train_actions, "action set learned with --train: paper (default) or gain");
   app.add_flag("--online-learning", online, "keep learning from the executed grants (off by default)");
   app.add_option("--camera", camera, "dds (StereoFrame topic) or video (camera.video in the configuration)");
-  app.add_option("--time-scale", time_scale, "run this many times faster than real time (default 1)");
-  std::optional<double> clock_skew_tolerance;
-  app.add_option("--clock-skew-tolerance", clock_skew_tolerance,
-                 "warn when a peer's timestamps (grants, frames) are off by more than S seconds (default 0.02; 0: off)");
-  verge::dds::AddDdsFlags(app, dds_flags);
+  verge::dds::AddProcessFlags(
+      app, flags,
+      {.clock_skew_help =
+           "warn when a peer's timestamps (grants, frames) are off by more than S seconds (default 0.02; 0: off)"});
   app.add_option("--realtime-priority", realtime_priority,
                  "SCHED_FIFO priority 1..99 for every thread (0: default scheduler; field runs)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn (default), error, off; or env VERGE_LOG");
   return RunMain("vergence_component", app, argc, argv, [&] {
     component::VergenceConfig c = component::LoadVergenceConfig(config_path);
     if (task) c.task = *task;
@@ -61,10 +58,10 @@ int main(int argc, char** argv) {
     if (train_actions) c.train.actions = *train_actions;
     if (online) c.online.enabled = true;
     if (camera) c.camera_source = *camera;
-    if (time_scale) c.time_scale = *time_scale;
-    if (clock_skew_tolerance) c.clock_skew_tolerance_s = *clock_skew_tolerance;
-    c.dds = verge::dds::ResolveDds(c.dds, dds_flags);
-    if (log_level) c.log_level = *log_level;
+    if (flags.time_scale) c.time_scale = *flags.time_scale;
+    if (flags.clock_skew_tolerance) c.clock_skew_tolerance_s = *flags.clock_skew_tolerance;
+    c.dds = verge::dds::ResolveDds(c.dds, flags.dds);
+    if (flags.log_level) c.log_level = *flags.log_level;
     if (realtime_priority) c.realtime.priority = *realtime_priority;
     if (train_only) c.train.enabled = true;
     log::Init("vergence_component", c.log_level);

@@ -211,7 +211,7 @@ void VergenceApp::BootAxes() {
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                              std::chrono::duration<double>(config_.boot_wait_s));
   for (const std::string& file : config_.axes) {
-    can::AxisConfig axis = ScaleHeartbeats(can::LoadAxisConfig(file), config_.time_scale);
+    can::AxisConfig axis = can::ScaleHeartbeats(can::LoadAxisConfig(file), config_.time_scale);
     if (axis.name == "vergence" && config_.vergence_simulator_dynamics) axis = WithSimulatorVergenceDynamics(std::move(axis));
     axes_.push_back(std::make_unique<can::Cia402Axis>(*master_, axis));
     can::Cia402Axis& a = *axes_.back();

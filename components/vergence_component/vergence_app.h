@@ -51,7 +51,8 @@
 #include "vergence/executor.h"
 #include "vergence/video_camera.h"
 #include "vergence_component/dds_camera.h"
-#include "vergence_component/process_util.h"
+#include "common/clock_map.h"
+#include "common/signals.h"
 #include "vision/stereo_match.h"
 
 namespace verge::component {

@@ -74,7 +74,7 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
   c.time_scale = YamlGet<double>(root, "time_scale", path, 1.0);
   dds::ReadDdsKeys(root, path, c.dds);
   c.axes = YamlPathList(root, "axes", path, dir);
-  c.vergence_simulator_dynamics = component::YamlVergenceSimulatorDynamics(root, path);
+  c.vergence_simulator_dynamics = can::ParseVergenceDynamics(YamlGet<std::string>(root, "vergence_dynamics", path, std::string("simulator")), path);
   c.boot_wait_s = YamlGet<double>(root, "boot_wait_s", path, c.boot_wait_s);
   c.sync_period_s = YamlGet<double>(root, "sync_period_s", path, c.sync_period_s);
   c.clock_skew_tolerance_s = YamlGet<double>(root, "clock_skew_tolerance_s", path, c.clock_skew_tolerance_s);

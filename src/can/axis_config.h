@@ -54,4 +54,18 @@ AxisConfig ParseAxisConfig(const std::string& yaml_text, const std::string& wher
 // All deploy/axes/*.yaml of `dir`, sorted by node id. Throws if two share one.
 std::vector<AxisConfig> LoadAxisConfigs(const std::string& dir);
 
+// Heartbeat consumer times are tolerances for a host's scheduling jitter,
+// which is wall time: in a run `time_scale` times faster, they are scaled up
+// by the same factor (capped at 65 s) so that a busy host does not look like
+// a dead controller. Both ends of the bus (the axis client and the drive
+// emulator) apply it.
+AxisConfig ScaleHeartbeats(AxisConfig axis, double time_scale);
+
+// The `vergence_dynamics` key of a head process' configuration (sim_head and
+// the vergence component read it alike): "simulator" (the drive emulator's
+// vergence axis follows the simulated head, and the client profiles at its
+// limits) or "file" (the axis file's own dynamics). Returns true for
+// "simulator"; anything else is an InputError naming `where`.
+bool ParseVergenceDynamics(const std::string& value, const std::string& where);
+
 }  // namespace verge::can

@@ -175,15 +175,15 @@ void SdoClient::SendSegment() {
 
 bool SdoClient::HandleFrame(const CanFrame& f) {
   if (f.extended || f.rtr || f.id != kSdoTx + node_id_) return false;
-  auto lg = log::Get("sdo");
   if (f.dlc != 8) {
     ++counters_.malformed;
-    lg->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO response with DLC {} (expected 8) ignored", node_id_, f.dlc);
+    log::Get("sdo")->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug,
+                         "node {}: SDO response with DLC {} (expected 8) ignored", node_id_, f.dlc);
     return true;
   }
   if (!active_) {
     ++counters_.unexpected;
-    lg->debug("node {}: SDO response with no transfer under way ignored", node_id_);
+    log::Get("sdo")->debug("node {}: SDO response with no transfer under way ignored", node_id_);
     return true;
   }
   const uint8_t* d = f.data.data();
@@ -198,106 +198,92 @@ bool SdoClient::HandleFrame(const CanFrame& f) {
     Finish(std::move(r));
     return true;
   }
-  auto check_object = [&]() {
-    if (GetU16(d + 1) != cur_.index || d[3] != cur_.sub) {
-      ++counters_.malformed;
-      Abort(kAbortGeneral, "response names object " + Obj(GetU16(d + 1), d[3]));
-      return false;
-    }
-    return true;
-  };
-  if (cur_.upload) {
-    if (phase_ == Phase::kInitiate) {
-      if (cs != kScsInitiateUpload) {
-        ++counters_.malformed;
-        Abort(kAbortCommand, "unexpected command specifier " + std::to_string(cs));
-        return true;
-      }
-      if (!check_object()) return true;
-      const bool expedited = d[0] & 0x2, size_ind = d[0] & 0x1;
-      if (expedited) {
-        const size_t n = size_ind ? 4 - ((d[0] >> 2) & 0x3) : 4;
-        SdoResult r;
-        r.data.assign(d + 4, d + 4 + n);
-        Finish(std::move(r));
-        return true;
-      }
-      size_known_ = size_ind;
-      expected_size_ = size_ind ? GetU32(d + 4) : 0;
-      phase_ = Phase::kSegment;
-      toggle_ = 0;
-      uint8_t b[8] = {static_cast<uint8_t>(kCcsUploadSegment << 5 | toggle_ << 4)};
-      ArmTimer();
-      SendFrame(b);
-      return true;
-    }
-    if (cs != kScsUploadSegment) {
-      ++counters_.malformed;
-      Abort(kAbortCommand, "unexpected command specifier " + std::to_string(cs));
-      return true;
-    }
-    if (((d[0] >> 4) & 1) != toggle_) {
-      ++counters_.malformed;
-      Abort(kAbortToggle, "toggle bit not alternated");
-      return true;
-    }
-    const size_t n = 7 - ((d[0] >> 1) & 0x7);
-    buffer_.insert(buffer_.end(), d + 1, d + 1 + n);
-    if (buffer_.size() > 65536) {
-      Abort(kAbortOutOfMemory, "upload exceeds 64 KiB");
-      return true;
-    }
-    if (d[0] & 1) {
-      if (size_known_ && buffer_.size() != expected_size_) {
-        Abort(kAbortLength, "received " + std::to_string(buffer_.size()) + " bytes, announced " +
-                                std::to_string(expected_size_));
-        return true;
-      }
-      SdoResult r;
-      r.data = std::move(buffer_);
-      Finish(std::move(r));
-      return true;
-    }
-    toggle_ ^= 1;
-    uint8_t b[8] = {static_cast<uint8_t>(kCcsUploadSegment << 5 | toggle_ << 4)};
-    ArmTimer();
-    SendFrame(b);
-    return true;
-  }
-  // download
-  if (phase_ == Phase::kInitiate) {
-    if (cs != kScsInitiateDownload) {
-      ++counters_.malformed;
-      Abort(kAbortCommand, "unexpected command specifier " + std::to_string(cs));
-      return true;
-    }
-    if (!check_object()) return true;
-    if (cur_.data.size() <= 4 && !cur_.data.empty()) {
-      Finish({});
-      return true;
-    }
-    phase_ = Phase::kSegment;
-    toggle_ = 0;
-    SendSegment();
-    return true;
-  }
-  if (cs != kScsDownloadSegment) {
+  // The server command specifier this step of the transfer expects.
+  const uint8_t expected = cur_.upload ? (phase_ == Phase::kInitiate ? kScsInitiateUpload : kScsUploadSegment)
+                                       : (phase_ == Phase::kInitiate ? kScsInitiateDownload : kScsDownloadSegment);
+  if (cs != expected) {
     ++counters_.malformed;
     Abort(kAbortCommand, "unexpected command specifier " + std::to_string(cs));
     return true;
   }
-  if (((d[0] >> 4) & 1) != toggle_) {
+  if (phase_ == Phase::kInitiate) {
+    if (GetU16(d + 1) != cur_.index || d[3] != cur_.sub) {
+      ++counters_.malformed;
+      Abort(kAbortGeneral, "response names object " + Obj(GetU16(d + 1), d[3]));
+      return true;
+    }
+  } else if (((d[0] >> 4) & 1) != toggle_) {
     ++counters_.malformed;
     Abort(kAbortToggle, "toggle bit not alternated");
     return true;
   }
+  if (cur_.upload) {
+    phase_ == Phase::kInitiate ? OnUploadInitiated(d) : OnUploadSegment(d);
+  } else {
+    phase_ == Phase::kInitiate ? OnDownloadInitiated() : OnDownloadSegmentAcknowledged();
+  }
+  return true;
+}
+
+void SdoClient::OnUploadInitiated(const uint8_t* d) {
+  const bool expedited = d[0] & 0x2, size_ind = d[0] & 0x1;
+  if (expedited) {
+    const size_t n = size_ind ? 4 - ((d[0] >> 2) & 0x3) : 4;
+    SdoResult r;
+    r.data.assign(d + 4, d + 4 + n);
+    Finish(std::move(r));
+    return;
+  }
+  size_known_ = size_ind;
+  expected_size_ = size_ind ? GetU32(d + 4) : 0;
+  phase_ = Phase::kSegment;
+  toggle_ = 0;
+  uint8_t b[8] = {static_cast<uint8_t>(kCcsUploadSegment << 5 | toggle_ << 4)};
+  ArmTimer();
+  SendFrame(b);
+}
+
+void SdoClient::OnUploadSegment(const uint8_t* d) {
+  const size_t n = 7 - ((d[0] >> 1) & 0x7);
+  buffer_.insert(buffer_.end(), d + 1, d + 1 + n);
+  if (buffer_.size() > 65536) {
+    Abort(kAbortOutOfMemory, "upload exceeds 64 KiB");
+    return;
+  }
+  if (d[0] & 1) {
+    if (size_known_ && buffer_.size() != expected_size_) {
+      Abort(kAbortLength,
+            "received " + std::to_string(buffer_.size()) + " bytes, announced " + std::to_string(expected_size_));
+      return;
+    }
+    SdoResult r;
+    r.data = std::move(buffer_);
+    Finish(std::move(r));
+    return;
+  }
+  toggle_ ^= 1;
+  uint8_t b[8] = {static_cast<uint8_t>(kCcsUploadSegment << 5 | toggle_ << 4)};
+  ArmTimer();
+  SendFrame(b);
+}
+
+void SdoClient::OnDownloadInitiated() {
+  if (cur_.data.size() <= 4 && !cur_.data.empty()) {
+    Finish({});
+    return;
+  }
+  phase_ = Phase::kSegment;
+  toggle_ = 0;
+  SendSegment();
+}
+
+void SdoClient::OnDownloadSegmentAcknowledged() {
   if (offset_ >= cur_.data.size()) {
     Finish({});
-    return true;
+    return;
   }
   toggle_ ^= 1;
   SendSegment();
-  return true;
 }
 
 // ---------------------------------------------------------------- server
@@ -352,165 +338,179 @@ void SdoServer::ArmTimer() {
 
 bool SdoServer::HandleFrame(const CanFrame& f) {
   if (f.extended || f.rtr || f.id != kSdoRx + node_id_) return false;
-  auto lg = log::Get("sdo");
   if (f.dlc != 8) {
     ++counters_.malformed;
-    lg->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO request with DLC {} (expected 8) ignored", node_id_, f.dlc);
+    log::Get("sdo")->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug,
+                         "node {}: SDO request with DLC {} (expected 8) ignored", node_id_, f.dlc);
     return true;
   }
   const uint8_t* d = f.data.data();
-  const uint8_t cs = d[0] >> 5;
-  const uint16_t index = GetU16(d + 1);
-  const uint8_t sub = d[3];
-  switch (cs) {
+  switch (const uint8_t cs = d[0] >> 5) {
     case kCsAbort:
       ++counters_.aborts_received;
       Reset();
-      return true;
-    case kCcsInitiateDownload: {
-      Reset();
-      const bool expedited = d[0] & 0x2, size_ind = d[0] & 0x1;
-      index_ = index;
-      sub_ = sub;
-      if (expedited) {
-        const size_t n = size_ind ? 4 - ((d[0] >> 2) & 0x3) : 4;
-        buffer_.assign(d + 4, d + 4 + n);
-        const uint32_t abort = od_.Write(index, sub, buffer_);
-        if (abort) {
-          Abort(index, sub, abort);
-          return true;
-        }
-        uint8_t b[8] = {static_cast<uint8_t>(kScsInitiateDownload << 5)};
-        PutU16(b + 1, index);
-        b[3] = sub;
-        Send(b);
-        buffer_.clear();
-        if (on_written_) on_written_(index, sub);
-        return true;
-      }
-      // Segmented: check the object now so that a bad target aborts at once.
-      if (!od_.Has(index, sub)) {
-        std::vector<uint8_t> dummy;
-        Abort(index, sub, od_.Read(index, sub, &dummy));
-        return true;
-      }
-      size_known_ = size_ind;
-      expected_size_ = size_ind ? GetU32(d + 4) : 0;
-      if (size_known_ && expected_size_ > 255) {
-        Abort(index, sub, kAbortLengthHigh);
-        return true;
-      }
-      mode_ = Mode::kDownload;
-      toggle_ = 0;
-      uint8_t b[8] = {static_cast<uint8_t>(kScsInitiateDownload << 5)};
-      PutU16(b + 1, index);
-      b[3] = sub;
-      ArmTimer();
-      Send(b);
-      return true;
-    }
-    case kCcsDownloadSegment: {
-      if (mode_ != Mode::kDownload) {
-        ++counters_.malformed;
-        Abort(index_, sub_, kAbortCommand);
-        return true;
-      }
-      if (((d[0] >> 4) & 1) != toggle_) {
-        ++counters_.malformed;
-        lg->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO download of {}: toggle bit not alternated", node_id_, Obj(index_, sub_));
-        Abort(index_, sub_, kAbortToggle);
-        return true;
-      }
-      const size_t n = 7 - ((d[0] >> 1) & 0x7);
-      buffer_.insert(buffer_.end(), d + 1, d + 1 + n);
-      if (buffer_.size() > 255) {
-        Abort(index_, sub_, kAbortLengthHigh);
-        return true;
-      }
-      uint8_t b[8] = {static_cast<uint8_t>(kScsDownloadSegment << 5 | toggle_ << 4)};
-      toggle_ ^= 1;
-      if (d[0] & 1) {
-        if (size_known_ && buffer_.size() != expected_size_) {
-          Abort(index_, sub_, kAbortLength);
-          return true;
-        }
-        const uint16_t i = index_;
-        const uint8_t s = sub_;
-        const uint32_t abort = od_.Write(i, s, buffer_);
-        if (abort) {
-          Abort(i, s, abort);
-          return true;
-        }
-        Reset();
-        Send(b);
-        if (on_written_) on_written_(i, s);
-        return true;
-      }
-      ArmTimer();
-      Send(b);
-      return true;
-    }
-    case kCcsInitiateUpload: {
-      Reset();
-      std::vector<uint8_t> value;
-      const uint32_t abort = od_.Read(index, sub, &value);
-      if (abort) {
-        Abort(index, sub, abort);
-        return true;
-      }
-      uint8_t b[8] = {};
-      PutU16(b + 1, index);
-      b[3] = sub;
-      if (!value.empty() && value.size() <= 4) {
-        b[0] = static_cast<uint8_t>(kScsInitiateUpload << 5 | (4 - value.size()) << 2 | 0x3);
-        std::copy(value.begin(), value.end(), b + 4);
-        Send(b);
-        return true;
-      }
-      b[0] = kScsInitiateUpload << 5 | 0x1;
-      PutU32(b + 4, static_cast<uint32_t>(value.size()));
-      mode_ = Mode::kUpload;
-      index_ = index;
-      sub_ = sub;
-      buffer_ = std::move(value);
-      offset_ = 0;
-      toggle_ = 0;
-      ArmTimer();
-      Send(b);
-      return true;
-    }
-    case kCcsUploadSegment: {
-      if (mode_ != Mode::kUpload) {
-        ++counters_.malformed;
-        Abort(index_, sub_, kAbortCommand);
-        return true;
-      }
-      if (((d[0] >> 4) & 1) != toggle_) {
-        ++counters_.malformed;
-        lg->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO upload of {}: toggle bit not alternated", node_id_, Obj(index_, sub_));
-        Abort(index_, sub_, kAbortToggle);
-        return true;
-      }
-      const size_t n = std::min<size_t>(7, buffer_.size() - offset_);
-      const bool last = offset_ + n >= buffer_.size();
-      uint8_t b[8] = {static_cast<uint8_t>(kScsUploadSegment << 5 | toggle_ << 4 | (7 - n) << 1 | (last ? 1 : 0))};
-      std::copy(buffer_.begin() + offset_, buffer_.begin() + offset_ + n, b + 1);
-      offset_ += n;
-      toggle_ ^= 1;
-      if (last) {
-        Reset();
-      } else {
-        ArmTimer();
-      }
-      Send(b);
-      return true;
-    }
+      break;
+    case kCcsInitiateDownload:
+      OnInitiateDownload(d);
+      break;
+    case kCcsDownloadSegment:
+      OnDownloadSegment(d);
+      break;
+    case kCcsInitiateUpload:
+      OnInitiateUpload(d);
+      break;
+    case kCcsUploadSegment:
+      OnUploadSegment(d);
+      break;
     default:
       ++counters_.malformed;
-      lg->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO request with unknown command specifier {}", node_id_, cs);
-      Abort(index, sub, kAbortCommand);
-      return true;
+      log::Get("sdo")->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug,
+                           "node {}: SDO request with unknown command specifier {}", node_id_, cs);
+      Abort(GetU16(d + 1), d[3], kAbortCommand);
   }
+  return true;
+}
+
+void SdoServer::OnInitiateDownload(const uint8_t* d) {
+  const uint16_t index = GetU16(d + 1);
+  const uint8_t sub = d[3];
+  Reset();
+  const bool expedited = d[0] & 0x2, size_ind = d[0] & 0x1;
+  index_ = index;
+  sub_ = sub;
+  if (expedited) {
+    const size_t n = size_ind ? 4 - ((d[0] >> 2) & 0x3) : 4;
+    buffer_.assign(d + 4, d + 4 + n);
+    const uint32_t abort = od_.Write(index, sub, buffer_);
+    if (abort) {
+      Abort(index, sub, abort);
+      return;
+    }
+    uint8_t b[8] = {static_cast<uint8_t>(kScsInitiateDownload << 5)};
+    PutU16(b + 1, index);
+    b[3] = sub;
+    Send(b);
+    buffer_.clear();
+    if (on_written_) on_written_(index, sub);
+    return;
+  }
+  // Segmented: check the object now so that a bad target aborts at once.
+  if (!od_.Has(index, sub)) {
+    std::vector<uint8_t> dummy;
+    Abort(index, sub, od_.Read(index, sub, &dummy));
+    return;
+  }
+  size_known_ = size_ind;
+  expected_size_ = size_ind ? GetU32(d + 4) : 0;
+  if (size_known_ && expected_size_ > 255) {
+    Abort(index, sub, kAbortLengthHigh);
+    return;
+  }
+  mode_ = Mode::kDownload;
+  toggle_ = 0;
+  uint8_t b[8] = {static_cast<uint8_t>(kScsInitiateDownload << 5)};
+  PutU16(b + 1, index);
+  b[3] = sub;
+  ArmTimer();
+  Send(b);
+}
+
+void SdoServer::OnDownloadSegment(const uint8_t* d) {
+  if (mode_ != Mode::kDownload) {
+    ++counters_.malformed;
+    Abort(index_, sub_, kAbortCommand);
+    return;
+  }
+  if (((d[0] >> 4) & 1) != toggle_) {
+    ++counters_.malformed;
+    log::Get("sdo")->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO download of {}: toggle bit not alternated", node_id_, Obj(index_, sub_));
+    Abort(index_, sub_, kAbortToggle);
+    return;
+  }
+  const size_t n = 7 - ((d[0] >> 1) & 0x7);
+  buffer_.insert(buffer_.end(), d + 1, d + 1 + n);
+  if (buffer_.size() > 255) {
+    Abort(index_, sub_, kAbortLengthHigh);
+    return;
+  }
+  uint8_t b[8] = {static_cast<uint8_t>(kScsDownloadSegment << 5 | toggle_ << 4)};
+  toggle_ ^= 1;
+  if (d[0] & 1) {
+    if (size_known_ && buffer_.size() != expected_size_) {
+      Abort(index_, sub_, kAbortLength);
+      return;
+    }
+    const uint16_t i = index_;
+    const uint8_t s = sub_;
+    const uint32_t abort = od_.Write(i, s, buffer_);
+    if (abort) {
+      Abort(i, s, abort);
+      return;
+    }
+    Reset();
+    Send(b);
+    if (on_written_) on_written_(i, s);
+    return;
+  }
+  ArmTimer();
+  Send(b);
+}
+
+void SdoServer::OnInitiateUpload(const uint8_t* d) {
+  const uint16_t index = GetU16(d + 1);
+  const uint8_t sub = d[3];
+  Reset();
+  std::vector<uint8_t> value;
+  const uint32_t abort = od_.Read(index, sub, &value);
+  if (abort) {
+    Abort(index, sub, abort);
+    return;
+  }
+  uint8_t b[8] = {};
+  PutU16(b + 1, index);
+  b[3] = sub;
+  if (!value.empty() && value.size() <= 4) {
+    b[0] = static_cast<uint8_t>(kScsInitiateUpload << 5 | (4 - value.size()) << 2 | 0x3);
+    std::copy(value.begin(), value.end(), b + 4);
+    Send(b);
+    return;
+  }
+  b[0] = kScsInitiateUpload << 5 | 0x1;
+  PutU32(b + 4, static_cast<uint32_t>(value.size()));
+  mode_ = Mode::kUpload;
+  index_ = index;
+  sub_ = sub;
+  buffer_ = std::move(value);
+  offset_ = 0;
+  toggle_ = 0;
+  ArmTimer();
+  Send(b);
+}
+
+void SdoServer::OnUploadSegment(const uint8_t* d) {
+  if (mode_ != Mode::kUpload) {
+    ++counters_.malformed;
+    Abort(index_, sub_, kAbortCommand);
+    return;
+  }
+  if (((d[0] >> 4) & 1) != toggle_) {
+    ++counters_.malformed;
+    log::Get("sdo")->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO upload of {}: toggle bit not alternated", node_id_, Obj(index_, sub_));
+    Abort(index_, sub_, kAbortToggle);
+    return;
+  }
+  const size_t n = std::min<size_t>(7, buffer_.size() - offset_);
+  const bool last = offset_ + n >= buffer_.size();
+  uint8_t b[8] = {static_cast<uint8_t>(kScsUploadSegment << 5 | toggle_ << 4 | (7 - n) << 1 | (last ? 1 : 0))};
+  std::copy(buffer_.begin() + offset_, buffer_.begin() + offset_ + n, b + 1);
+  offset_ += n;
+  toggle_ ^= 1;
+  if (last) {
+    Reset();
+  } else {
+    ArmTimer();
+  }
+  Send(b);
 }
 
 }  // namespace verge::can

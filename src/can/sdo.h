@@ -81,6 +81,12 @@ class SdoClient {
   void Finish(SdoResult r);
   void Abort(uint32_t code, const std::string& why);
   void SendSegment();
+  // The steps of a transfer, after HandleFrame has checked the command
+  // specifier, the object (initiate) and the toggle bit (segments).
+  void OnUploadInitiated(const uint8_t* d);
+  void OnUploadSegment(const uint8_t* d);
+  void OnDownloadInitiated();
+  void OnDownloadSegmentAcknowledged();
   SdoResult RunBlocking(bool upload, uint16_t index, uint8_t sub, std::vector<uint8_t> data);
 
   EventLoop& loop_;
@@ -117,6 +123,12 @@ class SdoServer {
   void Send(const uint8_t (&b)[8]);
   void Abort(uint16_t index, uint8_t sub, uint32_t code);
   void ArmTimer();
+  // One handler per client command specifier (CiA 301 7.2.4.3); `d` is the
+  // frame's 8 data bytes.
+  void OnInitiateDownload(const uint8_t* d);
+  void OnDownloadSegment(const uint8_t* d);
+  void OnInitiateUpload(const uint8_t* d);
+  void OnUploadSegment(const uint8_t* d);
 
   EventLoop& loop_;
   SendFn send_;

@@ -13,12 +13,22 @@
 
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <string>
 #include <string_view>
 
 #include "common/data_dir.h"  // DataPath() for the default --config of each process
 #include "common/error.h"
 
 namespace verge {
+
+// --log-level, the same in every executable (common/log.h: log::Init).
+inline void AddLogLevelFlag(CLI::App& app, std::string& level) {
+  app.add_option("--log-level", level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
+}
+inline void AddLogLevelFlag(CLI::App& app, std::optional<std::string>& level) {
+  app.add_option("--log-level", level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
+}
 
 template <typename Body>
 int RunMain(std::string_view program, CLI::App& app, int argc, char** argv, Body&& body) {

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "common/log.h"
 #include "common/yaml_util.h"
 
 namespace verge::dds {
@@ -72,7 +73,8 @@ DdsChoice ResolveDds(DdsChoice c, const DdsFlags& flags) {
 }
 
 std::string Describe(const DdsChoice& c) {
-  return fmt::format("domain={} ({}) qos_profile={} ({})", c.domain_id, c.domain_from, c.qos_profile, c.profile_from);
+  return fmt::format("domain={} domain_from={} qos_profile={} profile_from={}", c.domain_id, log::LogfmtValue(c.domain_from),
+                     log::LogfmtValue(c.qos_profile), log::LogfmtValue(c.profile_from));
 }
 
 ParticipantOptions ParticipantOptionsFor(const DdsChoice& c, std::string name) {

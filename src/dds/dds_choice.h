@@ -7,7 +7,7 @@
 //   loopback).
 //
 //   dds::DdsFlags flags;
-//   dds::AddDdsFlags(app, flags);                       // dds/dds_flags.h
+//   dds::AddDdsFlags(app, flags);                       // dds/process_flags.h
 //   dds::DdsChoice file;  dds::ReadDdsKeys(root, path, file);
 //   const dds::DdsChoice dds = dds::ResolveDds(file, flags);
 //   dds::Participant participant(dds::ParticipantOptionsFor(dds, "scheduler"));
@@ -49,7 +49,8 @@ void ReadDdsKeys(const YAML::Node& root, const std::string& path, DdsChoice& cho
 // whose XML exists in QosDir(). Throws InputError naming the source.
 DdsChoice ResolveDds(DdsChoice from_file, const DdsFlags& flags);
 
-// "domain=7 (--domain) qos_profile=field (VERGE_QOS_PROFILE)", for start-up logs.
+// "domain=7 domain_from=--domain qos_profile=field profile_from=VERGE_QOS_PROFILE":
+// logfmt fields for start-up logs.
 std::string Describe(const DdsChoice& choice);
 
 ParticipantOptions ParticipantOptionsFor(const DdsChoice& choice, std::string name);

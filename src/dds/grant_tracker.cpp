@@ -180,7 +180,7 @@ void GrantSourcePin::TryPinLocked(const std::string& prefix) {
   }
   if (*pinned_ == prefix || !conflicting_.insert(prefix).second) return;
   ++conflicts_;
-  PinLog()->warn("grant source conflict participant={} guid={} pinned={} msg=\"a second participant named '{}' "
+  PinLog()->warn("grant source conflict participant={} guid={} pinned={} note=\"a second participant named '{}' "
                  "offers grants; only the pinned one is served\"",
                  name_, prefix, *pinned_, name_);
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "profiles/performance_profile.h"
@@ -35,5 +36,13 @@ struct SuccessPredictor {
   double p_centred_given_neighbours = 0, p_centred_given_not = 0;
 };
 SuccessPredictor ComputeSuccessPredictor(const std::vector<TrialRecord>& trials);
+
+// The condition of a conditional profile: "pbin=<|p| bin>,nb=<0|1>".
+std::string ConditionLabel(int p_bin, bool neighbours);
+
+// Profiles of every policy (serving = the specialised one) from the records,
+// and the specialised policy's conditional profiles per starting state.
+std::vector<PerformanceProfile> ProfilesFromTrials(const std::vector<TrialRecord>& trials, const std::string& task,
+                                                   int max_cycles, double computed_at_unix_s);
 
 }  // namespace verge

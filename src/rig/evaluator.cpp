@@ -156,54 +156,6 @@ std::vector<TrialRecord> Evaluator::Run(const EvalOptions& options, const Progre
   return all;
 }
 
-std::vector<PerformanceProfile> ProfilesFromTrials(const std::vector<TrialRecord>& trials, const std::string& task,
-                                                   int max_cycles, double computed_at_unix_s) {
-  std::map<std::string, std::vector<std::vector<const TrialRecord*>>> by;
-  std::vector<std::string> order;
-  for (const auto& t : trials) {
-    auto [it, inserted] = by.try_emplace(t.policy, std::vector<std::vector<const TrialRecord*>>(max_cycles));
-    if (inserted) order.push_back(t.policy);
-    if (t.budget >= 1 && t.budget <= max_cycles) it->second[static_cast<size_t>(t.budget - 1)].push_back(&t);
-  }
-  std::vector<PerformanceProfile> out;
-  for (const auto& name : order) {
-    PerformanceProfile p;
-    p.task = task;
-    p.policy = name;
-    p.serving = name == "specialised";
-    p.computed_at_unix_s = computed_at_unix_s;
-    for (int k = 1; k <= max_cycles; ++k) {
-      p.budgets.push_back(ComputeBudgetStats(by[name][static_cast<size_t>(k - 1)], k, 17 + k));
-    }
-    out.push_back(std::move(p));
-  }
-  // Conditional profiles (after Zilberstein): the serving policy's profile
-  // given the state a grant starts in, from the same trials. Only states seen
-  // in at least kMinConditionalTrials trials get one.
-  constexpr size_t kMinConditionalTrials = 50;
-  std::map<std::string, std::vector<std::vector<const TrialRecord*>>> cond;
-  for (const auto& t : trials) {
-    if (t.policy != "specialised" || t.start_p_bin < 0 || t.budget < 1 || t.budget > max_cycles) continue;
-    auto [it, inserted] = cond.try_emplace(ConditionLabel(t.start_p_bin, t.start_neighbours),
-                                           std::vector<std::vector<const TrialRecord*>>(max_cycles));
-    it->second[static_cast<size_t>(t.budget - 1)].push_back(&t);
-  }
-  for (const auto& [label, by_k] : cond) {
-    size_t n = 0;
-    for (const auto& v : by_k) n += v.size();
-    if (n < kMinConditionalTrials) continue;
-    PerformanceProfile p;
-    p.task = task;
-    p.policy = "specialised";
-    p.condition = label;
-    p.serving = true;
-    p.computed_at_unix_s = computed_at_unix_s;
-    for (int k = 1; k <= max_cycles; ++k) p.budgets.push_back(ComputeBudgetStats(by_k[static_cast<size_t>(k - 1)], k, 31 + k));
-    out.push_back(std::move(p));
-  }
-  return out;
-}
-
 std::string TrialsCsv(const std::vector<TrialRecord>& trials) {
   auto num = [](double v) { return std::isnan(v) ? std::string("nan") : fmt::format("{:.4f}", v); };
   std::string out =
@@ -218,8 +170,5 @@ std::string TrialsCsv(const std::vector<TrialRecord>& trials) {
   return out;
 }
 
-std::string ConditionLabel(int p_bin, bool neighbours) {
-  return "pbin=" + std::to_string(p_bin) + ",nb=" + std::to_string(neighbours ? 1 : 0);
-}
 
 }  // namespace verge

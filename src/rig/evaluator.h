@@ -17,6 +17,7 @@
 
 #include "learning/q_learning.h"
 #include "profiles/performance_profile.h"
+#include "profiles/statistics.h"  // ProfilesFromTrials, ConditionLabel
 #include "profiles/trial_record.h"
 #include "rig/sim_rig.h"
 #include "vergence/baseline_policies.h"
@@ -81,13 +82,5 @@ TrialRecord RunTrial(SimRig& rig, VergencePolicy& policy, const std::string& pol
 // trial's world: trial (index), seed, texture (index in the class' pool),
 // photo, distance_m, start_error_deg.
 std::string TrialsCsv(const std::vector<TrialRecord>& trials);
-
-// The condition of a conditional profile: "pbin=<|p| bin>,nb=<0|1>".
-std::string ConditionLabel(int p_bin, bool neighbours);
-
-// Profiles of every policy (serving = the specialised one) from the records,
-// and the specialised policy's conditional profiles per starting state.
-std::vector<PerformanceProfile> ProfilesFromTrials(const std::vector<TrialRecord>& trials, const std::string& task,
-                                                   int max_cycles, double computed_at_unix_s);
 
 }  // namespace verge

@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     comp.Stop(SIGTERM, 10.0);
     head.Stop(SIGTERM, 10.0);
     std::ifstream log(dir + "/vergence.log");
-    const std::regex re(R"(grant timing id=7:(\d+) k=1 recv_to_setpoint_us=(-?\d+) motor_us=(-?\d+) )"
+    const std::regex re(R"(msg="grant timing" id=7:(\d+) k=1 recv_to_setpoint_us=(-?\d+) motor_us=(-?\d+) )"
                         R"(fresh_frame_wait_us=(-?\d+) final_match_us=(\d+) executed=(\d+) recv_unix=([0-9.]+) )"
                         R"(first_frame_wait_us=(\d+))");
     std::string line;

@@ -605,10 +605,13 @@ TEST_F(Components, SigtermDuringStartUpEndsCleanly) {
                   child_env_);
   Child task({Bin("anytime_task"), "--domain", domain, "--task", "other_" + std::to_string(::getpid())},
              (dir_ / "anytime.log").string(), child_env_);
-  for (auto [child, name] : {std::pair{component_.get(), "vergence_component"}, {head_.get(), "sim_head"},
-                             {&scheduler, "scheduler"}, {&task, "anytime_task"}}) {
-    ASSERT_TRUE(WaitUntil([&] { return !child->Running() || CatchesSigterm(child->pid()); }, 10.0)) << name;
-    ExpectCleanExit(*child, name);
+  // (A plain pair, not a structured binding: clang 14, the sanitizer tree's
+  // compiler, cannot capture a binding in a lambda.)
+  for (const auto& entry : {std::pair{component_.get(), "vergence_component"}, {head_.get(), "sim_head"},
+                            {&scheduler, "scheduler"}, {&task, "anytime_task"}}) {
+    Child* child = entry.first;
+    ASSERT_TRUE(WaitUntil([&] { return !child->Running() || CatchesSigterm(child->pid()); }, 10.0)) << entry.second;
+    ExpectCleanExit(*child, entry.second);
   }
 }
 

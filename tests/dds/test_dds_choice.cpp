@@ -77,7 +77,7 @@ TEST_F(DdsChoiceTest, DefaultThenFileThenEnvironmentThenFlag) {
   EXPECT_EQ(c.qos_profile, "a");
   EXPECT_EQ(c.domain_from, "--domain");
   EXPECT_EQ(c.profile_from, "--qos-profile");
-  EXPECT_NE(Describe(c).find("domain=9 (--domain) qos_profile=a (--qos-profile)"), std::string::npos);
+  EXPECT_NE(Describe(c).find("domain=9 domain_from=--domain qos_profile=a profile_from=--qos-profile"), std::string::npos);
 }
 
 TEST_F(DdsChoiceTest, AbsentKeysKeepTheDefault) {

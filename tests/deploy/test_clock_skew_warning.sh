@@ -39,6 +39,6 @@ awk -v o="$offset" 'BEGIN { exit (o < -990 && o > -1010) ? 0 : 1 }' || fail "sum
 
 run 0 synced
 ! grep -q "peer clock offset beyond tolerance" "$work/synced.log" || fail "warning with synchronised clocks"
-grep "clock stream=" "$work/synced.log" | sed 's/.*msg="//; s/"$//'
+grep "clock stream=" "$work/synced.log" | sed 's/.* msg=//'
 rm -rf "$work"
 echo PASS

@@ -155,7 +155,7 @@ struct GrantTimings {
 GrantTimings ParseGrantTimings(const std::string& output) {
   static const std::regex re(R"(recv_to_setpoint_us=(-?\d+) .* first_frame_wait_us=(\d+))");
   GrantTimings t;
-  for (const auto& line : LinesWith(output, "grant timing id=")) {
+  for (const auto& line : LinesWith(output, "msg=\"grant timing\" id=")) {
     std::smatch m;
     if (line.rfind("vergence ", 0) != 0 || !std::regex_search(line, m, re)) continue;
     (std::stod(m[2]) > 0 ? t.awaited_us : t.at_hand_us).push_back(std::stod(m[1]));
@@ -296,7 +296,7 @@ class Multihost : public ::testing::TestWithParam<bool> {  // true: with a disco
   void ExpectFieldProfileAndNoMulticast() {
     for (const std::string p : {"sim_head", "vergence", "watch", "scheduler"}) {
       bool field = false;  // launcher prefix: the name padded with spaces, then "| "
-      const std::regex own("^" + p + " *\\| .*qos_profile=field \\(VERGE_QOS_PROFILE\\)");
+      const std::regex own("^" + p + " *\\| .*qos_profile=field profile_from=VERGE_QOS_PROFILE");
       for (const auto& line : LinesWith(launch_->output(), "qos_profile=")) field |= std::regex_search(line, own);
       EXPECT_TRUE(field) << p << " did not start on the field profile\n" << Output();
     }
@@ -342,7 +342,8 @@ TEST_P(Multihost, ServeBothTasksNoticeALinkCutAndRediscoverTheTask) {
   ASSERT_TRUE(net_->SetTaskLink(false));
   auto noticed = [&] {
     const std::string out = launch_->output().substr(before);
-    return out.find("liveliness lost " + lost) != std::string::npos || out.find("task left " + lost) != std::string::npos;
+    return out.find("msg=\"liveliness lost\" " + lost) != std::string::npos ||
+           out.find("msg=\"task left\" " + lost) != std::string::npos;
   };
   ASSERT_TRUE(WaitUntil(noticed, kFieldLeaseS + 5.0)) << Output();
   const double notice_s = UnixNow() - cut_at;
@@ -361,7 +362,7 @@ TEST_P(Multihost, ServeBothTasksNoticeALinkCutAndRediscoverTheTask) {
   const auto up_at = std::chrono::steady_clock::now();
   ASSERT_TRUE(net_->SetTaskLink(true));
   ASSERT_TRUE(WaitUntil([&] {
-    return launch_->output().find("grant reader matched task=watch", up_log) != std::string::npos;
+    return launch_->output().find("msg=\"grant reader matched\" task=watch", up_log) != std::string::npos;
   }, 10.0)) << Output();
   const double rejoin_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - up_at).count();
   ASSERT_TRUE(WaitUntil([&] { return Served(Frames(csv()), "watch", up_frame + 1) >= 2; }, 20.0)) << Output();

@@ -43,7 +43,7 @@ const std::set<std::string> kTasks{"vergence", "task_a", "task_b"};
 // "frame frame=N ... outcomes=A/B" lines with every grant of the frame answered and all three tasks planned.
 int FullyServedFrames(const std::string& scheduler_log) {
   int n = 0;
-  for (const auto& line : LinesWith(scheduler_log, "msg=\"frame frame=")) {
+  for (const auto& line : LinesWith(scheduler_log, "msg=frame frame=")) {
     const std::string o = Field(line, "outcomes");
     const auto slash = o.find('/');
     if (slash == std::string::npos) continue;
@@ -167,21 +167,21 @@ class SecureDeployment : public ::testing::Test {
   // Every grant the component started or saw is the scheduler's (its epoch),
   // and so is every grant and telemetry sample the recorder received.
   void CheckOnlyTheSchedulersGrantsRan() {
-    const auto start = LinesWith(Out("scheduler"), "msg=\"start ");
+    const auto start = LinesWith(Out("scheduler"), "msg=start ");
     ASSERT_EQ(start.size(), 1u) << Out("scheduler");
     const std::string epoch = Field(start[0], "epoch");
     ASSERT_FALSE(epoch.empty());
     const std::string vergence = Out("vergence");
-    const std::regex grant_re("grant (?:timing id=)?(\\d+):(\\d+)");
+    const std::regex grant_re("grant(?: timing\" id=| )(\\d+):(\\d+)");
     int timed = 0;
     for (auto it = std::sregex_iterator(vergence.begin(), vergence.end(), grant_re); it != std::sregex_iterator(); ++it) {
       EXPECT_EQ((*it)[1].str(), epoch) << "a grant not of the scheduler reached the component: " << it->str();
       timed += it->str().find("timing") != std::string::npos;
     }
     EXPECT_GE(timed, 2) << vergence;
-    const auto stopped = LinesWith(vergence, "msg=\"stopped grants=");
+    const auto stopped = LinesWith(vergence, "msg=stopped grants=");
     ASSERT_EQ(stopped.size(), 1u) << vergence;
-    const int started = std::stoi(Field(stopped[0], "msg=\"stopped grants"));
+    const int started = std::stoi(Field(stopped[0], "grants"));
     EXPECT_GE(std::stoi(Field(stopped[0], "outcomes")), started - 1) << stopped[0];
     std::set<std::string> recorded_vergence;
     const auto grants = CsvRows(logs_.path() + "/record/grants.csv");
@@ -203,7 +203,7 @@ class SecureDeployment : public ::testing::Test {
     std::cout << "vergence started " << started << " grants (scheduler issued " << recorded_vergence.size()
               << " distinct), recorder: " << grants.size() << " grants, " << telemetry.size() << " telemetry\n";
     for (const std::string task : {"task_a", "task_b"}) {
-      const auto stop = LinesWith(Out(task), "msg=\"stop task=" + task);
+      const auto stop = LinesWith(Out(task), "msg=stop task=" + task);
       ASSERT_EQ(stop.size(), 1u) << Out(task);
       EXPECT_GE(std::stoi(Field(stop[0], "grants")), 2) << stop[0];
       // The last grant may be cut short by the stop (the scheduler stops first).
@@ -215,11 +215,11 @@ class SecureDeployment : public ::testing::Test {
   // vergence profile; no sample was rejected (nothing forged arrived).
   void CheckNoForgedProfilePlanned() {
     const std::string log = Out("scheduler");
-    for (const auto& line : LinesWith(log, "msg=\"plan frame=")) {
+    for (const auto& line : LinesWith(log, "msg=plan frame=")) {
       std::stringstream s(Field(line, "grants"));
       for (std::string g; std::getline(s, g, ',');) EXPECT_TRUE(kTasks.count(g.substr(0, g.find(':')))) << line;
     }
-    const auto stop = LinesWith(log, "msg=\"stop frames=");
+    const auto stop = LinesWith(log, "msg=stop frames=");
     ASSERT_EQ(stop.size(), 1u) << log;
     EXPECT_EQ(Field(stop[0], "rejected_samples"), "0") << stop[0];
     const auto frames = CsvRows(logs_.path() + "/frames.csv");

@@ -42,8 +42,8 @@ fi
 start "$bin/sim_head" --config "$src/deploy/config/sim_head.yaml" --time-scale $scale --frame-rate 15 \
   --log-level info --bus "udp:127.0.0.1:$port:$((port + 1)),monitor=$((port + 2))" >"$work/sim_head_rec.log" 2>&1
 head_pid=${pids[-1]}
-for _ in $(seq 300); do grep -q "msg=\"up " "$work/sim_head_rec.log" && break; sleep 0.1; done
-grep -q "msg=\"up " "$work/sim_head_rec.log" || fail "sim_head did not come up within 30 s"
+for _ in $(seq 300); do grep -q "msg=up " "$work/sim_head_rec.log" && break; sleep 0.1; done
+grep -q "msg=up " "$work/sim_head_rec.log" || fail "sim_head did not come up within 30 s"
 start "$bin/verge" can dump --bus "udp-monitor:127.0.0.1:$((port + 2))" --log "$work/rec/can.log" --ifname can0 --quiet \
   --duration 4
 "$bin/verge" record --out "$work/rec" --frames --max-frames 60 --duration 30 --flush-every 0.2 \
@@ -103,14 +103,14 @@ foreign=$(comm -23 "$work/used_seqs" "$work/recorded_seqs" | wc -l)
 [ "$foreign" -eq 0 ] || fail "$foreign frame sequence numbers in the telemetry were never recorded: $(comm -23 "$work/used_seqs" "$work/recorded_seqs" | head -5 | tr '\n' ' ')"
 succeeded=$(awk -F, 'NR > 1 && $9 == 1' "$work/run/outcomes.csv" | wc -l)
 echo "recorded $n frames; component: $outcomes outcomes ($succeeded successes), $executed cycles on $(wc -l <"$work/used_seqs") distinct replayed frames"
-grep -E "clock stream=camera" "$work/vergence.log" | sed 's/.*msg="//; s/"$//' || true
+grep -E "clock stream=camera" "$work/vergence.log" | sed 's/.* msg=//' || true
 warning=$(grep -m1 "peer clock offset beyond tolerance" "$work/vergence.log") || fail "no warning with grants stamped 1 s ahead"
 # About 1 s ahead: the offset is the window's estimate (arrival - stamp, so the
 # delivery time of a loaded host, ~80 ms seen, is in it).
 offset=$(grep -oE "peer=scheduler topic=verge/cycle_grant field=issued_at_unix_s offset_ms=-?[0-9.]+" <<<"$warning" \
   | sed 's/.*offset_ms=//') || fail "unexpected warning: $warning"
 awk -v o="$offset" 'BEGIN { exit (o <= -700 && o >= -1100) ? 0 : 1 }' || fail "unexpected offset in: $warning"
-echo "$warning" | sed 's/.*msg="//; s/"$//'
+echo "$warning" | sed 's/.* msg=//'
 # The CAN log of the recording pass parses.
 "$bin/verge" can replay --log "$work/rec/can.log" --check | head -3 || fail "can.log does not parse"
 rm -rf "$work"

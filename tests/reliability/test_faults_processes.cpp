@@ -557,7 +557,7 @@ TEST(FaultsProcesses, ComponentKilledMidGrantIsNoticedDrivesStopAndARestartIsSer
             << " cycles)\n";
 
   // The scheduler notices within the lease.
-  const std::string lost = "liveliness lost task=" + rig.vergence;
+  const std::string lost = "msg=\"liveliness lost\" task=" + rig.vergence;
   const auto t_notice = WaitForLog(*rig.scheduler, lost, 5.0);
   ASSERT_TRUE(t_notice.has_value()) << rig.Diagnostics();
   const double notice_s = *t_notice - t_kill;
@@ -1059,24 +1059,24 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   std::vector<std::string> component_says, scheduler_says;
   for (const auto& b : bad_grants) component_says.push_back(b.reason);
   component_says.insert(component_says.end(),
-                        {"rejected sample topic=verge/cycle_grant",
+                        {"msg=\"rejected sample\" topic=verge/cycle_grant",
                          "grant " + std::to_string(foreign) + ":1 rev 0 rejected",
                          "grant " + std::to_string(foreign) + ":1 rev 3 rejected",
                          "not the scheduler participant 'scheduler'",
-                         "rejected sample topic=verge/stereo_frame", "width x height: 640 x 480",
-                         "left_exposure_unix_s: NaN", "undecodable sample type=" + std::string(CycleGrantPubSubType().getName())});
+                         "msg=\"rejected sample\" topic=verge/stereo_frame", "width x height: 640 x 480",
+                         "left_exposure_unix_s: NaN", "msg=\"undecodable sample\" type=" + std::string(CycleGrantPubSubType().getName())});
   scheduler_says = {"budgets[1].success_rate: NaN",
                     "computed_at_unix_s: +inf",
                     "budgets: 64 exceeds the maximum 16",
                     "task: character 0 (byte 0x01)",
                     "weight: NaN",
                     "deadline_unix_s: +inf",
-                    "rejected request task=ghost-" + rig.sfx + " reason=\"unknown task",
+                    "msg=\"rejected request\" task=ghost-" + rig.sfx + " reason=\"unknown task",
                     "utility: NaN",
                     "failure: byte 0 (0x07) is not printable ASCII",
                     // Outcomes for the component's task from this participant: conflicts (task owners).
-                    "conflict outcome task=" + v + " participant=",
-                    "undecodable sample type=" + std::string(TaskOutcomePubSubType().getName())};
+                    "msg=conflict kind=outcome task=" + v + " participant=",
+                    "msg=\"undecodable sample\" type=" + std::string(TaskOutcomePubSubType().getName())};
   auto all_in = [](ChildProcess& c, const std::vector<std::string>& needles) {
     const std::string log = c.Log();
     for (const auto& n : needles)
@@ -1106,7 +1106,7 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_after, epoch); }, 20.0)) << rig.Diagnostics();
   std::cout << "both tasks served again " << Now() - t_after << " s after the garbage\n";
   ASSERT_TRUE(WaitUntil([&] { return rig.BothServed(t_left + 2.0, epoch); }, 20.0)) << rig.Diagnostics();
-  EXPECT_EQ(rig.scheduler->Log().find("liveliness lost task=" + v), std::string::npos) << rig.Diagnostics();
+  EXPECT_EQ(rig.scheduler->Log().find("msg=\"liveliness lost\" task=" + v), std::string::npos) << rig.Diagnostics();
   // The foreign-epoch grant, valid but not the scheduler's, was not executed: no outcome.
   int foreign_outcomes = 0;
   for (const auto& o : rig.obs->Outcomes(v))
@@ -1138,7 +1138,7 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   EXPECT_GE(ignored, 2);  // the unknown tasks (plus the anytime task's grants)
   ASSERT_TRUE(std::regex_search(cl, m, std::regex("stopped grants=\\d+ ignored=\\d+ rejected=(\\d+)"))) << cl;
   EXPECT_GE(std::stoi(m[1]), 5);  // the foreign grant's four revisions and the one an hour ahead
-  const std::regex rej("rejected sample topic=verge/cycle_grant rejected=(\\d+)");
+  const std::regex rej("msg=\"rejected sample\" topic=verge/cycle_grant rejected=(\\d+)");
   int component_rejected = 0;
   for (auto it = std::sregex_iterator(cl.begin(), cl.end(), rej); it != std::sregex_iterator(); ++it)
     component_rejected = std::max(component_rejected, std::stoi((*it)[1]));
@@ -1240,7 +1240,7 @@ TEST(FaultsProcesses, ComponentStoppedAndContinuedIsTakenBackAndMovesTheHeadAgai
   ASSERT_NO_FATAL_FAILURE(SignalDuringAMove(rig, *rig.component, SIGSTOP, &signalled));
   const double t_stop = signalled.at_s;
   const dds::msg::CycleGrant& victim = signalled.grant;
-  const std::string lost = "liveliness lost task=" + rig.vergence;
+  const std::string lost = "msg=\"liveliness lost\" task=" + rig.vergence;
   const auto t_notice = WaitForLog(*rig.scheduler, lost, 5.0);
   EXPECT_TRUE(t_notice.has_value()) << rig.Diagnostics();
   if (t_notice) {

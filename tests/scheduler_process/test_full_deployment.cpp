@@ -168,7 +168,7 @@ TEST(FullDeployment, EveryTaskIsServedAndAKilledTasksCyclesGoToTheOthers) {
   // SIGKILL task B: noticed within the liveliness lease (1.5 s + announcement).
   const auto killed_at = std::chrono::steady_clock::now();
   dep.b->Kill();
-  const std::string lost = "liveliness lost task=" + dep.task_b;
+  const std::string lost = "msg=\"liveliness lost\" task=" + dep.task_b;
   ASSERT_TRUE(WaitUntil([&] { return dep.scheduler->Log().find(lost) != std::string::npos; }, 5.0))
       << dep.Diagnostics();
   const double noticed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();

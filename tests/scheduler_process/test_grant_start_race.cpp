@@ -169,7 +169,7 @@ TEST(SchedulerGrantRace, EveryGrantToATaskThatJustStartedReachesItsGrantReader) 
     const double t_profile = Now();
     ASSERT_TRUE(profiles->Write(dds::testing::MakeProfile(task, "specialised", "", 3)));
     if (reader_late) {
-      const std::string report = "no grant reader task=" + task + " ";
+      const std::string report = "msg=\"no grant reader\" task=" + task + " ";
       bool reported = false;
       ASSERT_TRUE(WaitFor([&] {
         if (!observed_of(task).empty()) return true;

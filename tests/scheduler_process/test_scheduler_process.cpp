@@ -130,7 +130,7 @@ TEST(SchedulerProcess, ServesTwoTasksAndGivesAKilledTasksCyclesToTheOther) {
   // SIGKILL task B: noticed within the liveliness lease (1.5 s + announcement).
   const auto killed_at = std::chrono::steady_clock::now();
   dep.b->Kill();
-  const std::string lost = "liveliness lost task=" + dep.task_b;
+  const std::string lost = "msg=\"liveliness lost\" task=" + dep.task_b;
   ASSERT_TRUE(WaitUntil([&] { return dep.scheduler->Log().find(lost) != std::string::npos; }, 5.0))
       << dep.Diagnostics();
   const double noticed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
@@ -167,7 +167,7 @@ TEST(SchedulerProcess, ServesTwoTasksAndGivesAKilledTasksCyclesToTheOther) {
   ASSERT_TRUE(a.has_value()) << "anytime_task did not stop on SIGTERM";
   EXPECT_TRUE(WIFEXITED(*s) && WEXITSTATUS(*s) == 0) << dep.Diagnostics();
   EXPECT_TRUE(WIFEXITED(*a) && WEXITSTATUS(*a) == 0) << dep.a->Log();
-  EXPECT_NE(dep.scheduler->Log().find("msg=\"stop frames="), std::string::npos);
+  EXPECT_NE(dep.scheduler->Log().find("msg=stop frames="), std::string::npos);
 }
 
 // Bad profiles, requests and outcomes from a raw participant are rejected
@@ -231,10 +231,10 @@ TEST(SchedulerProcess, RejectsBadRequestsAndProfilesAndKeepsServing) {
       "budgets[0].k: 0, expected 1",
       "required_success_rate: NaN",
       "max_cycles: 65535 exceeds the maximum 1000",
-      "rejected request task=" + known + " reason=\"max_k 500 is not in -1..16\"",
-      "rejected request task=ghost-" + sfx + " reason=\"unknown task",
+      "msg=\"rejected request\" task=" + known + " reason=\"max_k 500 is not in -1..16\"",
+      "msg=\"rejected request\" task=ghost-" + sfx + " reason=\"unknown task",
       // Another participant's outcome for a task it does not serve: a conflict (scheduler/task_owners.h).
-      "conflict outcome task=" + dep.task_a + " participant=",
+      "msg=conflict kind=outcome task=" + dep.task_a + " participant=",
   };
   const bool all = WaitUntil([&] {
     const std::string log = dep.scheduler->Log();
@@ -292,9 +292,9 @@ TEST(SchedulerProcess, ASecondParticipantCannotTakeOverAServedTask) {
     ASSERT_TRUE(profiles.Write(forged));
     ASSERT_TRUE(requests.Write(dds::testing::MakeRequest(dep.task_a)));
     ASSERT_TRUE(outcomes.Write(dds::testing::MakeOutcome(dep.task_a, 1)));
-    const std::vector<std::string> conflicts{"conflict profile task=" + dep.task_a,
-                                             "conflict request task=" + dep.task_a,
-                                             "conflict outcome task=" + dep.task_a};
+    const std::vector<std::string> conflicts{"msg=conflict kind=profile task=" + dep.task_a,
+                                             "msg=conflict kind=request task=" + dep.task_a,
+                                             "msg=conflict kind=outcome task=" + dep.task_a};
     ASSERT_TRUE(WaitUntil([&] {
       const std::string log = dep.scheduler->Log();
       for (const auto& c : conflicts)
@@ -347,7 +347,7 @@ TEST(SchedulerProcess, MissingOutcomesAreDeadlineMisses) {
     return false;
   };
   EXPECT_TRUE(WaitUntil(missed, 15.0)) << dep.Diagnostics();
-  EXPECT_NE(dep.scheduler->Log().find("outcome missing task=" + task), std::string::npos) << dep.Diagnostics();
+  EXPECT_NE(dep.scheduler->Log().find("msg=\"outcome missing\" task=" + task), std::string::npos) << dep.Diagnostics();
   // The tasks that answer have none.
   for (const auto& f : dep.Frames()) {
     const TaskPlan* tp = PlanOf(f, task);
