@@ -273,6 +273,23 @@ void SchedulerCore::Issue(GrantRecord& g) {
   outbox_.push_back(g.grant);
 }
 
+namespace {
+
+// The index in fr.tasks of the plan of task `name` (added when missing).
+size_t PlanIndexOf(FrameRecord& fr, const std::string& name) {
+  for (size_t i = 0; i < fr.tasks.size(); ++i)
+    if (fr.tasks[i].task == name) return i;
+  fr.tasks.push_back(TaskPlan{});
+  fr.tasks.back().task = name;
+  return fr.tasks.size() - 1;
+}
+
+}  // namespace
+
+// One plan of the current frame from slot `now`: withdraw the grants of tasks
+// that are gone, build every live task's demand over the rest of the frame,
+// let the policy allocate, reconcile the allocation with the grants already
+// issued (new grants, revisions), and log the plan.
 void SchedulerCore::Plan(double now_s, const char* why) {
   if (!started_) return;
   const auto t0 = std::chrono::steady_clock::now();
@@ -282,14 +299,22 @@ void SchedulerCore::Plan(double now_s, const char* why) {
   const int now_slot = std::clamp(static_cast<int>(std::ceil(rel - 1e-9)), 0, H);
   if (now_slot >= H) return;
 
-  auto plan_of = [&](const std::string& name) -> size_t {
-    for (size_t i = 0; i < fr.tasks.size(); ++i)
-      if (fr.tasks[i].task == name) return i;
-    fr.tasks.push_back(TaskPlan{});
-    fr.tasks.back().task = name;
-    return fr.tasks.size() - 1;
-  };
+  WithdrawGone(fr, now_slot, now_s);
+  std::vector<PlanEntry> entries;
+  const AllocationProblem prob = BuildDemands(fr, now_slot, now_s, entries);
+  const Allocation a = policy_->Allocate(prob);
+  for (const PlanEntry& e : entries) fr.tasks[e.plan].unmet_reason.clear();
+  for (const auto& u : a.unmet) fr.tasks[entries[static_cast<size_t>(u.task)].plan].unmet_reason = u.reason;
+  Reconcile(fr, now_slot, a, entries);
 
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  fr.decision_us.push_back(us);
+  ++fr.plans;
+  Summarise(fr);
+  LogPlan(fr, why, now_slot, us);
+}
+
+void SchedulerCore::WithdrawGone(FrameRecord& fr, int now_slot, double now_s) {
   // Tasks that are gone: withdraw grants not started, cut running ones.
   for (TaskPlan& tp : fr.tasks) {
     const auto it = tasks_.find(tp.task);
@@ -308,20 +333,18 @@ void SchedulerCore::Plan(double now_s, const char* why) {
     tp.cycles = keep;
     Issue(g);
   }
+}
 
+AllocationProblem SchedulerCore::BuildDemands(FrameRecord& fr, int now_slot, double now_s,
+                                              std::vector<PlanEntry>& entries) {
   // The problem over the rest of the frame.
   AllocationProblem prob;
-  prob.horizon_slots = H - now_slot;
-  struct Entry {
-    size_t plan;  // index into fr.tasks
-    int elapsed;  // cycles of a running grant already under way (-1: not running)
-  };
-  std::vector<Entry> entries;
+  prob.horizon_slots = cfg_.horizon_slots - now_slot;
   for (const auto& [name, ts] : tasks_) {
     if (!Plannable(*ts)) continue;
     const PerformanceProfile* prof = PlanningProfileOf(*ts, now_s);
     if (!prof) continue;
-    const size_t plan_index = plan_of(name);
+    const size_t plan_index = PlanIndexOf(fr, name);
     TaskPlan& tp = fr.tasks[plan_index];
     tp.active = true;
     GrantRecord* g = tp.grant ? grants_[*tp.grant].get() : nullptr;
@@ -358,11 +381,11 @@ void SchedulerCore::Plan(double now_s, const char* why) {
     prob.tasks.push_back(std::move(d));
     entries.push_back({plan_index, elapsed});
   }
+  return prob;
+}
 
-  const Allocation a = policy_->Allocate(prob);
-  for (const Entry& e : entries) fr.tasks[e.plan].unmet_reason.clear();
-  for (const auto& u : a.unmet) fr.tasks[entries[static_cast<size_t>(u.task)].plan].unmet_reason = u.reason;
-
+void SchedulerCore::Reconcile(FrameRecord& fr, int now_slot, const Allocation& a,
+                              const std::vector<PlanEntry>& entries) {
   for (size_t i = 0; i < entries.size(); ++i) {
     TaskPlan& tp = fr.tasks[entries[i].plan];
     const int elapsed = entries[i].elapsed;
@@ -399,18 +422,16 @@ void SchedulerCore::Plan(double now_s, const char* why) {
     ++g->grant.revision;
     Issue(*g);
   }
-  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-  fr.decision_us.push_back(us);
-  ++fr.plans;
-  Summarise(fr);
+}
 
+void SchedulerCore::LogPlan(const FrameRecord& fr, const char* why, int now_slot, double decision_us) const {
   std::string grants, unmet;
   for (const TaskPlan& tp : fr.tasks) {
     grants += fmt::format("{}{}:{}", grants.empty() ? "" : ",", tp.task, tp.cycles);
     if (!tp.unmet_reason.empty()) unmet += fmt::format("{}{}: {}", unmet.empty() ? "" : "; ", tp.task, tp.unmet_reason);
   }
   Log()->info("plan frame={} why={} slot={} policy={} predicted_utility={:.4f} grants={} unmet=\"{}\" decision_us={:.1f}",
-              fr.frame, why, now_slot, cfg_.policy, fr.predicted_utility, grants, unmet, us);
+              fr.frame, why, now_slot, cfg_.policy, fr.predicted_utility, grants, unmet, decision_us);
 }
 
 void SchedulerCore::Summarise(FrameRecord& fr) {

@@ -214,7 +214,17 @@ class SchedulerCore {
   Verdict Reject(double now_s, const std::string& what, const std::string& task, const std::string& reason);
   const PerformanceProfile* PlanningProfileOf(const TaskState& ts, double now_s) const;
   bool Plannable(const TaskState& ts) const;
+  // A live task's entry in one plan: its TaskPlan and the cycles of its
+  // running grant already under way (-1: not running).
+  struct PlanEntry {
+    size_t plan;  // index into FrameRecord::tasks
+    int elapsed;
+  };
   void Plan(double now_s, const char* why);
+  void WithdrawGone(FrameRecord& fr, int now_slot, double now_s);
+  AllocationProblem BuildDemands(FrameRecord& fr, int now_slot, double now_s, std::vector<PlanEntry>& entries);
+  void Reconcile(FrameRecord& fr, int now_slot, const Allocation& a, const std::vector<PlanEntry>& entries);
+  void LogPlan(const FrameRecord& fr, const char* why, int now_slot, double decision_us) const;
   void Issue(GrantRecord& g);
   void Summarise(FrameRecord& fr);
   // Marks the frame's overdue grants missing; `aged`: every grant without an outcome.

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "can/bus_factory.h"
+#include "can/cia402_axis.h"
 #include "common/error.h"
 #include "common/log.h"
 #include "dds/convert.h"
@@ -29,16 +30,14 @@ std::shared_ptr<spdlog::logger> Log() {
 
 double Clamp(double v, double lim) { return std::isfinite(v) ? std::clamp(v, -lim, lim) : 0.0; }
 
-dds::msg::DriveState DriveStateOf(const can::Cia402Axis& axis) {
-  switch (axis.drive_state()) {
-    case can::cia402::State::kOperationEnabled:
-      return axis.target_reached() ? dds::msg::DRIVE_IDLE : dds::msg::DRIVE_MOVING;
-    case can::cia402::State::kFault:
-    case can::cia402::State::kFaultReactionActive:
-      return dds::msg::DRIVE_FAULT;
-    default:
-      return dds::msg::DRIVE_DISABLED;
+dds::msg::DriveState DriveStateOf(const HeadAxis& axis) {
+  switch (axis.state()) {
+    case AxisState::kIdle: return dds::msg::DRIVE_IDLE;
+    case AxisState::kMoving: return dds::msg::DRIVE_MOVING;
+    case AxisState::kFault: return dds::msg::DRIVE_FAULT;
+    case AxisState::kDisabled: break;
   }
+  return dds::msg::DRIVE_DISABLED;
 }
 
 // The Q-table with `min_alpha` as its fixed minimum step size (online learning).
@@ -214,7 +213,7 @@ void VergenceApp::BootAxes() {
     can::AxisConfig axis = can::ScaleHeartbeats(can::LoadAxisConfig(file), config_.time_scale);
     if (axis.name == "vergence" && config_.vergence_simulator_dynamics) axis = WithSimulatorVergenceDynamics(std::move(axis));
     axes_.push_back(std::make_unique<can::Cia402Axis>(*master_, axis));
-    can::Cia402Axis& a = *axes_.back();
+    HeadAxis& a = *axes_.back();
     AxisResult r = a.Boot();
     while (r != AxisResult::kOk && std::chrono::steady_clock::now() < give_up && !stop_) r = a.Boot();
     if (r != AxisResult::kOk) {
@@ -384,6 +383,68 @@ void VergenceApp::PublishOutcome(const Pending& p, int executed, int dropped, in
   tracker_.Finish(p.grant.id());
 }
 
+// When the first set-point of a grant went out and what followed (the
+// latency figures of docs/BENCHMARKS.md).
+struct VergenceApp::GrantTiming {
+  double first_setpoint_unix = 0, first_setpoint_s = 0, first_move_done_s = 0, first_frame_ready_s = 0;
+  double last_match_wall_s = 0;  // wall time of the latest stereo match
+};
+
+ExecutorConfig VergenceApp::ExecutorConfigFor(double period_s) const {
+  ExecutorConfig ec = config_.executor;
+  ec.tick_period_s = period_s;
+  // Set-point acknowledges and frame deliveries cross processes: their
+  // timeouts are wall-clock tolerances, scaled with a faster clock.
+  const double wall = std::max(1.0, config_.time_scale);
+  ec.setpoint_timeout_s *= wall;
+  ec.frame_timeout_s *= wall;
+  return ec;
+}
+
+std::string VergenceApp::RecoverDrive(const dds::msg::CycleGrant& g) {
+  if (!vergence_->fault()) return "";
+  Log()->warn("vergence drive in fault before grant {}: {}, recovering", dds::ToString(g.id()), vergence_->fault()->message);
+  const AxisResult r = vergence_->Recover(1.0);
+  if (r == AxisResult::kOk) return "";
+  const std::optional<AxisFault> f = vergence_->fault();
+  return std::string("vergence drive unavailable: ") + ToString(r) + (f ? ": " + f->message : "");
+}
+
+std::string VergenceApp::FailureOf(const BudgetOutcome& out, const std::string& drive_problem) const {
+  if (!out.failure.empty()) return out.failure;
+  if (stop_ && out.budget_final < out.budget_initial) return "component shutting down";
+  // Nothing ran and nothing said why: name it (the drive, or no usable frame).
+  if (out.executed == 0 && out.invalid > 0) {
+    return !drive_problem.empty() ? drive_problem
+                                  : fmt::format("no cycle executed: {} invalid (no usable stereo frame, or the move "
+                                                "was refused)",
+                                                out.invalid);
+  }
+  return "";
+}
+
+void VergenceApp::LogGrantTiming(const dds::msg::CycleGrant& g, const BudgetOutcome& out, const GrantTiming& t) const {
+  // Wall microseconds: grant received -> first set-point sent; the motor
+  // (set-point -> target reached); the wait for a fresh frame after the last
+  // move (end of the final perception minus the last move's end, minus the
+  // final match).
+  double last_move_done_s = t.first_move_done_s;
+  for (const CycleRecord& c : out.cycles) last_move_done_s = std::max(last_move_done_s, c.move_done_s);
+  const double scale = clock_->scale();
+  // The first cycle's frame was at hand when it had arrived before the
+  // grant; otherwise the set-point waited for it (first_frame_wait_us).
+  const double first_frame_wait_us =
+      std::max(0.0, (t.first_frame_ready_s - clock_->ToLoop(current_->received_unix_s)) / scale * 1e6);
+  Log()->info("grant timing id={} k={} recv_to_setpoint_us={:.0f} motor_us={:.0f} fresh_frame_wait_us={:.0f} "
+              "final_match_us={:.0f} executed={} recv_unix={:.6f} first_frame_wait_us={:.0f}",
+              dds::ToString(g.id()), out.budget_initial, (t.first_setpoint_unix - current_->received_unix_s) * 1e6,
+              (last_move_done_s - t.first_setpoint_s) / scale * 1e6,
+              ((out.end_s - last_move_done_s) / scale - t.last_match_wall_s) * 1e6, t.last_match_wall_s * 1e6,
+              out.executed, current_->received_unix_s, first_frame_wait_us);
+}
+
+// One grant: fit its ticks to the deadline, recover the drive if it is in
+// fault, run the budget (telemetry per cycle), then the outcome.
 void VergenceApp::Execute(Pending pending) {
   current_ = pending;
   const dds::msg::CycleGrant& g = current_->grant;
@@ -392,45 +453,26 @@ void VergenceApp::Execute(Pending pending) {
   const double period = g.period_s() > 0 ? g.period_s() * config_.time_scale : config_.executor.tick_period_s;
   const double start_s = clock_->ToLoop(g.start_unix_s());
   int run = RunBudgetFor(current_->total);
-  std::string failure;
   if (g.deadline_unix_s() > 0) {
     // Only ticks whose cycle can end by the deadline are run; the rest are returned.
     const double fit = std::floor((clock_->ToLoop(g.deadline_unix_s()) - std::max(start_s, loop_->Now())) / period + 1e-9);
     run = std::clamp(static_cast<int>(fit), 0, run);
   }
-  ExecutorConfig ec = config_.executor;
-  ec.tick_period_s = period;
-  // Set-point acknowledges and frame deliveries cross processes: their
-  // timeouts are wall-clock tolerances, scaled with a faster clock.
-  const double wall = std::max(1.0, config_.time_scale);
-  ec.setpoint_timeout_s *= wall;
-  ec.frame_timeout_s *= wall;
-  double last_match_wall_s = 0;
+  GrantTiming timing;
   BudgetExecutor executor(*loop_, *camera_, *vergence_,
-                          [this, &last_match_wall_s](const cv::Mat& l, const cv::Mat& r) {
+                          [this, &timing](const cv::Mat& l, const cv::Mat& r) {
                             const auto t = std::chrono::steady_clock::now();
                             MatchResult m = matcher_.Match(l, r);
-                            last_match_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+                            timing.last_match_wall_s =
+                                std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
                             return m;
                           },
-                          ec);
-  double first_setpoint_unix = 0, first_move_done_s = 0, first_setpoint_s = 0, first_frame_ready_s = 0;
+                          ExecutorConfigFor(period));
   GreedyQPolicy greedy(learner_->table, GreedyQPolicy::Mode::kSpecialised, max_k_, "specialised");
   std::unique_ptr<LearningPolicy> learning;
   if (config_.online.enabled) learning = std::make_unique<LearningPolicy>(learner_->table, *explorer_);
   VergencePolicy& policy = learning ? static_cast<VergencePolicy&>(*learning) : greedy;
-  std::string drive_problem;  // the outcome's failure when no cycle could run because of the drive
-  if (vergence_->fault()) {
-    Log()->warn("vergence drive in fault before grant {}: resetting", dds::ToString(g.id()));
-    if (vergence_->FaultReset(0.5) != AxisResult::kOk || vergence_->Enable(1.0) != AxisResult::kOk) {
-      // A lost heartbeat (the link was cut, or the host stalled) is cleared
-      // only by booting the node again; the drive has quick-stopped meanwhile.
-      const AxisResult r = vergence_->Boot();
-      const AxisResult e = r == AxisResult::kOk ? vergence_->Enable(1.0) : r;
-      Log()->warn("vergence drive booted again before grant {}: {}", dds::ToString(g.id()), ToString(e));
-      if (e != AxisResult::kOk) drive_problem = std::string("vergence drive unavailable: boot ") + ToString(e);
-    }
-  }
+  const std::string drive_problem = RecoverDrive(g);  // the failure when no cycle could run because of the drive
   current_executor_ = &executor;
   if (stop_) executor.SetBudget(0);
   std::vector<bool> reported;  // by tick: telemetry published
@@ -438,11 +480,11 @@ void VergenceApp::Execute(Pending pending) {
     if (rec.tick >= static_cast<int>(reported.size())) reported.resize(static_cast<size_t>(rec.tick) + 1, false);
     if (reported[static_cast<size_t>(rec.tick)]) return;
     reported[static_cast<size_t>(rec.tick)] = true;
-    if (rec.valid && first_setpoint_unix == 0) {  // the first set-point of the grant (benchmarks)
-      first_setpoint_s = vergence_->last_setpoint_sent_s();
-      first_setpoint_unix = clock_->ToUnix(first_setpoint_s);
-      first_move_done_s = rec.move_done_s;
-      first_frame_ready_s = rec.frame_ready_s;
+    if (rec.valid && timing.first_setpoint_unix == 0) {  // the first set-point of the grant (benchmarks)
+      timing.first_setpoint_s = vergence_->last_setpoint_sent_s();
+      timing.first_setpoint_unix = clock_->ToUnix(timing.first_setpoint_s);
+      timing.first_move_done_s = rec.move_done_s;
+      timing.first_frame_ready_s = rec.frame_ready_s;
     }
     PublishTelemetry(*current_, rec);
   });
@@ -457,39 +499,11 @@ void VergenceApp::Execute(Pending pending) {
   for (const CycleRecord& c : out.cycles) {
     if (c.valid && c.move_done_s > 0) head_still_since_s_ = std::max(head_still_since_s_, c.move_done_s);
   }
-  if (!out.failure.empty()) {
-    head_still_since_s_ = loop_->Now();
-    failure = out.failure;
-  }
-  if (stop_ && failure.empty() && out.budget_final < out.budget_initial) failure = "component shutting down";
-  // Nothing ran and nothing said why: name it (the drive, or no usable frame).
-  if (failure.empty() && out.executed == 0 && out.invalid > 0) {
-    failure = !drive_problem.empty() ? drive_problem
-                                     : fmt::format("no cycle executed: {} invalid (no usable stereo frame, or the move "
-                                                   "was refused)",
-                                                   out.invalid);
-  }
-  const int used = out.executed + out.dropped + out.invalid;
-  if (first_setpoint_unix > 0) {
-    // Latency figures (docs/BENCHMARKS.md), wall microseconds:
-    // grant received -> first set-point sent; the motor (set-point -> target
-    // reached); the wait for a fresh frame after the last move (end of the
-    // final perception minus the last move's end, minus the final match).
-    double last_move_done_s = first_move_done_s;
-    for (const CycleRecord& c : out.cycles) last_move_done_s = std::max(last_move_done_s, c.move_done_s);
-    const double scale = clock_->scale();
-    // The first cycle's frame was at hand when it had arrived before the
-    // grant; otherwise the set-point waited for it (first_frame_wait_us).
-    const double first_frame_wait_us =
-        std::max(0.0, (first_frame_ready_s - clock_->ToLoop(current_->received_unix_s)) / scale * 1e6);
-    Log()->info("grant timing id={} k={} recv_to_setpoint_us={:.0f} motor_us={:.0f} fresh_frame_wait_us={:.0f} "
-                "final_match_us={:.0f} executed={} recv_unix={:.6f} first_frame_wait_us={:.0f}",
-                dds::ToString(g.id()), out.budget_initial, (first_setpoint_unix - current_->received_unix_s) * 1e6,
-                (last_move_done_s - first_setpoint_s) / scale * 1e6,
-                ((out.end_s - last_move_done_s) / scale - last_match_wall_s) * 1e6, last_match_wall_s * 1e6,
-                out.executed, current_->received_unix_s, first_frame_wait_us);
-  }
+  if (!out.failure.empty()) head_still_since_s_ = loop_->Now();
+  const std::string failure = FailureOf(out, drive_problem);
+  if (timing.first_setpoint_unix > 0) LogGrantTiming(g, out, timing);
   // Invalid cycles (no usable frame, axis refused) issued no motor command: reported as dropped.
+  const int used = out.executed + out.dropped + out.invalid;
   PublishOutcome(*current_, out.executed, out.dropped + out.invalid, current_->total - used, &out, failure);
   if (config_.online.enabled && out.executed > 0) LearnOnline(out.budget_final, out);
   current_.reset();

@@ -37,7 +37,7 @@
 #include "common/stall_watch.h"
 #include "can/axis_config.h"
 #include "can/canopen_master.h"
-#include "can/cia402_axis.h"
+#include "head/head_axis.h"
 #include "common/event_loop.h"
 #include "common/realtime.h"
 #include "dds/dds_choice.h"
@@ -158,7 +158,14 @@ class VergenceApp {
   void RejectGrant(const dds::msg::CycleGrant& grant, const std::string& why);   // any thread: logged, counted
   bool RefusedByLimits(const dds::msg::CycleGrant& grant, bool revision, double received);  // loop
   void ApplyDecision(const dds::msg::CycleGrant& grant, dds::GrantTracker::Result r, double received);  // loop
+  struct GrantTiming;
   void Execute(Pending pending);
+  ExecutorConfig ExecutorConfigFor(double period_s) const;
+  // "" when the vergence drive is usable (recovered from a fault if it was
+  // in one); else why not, for the outcome of a grant that could not run.
+  std::string RecoverDrive(const dds::msg::CycleGrant& grant);
+  std::string FailureOf(const BudgetOutcome& out, const std::string& drive_problem) const;
+  void LogGrantTiming(const dds::msg::CycleGrant& grant, const BudgetOutcome& out, const GrantTiming& timing) const;
   void PublishOutcome(const Pending& p, int executed, int dropped, int returned, const BudgetOutcome* out,
                       const std::string& failure);
   void PublishTelemetry(const Pending& p, const CycleRecord& rec);
@@ -184,10 +191,12 @@ class VergenceApp {
   // Hardware.
   std::unique_ptr<can::CanBus> bus_;
   std::unique_ptr<can::CanOpenMaster> master_;
-  std::vector<std::unique_ptr<can::Cia402Axis>> axes_;
-  can::Cia402Axis* vergence_ = nullptr;
-  can::Cia402Axis* pan_ = nullptr;
-  can::Cia402Axis* tilt_ = nullptr;
+  // The axes as HeadAxis only (head/head_axis.h): the CiA 402 client behind
+  // them is made in BootAxes and never reached past this interface.
+  std::vector<std::unique_ptr<HeadAxis>> axes_;
+  HeadAxis* vergence_ = nullptr;
+  HeadAxis* pan_ = nullptr;
+  HeadAxis* tilt_ = nullptr;
   double head_still_since_s_ = 0;
   std::unique_ptr<dds::ClockSkewMonitor> skew_;  // peers' timestamps; outlives camera_, which points to it
   // DDS (created after the hardware, deleted before it).

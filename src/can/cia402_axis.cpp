@@ -1,5 +1,6 @@
 #include "can/cia402_axis.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -279,6 +280,30 @@ AxisResult Cia402Axis::FaultReset(double timeout_s) {
   const AxisResult r = Command(cia402::kCmdFaultReset, State::kSwitchOnDisabled, timeout_s);
   if (r == AxisResult::kOk) fault_.reset();
   return r;
+}
+
+AxisResult Cia402Axis::Recover(double timeout_s) {
+  if (FaultReset(std::min(0.5, timeout_s)) == AxisResult::kOk && Enable(timeout_s) == AxisResult::kOk) {
+    return AxisResult::kOk;
+  }
+  // A lost heartbeat (the link was cut, or the host stalled) is cleared only
+  // by booting the node again; the drive has quick-stopped meanwhile.
+  AxisResult r = Boot();
+  if (r == AxisResult::kOk) r = Enable(timeout_s);
+  log::Get("axis")->warn("{}: fault not cleared by a fault reset, booted again: {}", NodeName(config_), ToString(r));
+  return r;
+}
+
+AxisState Cia402Axis::state() const {
+  switch (drive_state()) {
+    case State::kOperationEnabled:
+      return target_reached() ? AxisState::kIdle : AxisState::kMoving;
+    case State::kFault:
+    case State::kFaultReactionActive:
+      return AxisState::kFault;
+    default:
+      return AxisState::kDisabled;
+  }
 }
 
 AxisResult Cia402Axis::Enable(double timeout_s) {

@@ -37,11 +37,12 @@ class Cia402Axis final : public HeadAxis {
 
   // Configures and starts the node; kTimeout (with fault() naming the node
   // id) when it does not boot within config.boot_timeout_s.
-  AxisResult Boot();
+  AxisResult Boot() override;
   bool booted() const { return booted_; }
 
   const std::string& name() const override { return config_.name; }
   AxisResult Enable(double timeout_s) override;
+  AxisResult Recover(double timeout_s) override;
   AxisResult Disable(double timeout_s) override;
   AxisResult MoveTo(double angle_deg, bool relative, double timeout_s) override;
   AxisResult WaitTargetReached(double timeout_s) override;
@@ -49,6 +50,7 @@ class Cia402Axis final : public HeadAxis {
   bool target_reached() const override { return target_reached_; }
   double actual_position_deg() const override { return config_.ToDegrees(position_counts_); }
   std::optional<AxisFault> fault() const override { return fault_; }
+  AxisState state() const override;
 
   // Beyond HeadAxis: halt (bit 8), quick stop (controlword 0x02), fault reset.
   AxisResult Halt(bool on, double timeout_s);
@@ -63,7 +65,7 @@ class Cia402Axis final : public HeadAxis {
   const AxisCounters& counters() const { return counters_; }
   SdoClient& sdo() { return master_.sdo(config_.node_id); }
   // Clock time of the last set-point sent and of its acknowledge (benchmarks).
-  double last_setpoint_sent_s() const { return setpoint_sent_s_; }
+  double last_setpoint_sent_s() const override { return setpoint_sent_s_; }
   double last_setpoint_ack_s() const { return setpoint_ack_s_; }
 
  private:

@@ -1,8 +1,17 @@
-// The hardware boundary for one axis of the stereo head (pan, tilt, vergence).
+// The hardware boundary for one axis of the stereo head (pan, tilt, vergence),
+// in the manner of ros2_control's hardware interfaces: the component holds
+// only HeadAxis, and the CiA 402 axis client (src/can) implements it on a
+// real or emulated drive; nothing above this interface knows CAN.
 //
-// Lifecycle: construct -> Enable() -> any number of MoveTo() / WaitTargetReached()
-// -> Disable(). The CiA 402 axis client (src/can) implements it on a real or
-// emulated drive; nothing above this interface knows CAN.
+// Lifecycle:
+//   Boot()      configure the drive from its axis file and start it (after
+//               power-on, and after the drive lost its controller);
+//   Enable()    to OPERATION ENABLED (boots first when needed);
+//   MoveTo() / WaitTargetReached() / OnTargetReached()   any number of moves;
+//   Recover()   from a fault back to enabled (fault reset; when that does not
+//               clear it, boot again);
+//   Disable()   stop: the drive holds no torque.
+// fault() names why the axis cannot move; state() is what telemetry reports.
 //
 // Angles are in degrees at this interface; the implementation converts to
 // drive counts. For the vergence axis the angle is the total vergence angle
@@ -28,6 +37,14 @@ enum class AxisResult {
 };
 const char* ToString(AxisResult r);
 
+// What an axis is doing, as telemetry reports it.
+enum class AxisState {
+  kDisabled,  // not enabled (booting, switched off, quick stop)
+  kIdle,      // enabled, target reached
+  kMoving,    // enabled, a move under way
+  kFault,     // in fault (or reacting to one)
+};
+
 struct AxisFault {
   uint16_t error_code = 0;  // CiA 301/402 error code (EMCY), 0 if unknown
   std::string message;
@@ -38,8 +55,14 @@ class HeadAxis {
   virtual ~HeadAxis() = default;
 
   virtual const std::string& name() const = 0;
+  // Configures and starts the drive; kTimeout (with fault() naming the node)
+  // when it does not come up within the axis file's boot_timeout_s.
+  virtual AxisResult Boot() = 0;
   // Brings the drive to OPERATION ENABLED in profile position mode.
   virtual AxisResult Enable(double timeout_s) = 0;
+  // From a fault back to OPERATION ENABLED: a fault reset, and when that does
+  // not clear it (a drive that lost the controller's heartbeat), Boot() again.
+  virtual AxisResult Recover(double timeout_s) = 0;
   virtual AxisResult Disable(double timeout_s) = 0;
   // Issues a set-point and returns once the drive acknowledged it (or failed).
   // `relative`: angle_deg is added to the current target.
@@ -51,6 +74,9 @@ class HeadAxis {
   virtual bool target_reached() const = 0;
   virtual double actual_position_deg() const = 0;
   virtual std::optional<AxisFault> fault() const = 0;
+  virtual AxisState state() const = 0;
+  // Clock time the last set-point was sent (latency figures); 0 before any.
+  virtual double last_setpoint_sent_s() const = 0;
 };
 
 inline const char* ToString(AxisResult r) {

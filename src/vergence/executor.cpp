@@ -53,176 +53,232 @@ bool BudgetExecutor::Perceive(double after_s, double deadline_s, CycleRecord& re
   return true;
 }
 
-BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double start_s, double head_still_since_s,
-                                  const CycleObserver& observer) {
-  static auto log = log::Get("executor");
-  pending_budget_.reset();
-  BudgetOutcome out;
-  out.budget_initial = out.budget_final = std::max(0, budget);
-  const double t0 = std::max(start_s, loop_.Now());
-  out.start_s = t0;
-  policy.BeginTrial(out.budget_initial);
+// The observation a policy (or the trial's end) sees from a match.
+Observation ObservationOf(const MatchResult& m, int s_r, int executed, int budget) {
+  Observation o;
+  o.p_px = m.p_px;
+  o.p_col = m.p_col;
+  o.p2_col = m.p2_col;
+  o.reliable = m.reliable;
+  o.s_r = s_r;
+  o.executed = executed;
+  o.budget = budget;
+  return o;
+}
 
-  double move_done_s = head_still_since_s;  // when the head last came to rest
-  bool moving = false;                      // the last commanded move has not reached its target
-  double reached_at = std::nan("");         // set by the axis' target-reached callback
-  int moving_cycle = -1;                    // index in out.cycles of the cycle whose move is under way
-  // The target-reached callback captures these locals: it must not outlive
-  // Run (a later move outside Run, e.g. the rig's next BeginTrial, would write
-  // into a dead frame; ASan stack-buffer-underflow). Cleared on every return.
-  struct ClearReachedCallback {
-    HeadAxis& axis;
-    ~ClearReachedCallback() { axis.OnTargetReached(nullptr); }
-  } clear_reached{axis_};
+// One budget being run: the state Run's steps share (the outcome so far and
+// the move under way), so that each step is a named function.
+class BudgetExecutor::BudgetRun {
+ public:
+  BudgetRun(BudgetExecutor& ex, VergencePolicy& policy, const CycleObserver& observer, double head_still_since_s)
+      : ex_(ex), policy_(policy), observer_(observer), move_done_s_(head_still_since_s) {}
+  // The target-reached callback captures this object: it must not outlive
+  // the run (a later move outside Run, e.g. the rig's next BeginTrial, would
+  // write into a dead frame; ASan stack-buffer-underflow).
+  ~BudgetRun() { ex_.axis_.OnTargetReached(nullptr); }
+  BudgetRun(const BudgetRun&) = delete;
+  BudgetRun& operator=(const BudgetRun&) = delete;
 
-  auto record = [&](CycleRecord rec) {
-    out.cycles.push_back(std::move(rec));
-    if (observer && !moving) observer(out.cycles.back());
-  };
-  // Completes the cycle whose move has now reached its target.
-  auto finish_move = [&] {
-    moving = false;
-    move_done_s = reached_at;
-    if (moving_cycle >= 0) {
-      CycleRecord& c = out.cycles[static_cast<size_t>(moving_cycle)];
-      c.move_done_s = move_done_s;
-      const double next_ready = camera_.FirstReadyAfter(move_done_s);
-      c.duration_s = std::isfinite(next_ready) ? next_ready - c.frame_ready_s : move_done_s - c.frame_exposure_s;
-      if (observer) observer(c);
+  BudgetOutcome Run(int budget, double start_s) {
+    ex_.pending_budget_.reset();
+    out_.budget_initial = out_.budget_final = std::max(0, budget);
+    t0_ = std::max(start_s, ex_.loop_.Now());
+    out_.start_s = t0_;
+    policy_.BeginTrial(out_.budget_initial);
+    for (int tick = 0; tick < out_.budget_final; ++tick) {
+      if (!WaitForTick(tick)) break;
+      if (!RunCycle(tick)) break;
     }
-    moving_cycle = -1;
-  };
-  // A fault the axis reports while its move is under way (EMCY, bus-off,
-  // heartbeat lost) ends the wait at once: the move will not be reached.
-  auto move_faulted = [&] { return moving && std::isnan(reached_at) && axis_.fault().has_value(); };
-  auto wait_for_move = [&](double deadline_s) {
-    loop_.RunUntil([&] { return !std::isnan(reached_at) || move_faulted(); }, deadline_s);
-    if (!std::isnan(reached_at)) {
-      finish_move();
-      return true;
-    }
-    return false;
-  };
-  // Why the move under way was not reached, naming the axis' fault if any.
-  auto move_failure = [&] {
-    const std::optional<AxisFault> f = axis_.fault();
-    return "move not reached: " + (f ? f->message : "timeout after " + Seconds(config_.move_timeout_s));
-  };
+    EndMove();
+    Finish();
+    return std::move(out_);
+  }
 
-  for (int tick = 0; tick < out.budget_final; ++tick) {
-    const double tick_s = t0 + tick * config_.tick_period_s;
-    // Wait for the tick, a fault of the move under way, or a new total that
-    // ends the budget before this tick (SetBudget(0) on shutdown ends the
-    // wait at once, however long the period).
-    const auto cut_here = [&] { return pending_budget_.has_value() && *pending_budget_ <= tick; };
-    loop_.RunUntil([&] { return move_faulted() || cut_here(); }, tick_s);
-    if (move_faulted()) {
-      out.failure = move_failure();
-      log->warn("budget ended before tick {}: {}", tick, out.failure);
-      break;
+ private:
+  enum class Step { kNext, kStop };
+
+  // Waits for the tick, a fault of the move under way, or a new total that
+  // ends the budget before this tick (SetBudget(0) on shutdown ends the wait
+  // at once, however long the period). False: the budget ends here.
+  bool WaitForTick(int tick) {
+    const double tick_s = TickTime(tick);
+    const auto cut_here = [&] { return ex_.pending_budget_.has_value() && *ex_.pending_budget_ <= tick; };
+    ex_.loop_.RunUntil([&] { return MoveFaulted() || cut_here(); }, tick_s);
+    if (MoveFaulted()) {
+      out_.failure = MoveFailure();
+      Log()->warn("budget ended before tick {}: {}", tick, out_.failure);
+      return false;
     }
-    if (pending_budget_) {
-      out.budget_final = std::max(tick, *pending_budget_);
-      pending_budget_.reset();
-      if (tick >= out.budget_final) break;
+    if (ex_.pending_budget_) {
+      out_.budget_final = std::max(tick, *ex_.pending_budget_);
+      ex_.pending_budget_.reset();
+      if (tick >= out_.budget_final) return false;
     }
+    return true;
+  }
+
+  // One perception-action cycle at `tick`. False: the budget ends here.
+  bool RunCycle(int tick) {
     CycleRecord rec;
     rec.tick = tick;
-    rec.tick_s = tick_s;
-    if (moving && !std::isnan(reached_at)) finish_move();
-    if (moving) {
-      if (config_.simulate_drops) {  // paper section 3: the cycle is simply dropped
+    rec.tick_s = TickTime(tick);
+    if (moving_ && !std::isnan(reached_at_)) FinishMove();
+    if (moving_) {
+      if (ex_.config_.simulate_drops) {  // paper section 3: the cycle is simply dropped
         rec.dropped = true;
-        ++out.dropped;
-        record(rec);
-        continue;
+        ++out_.dropped;
+        Record(rec);
+        return true;
       }
-      if (!wait_for_move(loop_.Now() + config_.move_timeout_s)) {
-        out.failure = move_failure();
-        break;
+      if (!WaitForMove(ex_.loop_.Now() + ex_.config_.move_timeout_s)) {
+        out_.failure = MoveFailure();
+        return false;
       }
     }
     // A cycle starts at its tick with a frame exposed after the previous move
     // finished; the first may use the latest frame if the head is still.
-    const double frame_after = (tick == 0) ? move_done_s : std::max(tick_s, move_done_s);
+    const double frame_after = (tick == 0) ? move_done_s_ : std::max(rec.tick_s, move_done_s_);
     MatchResult m;
-    if (!Perceive(frame_after, loop_.Now() + config_.frame_timeout_s, rec, m)) {
-      ++out.invalid;
-      record(rec);
-      continue;
+    if (!ex_.Perceive(frame_after, ex_.loop_.Now() + ex_.config_.frame_timeout_s, rec, m)) {
+      ++out_.invalid;
+      Record(rec);
+      return true;
     }
-    rec.obs.p_px = m.p_px;
-    rec.obs.p_col = m.p_col;
-    rec.obs.p2_col = m.p2_col;
-    rec.obs.reliable = m.reliable;
-    rec.obs.s_r = out.budget_final - 1 - tick;
-    rec.obs.executed = out.executed;
-    rec.obs.budget = out.budget_initial;
-    rec.adjustment_deg = policy.Adjustment(rec.obs);
+    rec.obs = ObservationOf(m, out_.budget_final - 1 - tick, out_.executed, out_.budget_initial);
+    rec.adjustment_deg = policy_.Adjustment(rec.obs);
     if (!std::isfinite(rec.adjustment_deg)) {
       rec.invalid_reason = "policy returned a non-finite adjustment";
-      ++out.invalid;
-      record(rec);
-      continue;
+      ++out_.invalid;
+      Record(rec);
+      return true;
     }
-    rec.axis = axis_.MoveTo(rec.adjustment_deg, /*relative=*/true, config_.setpoint_timeout_s);
-    if (rec.axis != AxisResult::kOk) {
-      // The reason names the cause: the axis' fault (EMCY, bus off, heartbeat
-      // lost) or, for a timeout, the unacknowledged set-point.
-      rec.invalid_reason = std::string("axis: ") + ToString(rec.axis);
-      if (rec.axis == AxisResult::kTimeout) {
-        rec.invalid_reason += ": set-point not acknowledged within " + Seconds(config_.setpoint_timeout_s);
-      } else if (rec.axis != AxisResult::kLimit) {
-        if (const std::optional<AxisFault> f = axis_.fault()) rec.invalid_reason += ": " + f->message;
-      }
-      ++out.invalid;
-      // A set-point beyond the software limits is an expected refusal at the
-      // edge of the range (logged at debug); anything else is a fault.
-      if (rec.axis == AxisResult::kLimit) {
-        log->debug("cycle {}: move refused: {}", tick, ToString(rec.axis));
-      } else {
-        log->warn("cycle {}: move refused: {}", tick, rec.invalid_reason);
-      }
-      record(rec);
-      if (rec.axis == AxisResult::kLimit) continue;  // a limit refuses one move, not the budget
-      out.failure = rec.invalid_reason;
-      break;
-    }
-    rec.valid = true;
-    ++out.executed;
-    reached_at = std::nan("");
-    moving = true;
-    out.cycles.push_back(rec);
-    moving_cycle = static_cast<int>(out.cycles.size()) - 1;
-    axis_.OnTargetReached([&] { reached_at = loop_.Now(); });
-    const bool last = tick + 1 >= out.budget_final;
-    if (last || !config_.simulate_drops) {
-      if (!wait_for_move(loop_.Now() + config_.move_timeout_s)) {
-        out.failure = move_failure();
-        break;
+    rec.axis = ex_.axis_.MoveTo(rec.adjustment_deg, /*relative=*/true, ex_.config_.setpoint_timeout_s);
+    if (rec.axis != AxisResult::kOk) return Refused(std::move(rec));
+    StartMove(std::move(rec));
+    const bool last = tick + 1 >= out_.budget_final;
+    if (last || !ex_.config_.simulate_drops) {
+      if (!WaitForMove(ex_.loop_.Now() + ex_.config_.move_timeout_s)) {
+        out_.failure = MoveFailure();
+        return false;
       }
     }
+    return true;
   }
-  if (moving && out.failure.empty()) wait_for_move(loop_.Now() + config_.move_timeout_s);
-  if (moving) {
-    axis_.OnTargetReached(nullptr);
-    if (out.failure.empty()) out.failure = move_failure();
+
+  // A set-point the axis refused. The reason names the cause: the axis'
+  // fault (EMCY, bus off, heartbeat lost) or, for a timeout, the
+  // unacknowledged set-point. A limit refuses one move, not the budget.
+  bool Refused(CycleRecord rec) {
+    rec.invalid_reason = std::string("axis: ") + ToString(rec.axis);
+    if (rec.axis == AxisResult::kTimeout) {
+      rec.invalid_reason += ": set-point not acknowledged within " + Seconds(ex_.config_.setpoint_timeout_s);
+    } else if (rec.axis != AxisResult::kLimit) {
+      if (const std::optional<AxisFault> f = ex_.axis_.fault()) rec.invalid_reason += ": " + f->message;
+    }
+    ++out_.invalid;
+    // A set-point beyond the software limits is an expected refusal at the
+    // edge of the range (logged at debug); anything else is a fault.
+    const bool limit = rec.axis == AxisResult::kLimit;
+    if (limit) {
+      Log()->debug("cycle {}: move refused: {}", rec.tick, ToString(rec.axis));
+    } else {
+      Log()->warn("cycle {}: move refused: {}", rec.tick, rec.invalid_reason);
+    }
+    const std::string reason = rec.invalid_reason;
+    Record(std::move(rec));
+    if (limit) return true;
+    out_.failure = reason;
+    return false;
+  }
+
+  void StartMove(CycleRecord rec) {
+    rec.valid = true;
+    ++out_.executed;
+    reached_at_ = std::nan("");
+    moving_ = true;
+    out_.cycles.push_back(std::move(rec));
+    moving_cycle_ = static_cast<int>(out_.cycles.size()) - 1;
+    ex_.axis_.OnTargetReached([this] { reached_at_ = ex_.loop_.Now(); });
+  }
+
+  // Completes the cycle whose move has now reached its target.
+  void FinishMove() {
+    moving_ = false;
+    move_done_s_ = reached_at_;
+    if (moving_cycle_ >= 0) {
+      CycleRecord& c = out_.cycles[static_cast<size_t>(moving_cycle_)];
+      c.move_done_s = move_done_s_;
+      const double next_ready = ex_.camera_.FirstReadyAfter(move_done_s_);
+      c.duration_s = std::isfinite(next_ready) ? next_ready - c.frame_ready_s : move_done_s_ - c.frame_exposure_s;
+      if (observer_) observer_(c);
+    }
+    moving_cycle_ = -1;
+  }
+
+  // A fault the axis reports while its move is under way (EMCY, bus-off,
+  // heartbeat lost) ends the wait at once: the move will not be reached.
+  bool MoveFaulted() const { return moving_ && std::isnan(reached_at_) && ex_.axis_.fault().has_value(); }
+
+  bool WaitForMove(double deadline_s) {
+    ex_.loop_.RunUntil([&] { return !std::isnan(reached_at_) || MoveFaulted(); }, deadline_s);
+    if (std::isnan(reached_at_)) return false;
+    FinishMove();
+    return true;
+  }
+
+  // Why the move under way was not reached, naming the axis' fault if any.
+  std::string MoveFailure() const {
+    const std::optional<AxisFault> f = ex_.axis_.fault();
+    return "move not reached: " + (f ? f->message : "timeout after " + Seconds(ex_.config_.move_timeout_s));
+  }
+
+  // After the last tick: the move under way is waited for (or named as the failure).
+  void EndMove() {
+    if (moving_ && out_.failure.empty()) WaitForMove(ex_.loop_.Now() + ex_.config_.move_timeout_s);
+    if (moving_) {
+      ex_.axis_.OnTargetReached(nullptr);
+      if (out_.failure.empty()) out_.failure = MoveFailure();
+    }
   }
 
   // The final stereo match gives the trial's result (and the reward).
-  CycleRecord fin;
-  MatchResult m;
-  out.final_valid = !moving && Perceive(move_done_s, loop_.Now() + config_.frame_timeout_s, fin, m);
-  out.final_match = m;
-  out.final_obs.p_px = m.p_px;
-  out.final_obs.p_col = m.p_col;
-  out.final_obs.p2_col = m.p2_col;
-  out.final_obs.reliable = m.reliable;
-  out.final_obs.executed = out.executed;
-  out.final_obs.budget = out.budget_initial;
-  policy.EndTrial(out.final_obs, out.final_valid);
-  out.end_s = loop_.Now();
-  return out;
+  void Finish() {
+    CycleRecord fin;
+    MatchResult m;
+    out_.final_valid = !moving_ && ex_.Perceive(move_done_s_, ex_.loop_.Now() + ex_.config_.frame_timeout_s, fin, m);
+    out_.final_match = m;
+    out_.final_obs = ObservationOf(m, 0, out_.executed, out_.budget_initial);
+    policy_.EndTrial(out_.final_obs, out_.final_valid);
+    out_.end_s = ex_.loop_.Now();
+  }
+
+  void Record(CycleRecord rec) {
+    out_.cycles.push_back(std::move(rec));
+    if (observer_ && !moving_) observer_(out_.cycles.back());
+  }
+
+  double TickTime(int tick) const { return t0_ + tick * ex_.config_.tick_period_s; }
+
+  static std::shared_ptr<spdlog::logger> Log() {
+    static auto log = log::Get("executor");
+    return log;
+  }
+
+  BudgetExecutor& ex_;
+  VergencePolicy& policy_;
+  const CycleObserver& observer_;
+  BudgetOutcome out_;
+  double t0_ = 0;
+  double move_done_s_;               // when the head last came to rest
+  bool moving_ = false;              // the last commanded move has not reached its target
+  double reached_at_ = std::nan(""); // set by the axis' target-reached callback
+  int moving_cycle_ = -1;            // index in out_.cycles of the cycle whose move is under way
+};
+
+BudgetOutcome BudgetExecutor::Run(int budget, VergencePolicy& policy, double start_s, double head_still_since_s,
+                                  const CycleObserver& observer) {
+  BudgetRun run(*this, policy, observer, head_still_since_s);
+  return run.Run(budget, start_s);
 }
 
 }  // namespace verge

@@ -99,6 +99,7 @@ class BudgetExecutor {
   std::string CheckFrame(const StereoPair& pair) const;
 
  private:
+  class BudgetRun;  // one budget being run (executor.cpp)
   // Acquires a pair exposed after `after_s` and matches it.
   bool Perceive(double after_s, double deadline_s, CycleRecord& rec, MatchResult& match);
 

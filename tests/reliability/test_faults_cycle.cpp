@@ -153,7 +153,9 @@ class CountingAxis final : public HeadAxis {
  public:
   CountingAxis(EventLoop& loop, HeadAxis& inner) : loop_(loop), inner_(inner) {}
   const std::string& name() const override { return inner_.name(); }
+  AxisResult Boot() override { return inner_.Boot(); }
   AxisResult Enable(double t) override { return inner_.Enable(t); }
+  AxisResult Recover(double t) override { return inner_.Recover(t); }
   AxisResult Disable(double t) override { return inner_.Disable(t); }
   AxisResult MoveTo(double angle_deg, bool relative, double timeout_s) override {
     const size_t n = move_calls.size();
@@ -168,6 +170,8 @@ class CountingAxis final : public HeadAxis {
   bool target_reached() const override { return inner_.target_reached(); }
   double actual_position_deg() const override { return inner_.actual_position_deg(); }
   std::optional<AxisFault> fault() const override { return inner_.fault(); }
+  AxisState state() const override { return inner_.state(); }
+  double last_setpoint_sent_s() const override { return inner_.last_setpoint_sent_s(); }
 
   std::vector<double> move_calls;  // clock time of each MoveTo call
   std::vector<AxisResult> results;

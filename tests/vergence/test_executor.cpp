@@ -43,7 +43,9 @@ class FakeWorld : public StereoCamera, public HeadAxis {
   double PositionAt(double t) const { return (t >= move_end_) ? target_ : start_ + (target_ - start_) * (t - move_begin_) / (move_end_ - move_begin_); }
 
   const std::string& name() const override { return name_; }
+  AxisResult Boot() override { return AxisResult::kOk; }
   AxisResult Enable(double) override { return AxisResult::kOk; }
+  AxisResult Recover(double) override { return injected_fault ? AxisResult::kFault : AxisResult::kOk; }
   AxisResult Disable(double) override { return AxisResult::kOk; }
   AxisResult MoveTo(double angle_deg, bool relative, double) override {
     ++moves;
@@ -76,6 +78,10 @@ class FakeWorld : public StereoCamera, public HeadAxis {
   bool target_reached() const override { return loop_.Now() >= move_end_; }
   double actual_position_deg() const override { return PositionAt(loop_.Now()); }
   std::optional<AxisFault> fault() const override { return injected_fault; }
+  AxisState state() const override {
+    return injected_fault ? AxisState::kFault : target_reached() ? AxisState::kIdle : AxisState::kMoving;
+  }
+  double last_setpoint_sent_s() const override { return move_begin_; }
 
   std::deque<double> move_durations;
   std::optional<AxisFault> injected_fault;  // what fault() reports (EMCY, bus-off, heartbeat lost)
