@@ -51,3 +51,8 @@ endif()
 # current dependency graph (tools/architecture.py --check).
 add_test(NAME architecture_graph COMMAND ${VERGE_PYTHON} ${PROJECT_SOURCE_DIR}/tools/architecture.py --check)
 set_tests_properties(architecture_graph PROPERTIES LABELS docs TIMEOUT 180)
+# What each folder may #include (tools/check_layering.py): the vergence
+# runtime and the real head's libraries nothing of src/sim or src/rig, no
+# process folder another's files.
+add_test(NAME layering_includes COMMAND ${VERGE_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layering.py)
+set_tests_properties(layering_includes PROPERTIES LABELS docs TIMEOUT 60)

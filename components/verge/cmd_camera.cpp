@@ -9,7 +9,7 @@
 #include "cli.h"
 #include "common/error.h"
 #include "common/event_loop.h"
-#include "vergence/video_camera.h"
+#include "cameras/video_camera.h"
 
 namespace verge::cli {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "dds/clock_skew.h"
 #include "dds/endpoint.h"
-#include "vergence/video_camera.h"
+#include "cameras/video_camera.h"
 #include "common/clock_map.h"
 #include "common/signals.h"
 

@@ -14,11 +14,7 @@
 #include "common/log.h"
 #include "dds/convert.h"
 #include "profiles/profile_file.h"
-#include "rig/evaluator.h"
-#include "rig/scenario.h"
-#include "rig/sim_rig.h"
-#include "rig/trainer.h"
-#include "sim/scene.h"
+#include "profiles/statistics.h"
 
 namespace verge::component {
 namespace {
@@ -58,44 +54,6 @@ FoveaConfig FoveaConfigFor(MatcherKind matcher) {
 }
 
 }  // namespace
-
-Learned TrainAndEvaluate(const TrainConfig& t, const std::string& task, MatcherKind matcher) {
-  Log()->warn("training trials={} then evaluating trials={} out={} matcher={}", t.trials, t.eval_trials, t.out,
-              ToString(matcher));
-  Scenario scenario = t.scenario.empty() ? ProceduralScenario(true) : LoadScenario(t.scenario, DefaultTextureDir());
-  scenario.matcher = matcher;  // the component serves with its own matcher, so it learns with it
-  RigConfig rc;
-  rc.vergence_axis = DefaultRigAxis();
-  rc.seed = t.seed;
-  std::filesystem::create_directories(t.out);
-  std::unique_ptr<LearnerState> state;
-  {
-    SimRig rig(scenario, rc);
-    LearningConfig lc = LearningConfigForActions(t.actions, rig.head().camera().focal_px, "train.actions");
-    lc.training_trials = static_cast<int>(t.trials);
-    lc.Validate("train");
-    state = std::make_unique<LearnerState>(LearnerState{QTable(lc)});
-    state->scenario = scenario.name;
-    state->matcher = matcher;
-    TrainOptions opt;
-    opt.trials = t.trials;
-    opt.seed = t.seed;
-    opt.checkpoint_path = t.out + "/qtable.yaml";  // atomic checkpoints, resumed if present
-    Trainer(rig, *state, opt).Run();
-  }
-  const int K = state->table.config().max_cycles;
-  Evaluator ev(scenario, rc, &state->table, Baselines{}, K);
-  EvalOptions eo;
-  eo.trials = t.eval_trials;
-  eo.threads = 2;
-  eo.policies = {"specialised", "iterated-1", "shortcut-5"};
-  Learned out;
-  out.profiles = ProfilesFromTrials(ev.Run(eo), task, K, UnixTimeNow());
-  SaveProfiles(t.out + "/profiles.yaml", out.profiles);
-  out.learner = std::move(state);
-  Log()->warn("trained: {}/qtable.yaml, {}/profiles.yaml", t.out, t.out);
-  return out;
-}
 
 VergenceApp::VergenceApp(VergenceConfig config)
     : config_(std::move(config)),
@@ -211,7 +169,6 @@ void VergenceApp::BootAxes() {
                                                              std::chrono::duration<double>(config_.boot_wait_s));
   for (const std::string& file : config_.axes) {
     can::AxisConfig axis = can::ScaleHeartbeats(can::LoadAxisConfig(file), config_.time_scale);
-    if (axis.name == "vergence" && config_.vergence_simulator_dynamics) axis = WithSimulatorVergenceDynamics(std::move(axis));
     axes_.push_back(std::make_unique<can::Cia402Axis>(*master_, axis));
     HeadAxis& a = *axes_.back();
     AxisResult r = a.Boot();

@@ -49,23 +49,15 @@
 #include "profiles/performance_profile.h"
 #include "profiles/trial_record.h"
 #include "vergence/executor.h"
-#include "vergence/video_camera.h"
+#include "cameras/video_camera.h"
 #include "vergence_component/dds_camera.h"
 #include "common/clock_map.h"
 #include "common/signals.h"
 #include "vision/stereo_match.h"
+#include "vergence_component/train.h"
 
 namespace verge::component {
 
-struct TrainConfig {
-  bool enabled = false;
-  std::string scenario;  // "" = the procedural scenario (no files)
-  int64_t trials = 9667;
-  int64_t eval_trials = 2000;
-  uint64_t seed = 1;
-  std::string actions = "paper";  // the action set learned: paper | gain (LearningConfigForActions)
-  std::string out;       // qtable.yaml and profiles.yaml go here
-};
 
 struct OnlineLearningConfig {
   bool enabled = false;
@@ -92,7 +84,6 @@ struct VergenceConfig {
   double time_scale = 1.0;
   dds::DdsChoice dds;  // domain and QoS profile (dds/dds_choice.h: flag, environment, file, default)
   std::vector<std::string> axes;
-  bool vergence_simulator_dynamics = true;
   double boot_wait_s = 15.0;  // wall seconds to wait for the drives to appear on the bus
   double sync_period_s = 0.05;
   std::string qtable, profiles;
@@ -116,14 +107,6 @@ struct VergenceConfig {
 VergenceConfig LoadVergenceConfig(const std::string& path);
 void ValidateVergenceConfig(const VergenceConfig& c, const std::string& where);
 
-// Trains on the in-process rig (virtual clock), evaluates the Q-table
-// policies (specialised, iterated-1, shortcut-5) and writes
-// <out>/qtable.yaml and <out>/profiles.yaml (atomically).
-struct Learned {
-  std::unique_ptr<LearnerState> learner;
-  std::vector<PerformanceProfile> profiles;
-};
-Learned TrainAndEvaluate(const TrainConfig& train, const std::string& task, MatcherKind matcher);
 
 // Counters, for logs and tests.
 struct VergenceStats {

@@ -64,7 +64,11 @@ void ValidateVergenceConfig(const VergenceConfig& c, const std::string& where) {
 VergenceConfig LoadVergenceConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const std::string dir = fs::path(path).parent_path().string();
-  RejectUnknownKeys(root, {"task", "bus", "time_scale", "domain", "qos_profile", "axes", "vergence_dynamics", "boot_wait_s", "clock_skew_tolerance_s",
+  if (root["vergence_dynamics"]) {
+    throw InputError(path, "vergence_dynamics is a key of sim_head (the drive emulator's dynamics); the component "
+                           "moves each drive with its axis file's profile");
+  }
+  RejectUnknownKeys(root, {"task", "bus", "time_scale", "domain", "qos_profile", "axes", "boot_wait_s", "clock_skew_tolerance_s",
                            "sync_period_s", "qtable", "profiles", "train", "camera", "executor", "online_learning", "grants",
                            "realtime", "opencv_threads", "log_level", "matcher"},
                     path);
@@ -74,7 +78,6 @@ VergenceConfig LoadVergenceConfig(const std::string& path) {
   c.time_scale = YamlGet<double>(root, "time_scale", path, 1.0);
   dds::ReadDdsKeys(root, path, c.dds);
   c.axes = YamlPathList(root, "axes", path, dir);
-  c.vergence_simulator_dynamics = can::ParseVergenceDynamics(YamlGet<std::string>(root, "vergence_dynamics", path, std::string("simulator")), path);
   c.boot_wait_s = YamlGet<double>(root, "boot_wait_s", path, c.boot_wait_s);
   c.sync_period_s = YamlGet<double>(root, "sync_period_s", path, c.sync_period_s);
   c.clock_skew_tolerance_s = YamlGet<double>(root, "clock_skew_tolerance_s", path, c.clock_skew_tolerance_s);

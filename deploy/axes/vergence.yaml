@@ -4,10 +4,13 @@ axis: vergence
 node_id: 0x13
 counts_per_degree: 2000
 limits_deg: [0, 30]
+# The motion profile the controller writes to the drive at boot: the simulated
+# head's vergence drive profiles at its limits (docs/SIMULATOR.md, Table 1);
+# a real head's axis file gives its own drive's.
 profile:
-  velocity_deg_s: 60
-  acceleration_deg_s2: 400
-  deceleration_deg_s2: 400
+  velocity_deg_s: 250
+  acceleration_deg_s2: 30000
+  deceleration_deg_s2: 30000
   quick_stop_deceleration_deg_s2: 1500
 heartbeat:
   drive_producer_ms: 100
@@ -23,6 +26,8 @@ pdo:
 start: absolute
 boot_timeout_s: 2.0
 sdo_timeout_s: 0.5
+# Drive emulator only (sim_head with vergence_dynamics: file, verge can
+# emulate): the emulated drive's own limits and settling.
 drive:
   max_velocity_deg_s: 90
   max_acceleration_deg_s2: 800

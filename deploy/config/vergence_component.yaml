@@ -6,7 +6,6 @@ time_scale: 1
 domain: 0                         # DDS domain; --domain, then $VERGE_DDS_DOMAIN, then this (docs/DEPLOY.md)
 qos_profile: loopback             # <QoS folder>/<profile>.xml; --qos-profile, then $VERGE_QOS_PROFILE, then this
 axes: [../axes/pan.yaml, ../axes/tilt.yaml, ../axes/vergence.yaml]
-vergence_dynamics: simulator      # same profile as sim_head's vergence drive
 clock_skew_tolerance_s: 0.02      # warn when grants' issued_at or frames' exposure show a peer clock off by more (0: off)
 matcher: dense                    # stereo matcher: dense or fixed (docs/VISION.md); the Q-table must be learned with it
 qtable: ../../out/train/qtable.yaml

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/data_dir.h"
+#include "common/error.h"
 #include "common/log.h"
 #include "sim/drive_model.h"
 
@@ -31,18 +32,14 @@ void PlaceTarget(Scene& scene, double d0, double d, double t_s, double ax_deg = 
 }  // namespace
 
 can::AxisConfig DefaultRigAxis() {
+  // The head's own axis file, never values made up here: a missing data
+  // folder is an error that says where it was looked for.
   const std::string file = DataPath("axes/vergence.yaml");
-  can::AxisConfig axis;
-  if (std::filesystem::exists(file)) {
-    axis = can::LoadAxisConfig(file);
-  } else {
-    axis.name = "vergence";
-    axis.node_id = 0x13;
-    axis.counts_per_degree = 2000;
-    axis.min_deg = 0;
-    axis.max_deg = 30;
+  if (!std::filesystem::exists(file)) {
+    throw InputError(file, "the vergence axis file of the simulated head is missing (set VERGE_DATA_DIR to the "
+                           "folder holding axes/, config/, qos/)");
   }
-  return WithSimulatorVergenceDynamics(std::move(axis));
+  return WithSimulatorVergenceDynamics(can::LoadAxisConfig(file));
 }
 
 can::AxisConfig WithSimulatorVergenceDynamics(can::AxisConfig axis) {

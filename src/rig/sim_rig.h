@@ -49,13 +49,13 @@ struct RigConfig {
   uint64_t seed = 1;
 };
 
-// deploy/axes/vergence.yaml with the drive dynamics of DefaultVergenceDrive()
-// (the simulator's Table 1 model). Falls back to built-in values if the file
-// is absent (InputError if it is present but bad).
+// deploy/axes/vergence.yaml (DataPath) with the drive dynamics of
+// DefaultVergenceDrive() (the simulator's Table 1 model). InputError when the
+// file is absent or bad.
 can::AxisConfig DefaultRigAxis();
 // `axis` with the drive dynamics of DefaultVergenceDrive() and a motion
 // profile at the drive's limits (what DefaultRigAxis() applies to the file);
-// sim_head and the vergence component use it for the vergence axis.
+// sim_head uses it for its emulated vergence drive (vergence_dynamics: simulator).
 can::AxisConfig WithSimulatorVergenceDynamics(can::AxisConfig axis);
 
 struct TrialSetup {

@@ -46,7 +46,7 @@ gtest_discover_tests(test_rogue_writers DISCOVERY_TIMEOUT 60
 # The real-camera path with files (no DDS, no child processes).
 verge_add_test(test_video_camera
   SOURCES test_video_camera.cpp
-  LIBS verge_vergence verge_common
+  LIBS verge_cameras verge_common
   LABELS components
   TIMEOUT 120)
 

@@ -673,8 +673,11 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
       {{Bin("vergence_component"), "--config", (dir / "bad_rt.yaml").string()}, "realtime"},
       // Every process main (RunMain) and the shared head keys.
       {{Bin("sim_head"), "--config", (dir / "bad_axes.yaml").string()}, "'axes' must be a list of files"},
-      {{Bin("vergence_component"), "--config", (dir / "bad_dynamics.yaml").string()},
+      {{Bin("sim_head"), "--config", (dir / "bad_dynamics.yaml").string()},
        "vergence_dynamics must be 'simulator' or 'file'"},
+      // The component moves each drive with its axis file's profile: the emulator's key is refused.
+      {{Bin("vergence_component"), "--config", (dir / "bad_dynamics.yaml").string()},
+       "vergence_dynamics is a key of sim_head"},
       {{Bin("scheduler"), "--config", (dir / "bad_sched.yaml").string()}, "grant_reader_report_s"},
       {{Bin("scheduler"), "--no-such-flag"}, "--no-such-flag"},
       {{Bin("scheduler"), "--config", (dir / "bad_settle.yaml").string()}, "grant_reader_settle_s"},

@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "common/error.h"
-#include "vergence/video_camera.h"
+#include "cameras/video_camera.h"
 
 namespace verge {
 namespace {

@@ -1,4 +1,4 @@
-#include "vergence/video_camera.h"
+#include "cameras/video_camera.h"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
