@@ -23,6 +23,7 @@
 #include "rig/evaluator.h"
 #include "rig/scenario.h"
 #include "rig/sim_rig.h"
+#include "rig/training.h"
 #include "sim/camera_timing.h"
 #include "sim/scene.h"
 
@@ -33,13 +34,6 @@ namespace {
 
 // Hand calibration is made on a well-textured scene, as on a lab bench.
 std::string CalibrationScenarioPath() { return DataPath("scenarios/textured.yaml"); }
-
-RigConfig DefaultRig(uint64_t seed) {
-  RigConfig rc;
-  rc.vergence_axis = DefaultRigAxis();
-  rc.seed = seed;
-  return rc;
-}
 
 Calibration RunCalibration(const Scenario& scenario, const CalibrationOptions& o, const std::string& out_dir) {
   SimRig rig(scenario, DefaultRig(o.seed));
@@ -117,58 +111,37 @@ struct EvalArgs {
   std::string policies;
 };
 
-void RunEvaluate(EvalArgs& a) {
-  if (a.opt.trials < 1 || a.opt.trials > 10'000'000) throw InputError("--trials", "must be in 1..10000000");
-  if (!a.policies.empty()) {
-    a.opt.policies.clear();
-    std::string cur;
-    for (char c : a.policies + ",") {
-      if (c == ',') {
-        if (!cur.empty()) a.opt.policies.push_back(cur);
-        cur.clear();
-      } else {
-        cur += c;
-      }
+std::vector<std::string> SplitPolicies(const std::string& list) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : list + ",") {
+    if (c == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
     }
   }
-  const std::string scenario_path = a.scenario.empty() ? DefaultScenarioPath() : a.scenario;
-  Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
-  scenario.matcher = MatcherFlag(a.matcher, scenario.matcher);
-  const LearnerState learner = LoadLearnerState(a.qtable);
-  RequireMatcher(learner, scenario.matcher, a.qtable);
-  const int K = learner.table.config().max_cycles;
-  std::cerr << "[evaluate] " << a.qtable << ": " << learner.table.config().actions.Describe() << "\n";
-  // Like `train --fresh`: a new profiles file replaces only a valid one, never
-  // an unreadable one; LoadProfiles throws InputError naming it.
-  if (std::filesystem::exists(a.out + "/profiles.yaml")) LoadProfiles(a.out + "/profiles.yaml");
-  std::filesystem::create_directories(a.out);
-  if (a.opt.budget != 0 && (a.opt.budget < 1 || a.opt.budget > K)) {
-    throw InputError("--budget", fmt::format("must be in 1..{} (K of {}), got {}", K, a.qtable, a.opt.budget));
-  }
-  Baselines baselines;
-  const bool needs_cal = std::any_of(a.opt.policies.begin(), a.opt.policies.end(),
-                                     [](const std::string& p) { return p == "theta-m" || p == "theta-s" || p == "pd"; });
-  if (needs_cal) baselines = EvaluationCalibration(a.calibration, a.out, scenario.matcher).baselines;
-  Evaluator ev(scenario, DefaultRig(a.opt.seed), &learner.table, baselines, K);
-  Progress progress("evaluate", "trials");
-  const auto trials = ev.Run(a.opt, [&](int64_t d, int64_t t) { progress.Update(d, t); });
-  const double wall = progress.elapsed_s();
+  return out;
+}
 
-  // trials.csv and cycles.csv
+// trials.csv (every trial) and cycles.csv (the cycles of the first policy).
+void WriteTrialFiles(const std::vector<TrialRecord>& trials, const std::string& first_policy, const std::string& out) {
   std::string ccsv = "policy,budget,index,action_deg,duration_s,dropped\n";
   for (const auto& t : trials) {
-    if (t.policy == a.opt.policies.front()) {
-      for (size_t i = 0; i < t.cycle_durations_s.size(); ++i) {
-        ccsv += fmt::format("{},{},{},{:g},{:.4f},0\n", t.policy, t.budget, i, t.cycle_actions_deg[i], t.cycle_durations_s[i]);
-      }
+    if (t.policy != first_policy) continue;
+    for (size_t i = 0; i < t.cycle_durations_s.size(); ++i) {
+      ccsv += fmt::format("{},{},{},{:g},{:.4f},0\n", t.policy, t.budget, i, t.cycle_actions_deg[i], t.cycle_durations_s[i]);
     }
   }
-  WriteFileAtomic(a.out + "/trials.csv", TrialsCsv(trials));
-  WriteFileAtomic(a.out + "/cycles.csv", ccsv);
+  WriteFileAtomic(out + "/trials.csv", TrialsCsv(trials));
+  WriteFileAtomic(out + "/cycles.csv", ccsv);
+}
 
-  // Profiles and the summary table.
-  auto profiles = ProfilesFromTrials(trials, "vergence", K, UnixTimeNow());
-  SaveProfiles(a.out + "/profiles.yaml", profiles);
+// summary.csv and the table on stdout: per policy and budget, r and sigma_c
+// with their intervals and the ground-truth errors.
+void WriteSummary(const std::vector<TrialRecord>& trials, const std::vector<PerformanceProfile>& profiles,
+                  const std::string& out) {
   std::string scsv = "policy,k,trials,r,r_low,r_high,sigma_c,sigma_c_low,sigma_c_high,true_err_median_deg,true_err_p90_deg,true_offset_median_px,true_offset_p90_px,centred_rate,dropped_fraction\n";
   std::cout << fmt::format("{:<12} {:>2} {:>6} {:>22} {:>22} {:>10} {:>9}\n", "policy", "k", "trials", "r [95% CI]",
                            "sigma_c px [95% CI]", "|err| med", "|err| p90");
@@ -197,21 +170,25 @@ void RunEvaluate(EvalArgs& a) {
                                b.sigma_c_ci_low, b.sigma_c_ci_high, emed, e90);
     }
   }
-  WriteFileAtomic(a.out + "/summary.csv", scsv);
+  WriteFileAtomic(out + "/summary.csv", scsv);
+}
 
-  // Paper 5.1: the success predictor, on the specialised policies.
+// Paper 5.1: the success predictor, on the specialised policies.
+void PrintSuccessPredictor(const std::vector<TrialRecord>& trials) {
   std::vector<TrialRecord> spec;
   for (const auto& t : trials) {
     if (t.policy == "specialised") spec.push_back(t);
   }
-  if (!spec.empty()) {
-    const SuccessPredictor sp = ComputeSuccessPredictor(spec);
-    std::cout << fmt::format("\nsuccess predictor (paper 5.1: 0.782 / 0.095): P(|p|<=1 | neighbours) = {:.3f} (n={}), "
-                             "P(|p|<=1 | not neighbours) = {:.3f} (n={})\n",
-                             sp.p_centred_given_neighbours, sp.n_neighbours, sp.p_centred_given_not, sp.n_not);
-  }
+  if (spec.empty()) return;
+  const SuccessPredictor sp = ComputeSuccessPredictor(spec);
+  std::cout << fmt::format("\nsuccess predictor (paper 5.1: 0.782 / 0.095): P(|p|<=1 | neighbours) = {:.3f} (n={}), "
+                           "P(|p|<=1 | not neighbours) = {:.3f} (n={})\n",
+                           sp.p_centred_given_neighbours, sp.n_neighbours, sp.p_centred_given_not, sp.n_not);
+}
 
-  // Specialised vs the baselines, per k >= 2: is the difference significant?
+// comparisons.csv: specialised vs the baselines, per k >= 2: is the
+// difference significant?
+void WriteComparisons(const std::vector<PerformanceProfile>& profiles, int K, const std::string& out) {
   std::string cmp = "k,baseline,r_special,r_baseline,r_p_value,sigma_special,sigma_baseline,sigma_ci_overlap,verdict\n";
   auto find = [&](const std::string& pol) -> const PerformanceProfile* {
     for (const auto& p : profiles) {
@@ -248,15 +225,18 @@ void RunEvaluate(EvalArgs& a) {
       }
     }
   }
-  WriteFileAtomic(a.out + "/comparisons.csv", cmp);
+  WriteFileAtomic(out + "/comparisons.csv", cmp);
+}
 
-  // Table 1: cycle durations by adjustment, from the whole path.
+// Table 1: cycle durations by adjustment, from the whole path (executor, CAN,
+// drive emulator), of the first policy.
+void PrintCycleDurations(const std::vector<TrialRecord>& trials, const std::string& first_policy) {
   std::map<double, std::vector<double>> dur;
   for (const auto& t : trials) {
-    if (t.policy != a.opt.policies.front()) continue;
+    if (t.policy != first_policy) continue;
     for (size_t i = 0; i < t.cycle_durations_s.size(); ++i) dur[t.cycle_actions_deg[i]].push_back(t.cycle_durations_s[i]);
   }
-  std::cout << "\ncycle durations through executor, CAN and drive emulator (" << a.opt.policies.front()
+  std::cout << "\ncycle durations through executor, CAN and drive emulator (" << first_policy
             << " policy) beside the paper's Table 1:\n  delta  n      min    max   (paper min  max)\n";
   for (const auto& row : kPaperTable1) {
     auto it = dur.find(row.adjustment_deg);
@@ -268,6 +248,42 @@ void RunEvaluate(EvalArgs& a) {
     std::cout << fmt::format("  {:>4g}  {:>5}  {:.3f}  {:.3f}  ({:.3f} {:.3f})\n", row.adjustment_deg, it->second.size(), *mn,
                              *mx, row.min_s, row.max_s);
   }
+}
+
+void RunEvaluate(EvalArgs& a) {
+  if (a.opt.trials < 1 || a.opt.trials > 10'000'000) throw InputError("--trials", "must be in 1..10000000");
+  if (!a.policies.empty()) a.opt.policies = SplitPolicies(a.policies);
+  const std::string scenario_path = a.scenario.empty() ? DefaultScenarioPath() : a.scenario;
+  Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
+  scenario.matcher = MatcherFlag(a.matcher, scenario.matcher);
+  const LearnerState learner = LoadLearnerState(a.qtable);
+  RequireMatcher(learner, scenario.matcher, a.qtable);
+  const int K = learner.table.config().max_cycles;
+  std::cerr << "[evaluate] " << a.qtable << ": " << learner.table.config().actions.Describe() << "\n";
+  // Like `train --fresh`: a new profiles file replaces only a valid one, never
+  // an unreadable one; LoadProfiles throws InputError naming it.
+  if (std::filesystem::exists(a.out + "/profiles.yaml")) LoadProfiles(a.out + "/profiles.yaml");
+  std::filesystem::create_directories(a.out);
+  if (a.opt.budget != 0 && (a.opt.budget < 1 || a.opt.budget > K)) {
+    throw InputError("--budget", fmt::format("must be in 1..{} (K of {}), got {}", K, a.qtable, a.opt.budget));
+  }
+  Baselines baselines;
+  const bool needs_cal = std::any_of(a.opt.policies.begin(), a.opt.policies.end(),
+                                     [](const std::string& p) { return p == "theta-m" || p == "theta-s" || p == "pd"; });
+  if (needs_cal) baselines = EvaluationCalibration(a.calibration, a.out, scenario.matcher).baselines;
+  Progress progress("evaluate", "trials");
+  const EvaluationResult evaluated =
+      EvaluateOnRig(scenario, learner.table, baselines, a.opt, "vergence", [&](int64_t d, int64_t t) { progress.Update(d, t); });
+  const double wall = progress.elapsed_s();
+  const std::vector<TrialRecord>& trials = evaluated.trials;
+  const std::vector<PerformanceProfile>& profiles = evaluated.profiles;
+
+  WriteTrialFiles(trials, a.opt.policies.front(), a.out);
+  SaveProfiles(a.out + "/profiles.yaml", profiles);
+  WriteSummary(trials, profiles, a.out);
+  PrintSuccessPredictor(trials);
+  WriteComparisons(profiles, K, a.out);
+  PrintCycleDurations(trials, a.opt.policies.front());
   std::cout << fmt::format("\nevaluated {} trials ({} policies x {}{}) on {} threads in {:.1f} s -> {}\n", trials.size(),
                            a.opt.policies.size(), a.opt.trials,
                            a.opt.budget ? fmt::format(", budget {}", a.opt.budget) : std::string(), a.opt.threads, wall,

@@ -13,6 +13,7 @@
 #include "rig/scenario.h"
 #include "rig/sim_rig.h"
 #include "rig/trainer.h"
+#include "rig/training.h"
 #include "sim/scene.h"
 
 namespace verge::cli {
@@ -45,52 +46,43 @@ void RunTrain(const TrainArgs& a) {
   Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
   scenario.matcher = cli::MatcherFlag(a.matcher, scenario.matcher);
 
-  RigConfig rc;
-  rc.vergence_axis = DefaultRigAxis();
-  rc.seed = a.seed;
-  SimRig rig(scenario, rc);
-
-  LearningConfig cfg = LearningConfigForActions(a.actions, rig.head().camera().focal_px, "--actions");
-  if (a.action_map != "geometric") {
-    std::vector<std::pair<double, double>> theta_m;
-    if (a.action_map == "theta_m") {
-      theta_m = LoadCalibrationFor(a.calibration, "out/calibrate/calibration.yaml", scenario.matcher, "--calibration")
-                    .baselines.theta_m;
-    }
-    cfg.actions = WithActionMap(cfg.actions, a.action_map, theta_m, "--action-map");
-  } else if (!a.calibration.empty()) {
+  // Gain actions map through Theta_m when asked (the calibration is read once, here).
+  std::vector<std::pair<double, double>> theta_m;
+  if (a.action_map == "theta_m") {
+    theta_m = LoadCalibrationFor(a.calibration, "out/calibrate/calibration.yaml", scenario.matcher, "--calibration")
+                  .baselines.theta_m;
+  } else if (a.action_map == "geometric" && !a.calibration.empty()) {
     throw InputError("--calibration", "is used only with --action-map theta_m");
   }
-  cfg.max_cycles = a.max_cycles;
-  cfg.exploration = a.exploration == "softmax" ? LearningConfig::Exploration::kSoftmax
-                                                : LearningConfig::Exploration::kEpsilonGreedy;
-  cfg.min_alpha = a.min_alpha;
-  cfg.state_has_executed = a.with_executed;
-  cfg.training_trials = static_cast<int>(a.trials);
-  cfg.Validate("command line");
-
+  LearningConfig cfg;  // as made for the rig below (for the summary line)
+  TrainingRun run;
+  run.scenario = scenario;
+  run.seed = a.seed;
+  run.trials = a.trials;
+  run.learning = [&](const SimRig& rig) {
+    cfg = LearningConfigForActions(a.actions, rig.head().camera().focal_px, "--actions");
+    if (a.action_map != "geometric") cfg.actions = WithActionMap(cfg.actions, a.action_map, theta_m, "--action-map");
+    cfg.max_cycles = a.max_cycles;
+    cfg.exploration = a.exploration == "softmax" ? LearningConfig::Exploration::kSoftmax
+                                                  : LearningConfig::Exploration::kEpsilonGreedy;
+    cfg.min_alpha = a.min_alpha;
+    cfg.state_has_executed = a.with_executed;
+    cfg.training_trials = static_cast<int>(a.trials);
+    cfg.Validate("command line");
+    return cfg;
+  };
   std::filesystem::create_directories(a.out);
   const std::string qpath = a.out + "/qtable.yaml";
-  LearnerState state{QTable(cfg)};
-  if (std::filesystem::exists(qpath) && !a.fresh) {
-    LearnerState loaded = LoadLearnerState(qpath);  // refuses corrupt files; they are never overwritten
-    RequireCompatible(loaded.table.config(), cfg, qpath);
-    RequireMatcher(loaded, scenario.matcher, qpath);
-    state = std::move(loaded);
-    std::cerr << "[train] resuming " << qpath << " at trial " << state.trials_done << "\n";
-  } else if (std::filesystem::exists(qpath) && a.fresh) {
-    LoadLearnerState(qpath);  // --fresh replaces only a valid table, never an unreadable one
-  }
-  state.scenario = scenario.name;
-  state.matcher = scenario.matcher;
-  TrainOptions opt;
-  opt.trials = a.trials;
-  opt.seed = a.seed;
-  opt.checkpoint_path = qpath;
-  opt.checkpoint_every = a.checkpoint_every;
+  run.checkpoint_path = qpath;
+  run.checkpoint_every = a.checkpoint_every;
+  run.fresh = a.fresh;
+  run.on_resume = [&](const LearnerState& resumed) {
+    std::cerr << "[train] resuming " << qpath << " at trial " << resumed.trials_done << "\n";
+  };
   Progress progress("train", "trials");
-  Trainer trainer(rig, state, opt);
-  const auto curve = trainer.Run([&](int64_t done, int64_t total) { progress.Update(done, total); });
+  TrainingResult trained = TrainOnRig(run, [&](int64_t done, int64_t total) { progress.Update(done, total); });
+  const LearnerState& state = trained.state;
+  const auto& curve = trained.curve;
   WriteLearningCurveCsv(a.out + "/learning_curve.csv", curve);
   WritePolicyCsv(a.out + "/policy.csv", state.table);
   std::cout << "trained " << curve.size() << " trials in " << progress.elapsed_s() << " s (scenario " << scenario.name
