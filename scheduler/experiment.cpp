@@ -90,6 +90,8 @@ struct RunOutput {
 };
 
 // One (policy, profiles, seed) run on a virtual clock.
+// long: one run's set-up, its frame loop and its tally, in the order the
+// virtual clock runs them.
 RunOutput RunOne(const ExperimentSpec& spec, const std::string& policy, bool conditional, uint64_t seed) {
   auto loop = EventLoop::MakeVirtual();
   SchedulerConfig cfg = spec.scheduler;

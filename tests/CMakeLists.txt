@@ -56,3 +56,6 @@ set_tests_properties(architecture_graph PROPERTIES LABELS docs TIMEOUT 180)
 # process folder another's files.
 add_test(NAME layering_includes COMMAND ${VERGE_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layering.py)
 set_tests_properties(layering_includes PROPERTIES LABELS docs TIMEOUT 60)
+# No function over 80 lines without a reason beside it (tools/long_functions.py).
+add_test(NAME long_functions COMMAND ${VERGE_PYTHON} ${PROJECT_SOURCE_DIR}/tools/long_functions.py --max 80)
+set_tests_properties(long_functions PROPERTIES LABELS docs TIMEOUT 60)

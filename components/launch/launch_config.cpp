@@ -207,6 +207,8 @@ std::string Expand(const std::string& text, const std::map<std::string, std::str
   return out;
 }
 
+// long: one block per key of the launch file, in the order docs/DEPLOY.md lists them;
+// split up, the format would be scattered over functions.
 LaunchConfig ParseLaunchConfig(const YAML::Node& root, const std::string& path, const std::string& base_dir,
                                const LoadContext& context) {
   static const std::regex kProcessName("[A-Za-z0-9_.-]{1,64}");

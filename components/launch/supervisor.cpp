@@ -325,6 +325,93 @@ bool Supervisor::AnyStreamOpen() const {
                      [](const Child& c) { return c.out.fd >= 0 || c.err.fd >= 0; });
 }
 
+// Starts every process whose start time has come; stops the launch when its
+// duration is over or nothing is left to run.
+void Supervisor::StartDue(double now, double t0) {
+  auto logger = log::Get("launch");
+  for (auto& c : children_) {
+    if (c.pid < 0 && !c.ended_for_good && now >= c.next_start_s) {
+      try {
+        Start(c, now);
+      } catch (const std::exception& e) {
+        logger->error("process={} cannot be started: {}", c.config->name, e.what());
+        c.ended_for_good = true;
+        c.failed = true;
+        if (c.config->required) BeginStop(SIGTERM, "required process " + c.config->name + " cannot start", now);
+      }
+    }
+  }
+  if (config_.duration_s && now - t0 >= *config_.duration_s) {
+    BeginStop(SIGTERM, "duration of " + std::to_string(*config_.duration_s) + " s elapsed", now);
+  }
+  if (std::all_of(children_.begin(), children_.end(), [](const Child& c) { return c.ended_for_good; })) {
+    stopping_ = true;  // nothing left to run
+  }
+}
+
+// SIGKILL to every process still running after the stop timeout.
+void Supervisor::ForceStop() {
+  auto logger = log::Get("launch");
+  for (const auto& c : children_) {
+    if (c.pid > 0) logger->warn("process={} pid={} did not stop within {} s: SIGKILL", c.config->name, c.pid,
+                                config_.stop_timeout_s);
+  }
+  killed_after_timeout_ = AnyRunning();
+  forced_ = true;
+  SignalAll(SIGKILL);
+}
+
+// Once every process has ended: true when their output is read to the end
+// (or, after kStreamGraceS, drained as far as it goes).
+bool Supervisor::StreamsDone(double now, double& all_ended_at) {
+  if (all_ended_at < 0) all_ended_at = now;
+  if (!AnyStreamOpen()) return true;
+  if (now - all_ended_at <= kStreamGraceS) return false;
+  for (auto& c : children_) {  // a descendant escaped its group and holds a pipe
+    if (c.out.fd >= 0) Drain(c, c.out, true);
+    if (c.err.fd >= 0) Drain(c, c.err, true);
+  }
+  return true;
+}
+
+// One poll of the signal pipe and every process' output (kPollMs at most).
+void Supervisor::PollOnce() {
+  std::vector<pollfd> fds{{signal_fd_, POLLIN, 0}};
+  std::vector<std::pair<Child*, Stream*>> owners{{nullptr, nullptr}};
+  for (auto& c : children_) {
+    for (Stream* s : {&c.out, &c.err}) {
+      if (s->fd >= 0) {
+        fds.push_back({s->fd, POLLIN, 0});
+        owners.push_back({&c, s});
+      }
+    }
+  }
+  const int ready = ::poll(fds.data(), fds.size(), kPollMs);
+  if (ready < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + ::strerror(errno));
+  if (ready <= 0) return;
+  for (size_t i = 1; i < fds.size(); ++i) {
+    if (fds[i].revents & (POLLIN | POLLHUP | POLLERR)) Drain(*owners[i].first, *owners[i].second, false);
+  }
+  if (fds[0].revents & POLLIN) HandleSignals();
+}
+
+void Supervisor::HandleSignals() {
+  for (int sig = signals::Take(); sig != 0; sig = signals::Take()) {
+    const double t = MonotonicNow();
+    if (sig == SIGCHLD) {
+      ReapAll(t);
+    } else if (!stopping_) {
+      BeginStop(sig == SIGHUP ? SIGTERM : sig, std::string("received ") + ::strsignal(sig), t);
+    } else if (!forced_ && AnyRunning()) {
+      log::Get("launch")->warn("second {} while stopping: SIGKILL to every process", ::strsignal(sig));
+      forced_ = true;
+      killed_after_timeout_ = true;
+      SignalAll(SIGKILL);
+    }
+  }
+  ReapAll(MonotonicNow());  // SIGCHLDs coalesce; never miss an exit
+}
+
 int Supervisor::Run() {
   auto logger = log::Get("launch");
   // Signals through the process' self-pipe (common/signals.h), whichever
@@ -343,79 +430,10 @@ int Supervisor::Run() {
   double all_ended_at = -1;
   for (;;) {
     const double now = MonotonicNow();
-    if (!stopping_) {
-      for (auto& c : children_) {
-        if (c.pid < 0 && !c.ended_for_good && now >= c.next_start_s) {
-          try {
-            Start(c, now);
-          } catch (const std::exception& e) {
-            logger->error("process={} cannot be started: {}", c.config->name, e.what());
-            c.ended_for_good = true;
-            c.failed = true;
-            if (c.config->required) BeginStop(SIGTERM, "required process " + c.config->name + " cannot start", now);
-          }
-        }
-      }
-      if (config_.duration_s && now - t0 >= *config_.duration_s) {
-        BeginStop(SIGTERM, "duration of " + std::to_string(*config_.duration_s) + " s elapsed", now);
-      }
-      if (std::all_of(children_.begin(), children_.end(), [](const Child& c) { return c.ended_for_good; })) {
-        stopping_ = true;  // nothing left to run
-      }
-    }
-    if (stopping_ && AnyRunning() && now >= stop_deadline_s_ && !forced_) {
-      for (const auto& c : children_) {
-        if (c.pid > 0) logger->warn("process={} pid={} did not stop within {} s: SIGKILL", c.config->name, c.pid,
-                                    config_.stop_timeout_s);
-      }
-      killed_after_timeout_ = AnyRunning();
-      forced_ = true;
-      SignalAll(SIGKILL);
-    }
-    if (stopping_ && !AnyRunning()) {
-      if (all_ended_at < 0) all_ended_at = now;
-      if (!AnyStreamOpen()) break;
-      if (now - all_ended_at > kStreamGraceS) {  // a descendant escaped its group and holds a pipe
-        for (auto& c : children_) {
-          if (c.out.fd >= 0) Drain(c, c.out, true);
-          if (c.err.fd >= 0) Drain(c, c.err, true);
-        }
-        break;
-      }
-    }
-
-    std::vector<pollfd> fds{{signal_fd_, POLLIN, 0}};
-    std::vector<std::pair<Child*, Stream*>> owners{{nullptr, nullptr}};
-    for (auto& c : children_) {
-      for (Stream* s : {&c.out, &c.err}) {
-        if (s->fd >= 0) {
-          fds.push_back({s->fd, POLLIN, 0});
-          owners.push_back({&c, s});
-        }
-      }
-    }
-    const int ready = ::poll(fds.data(), fds.size(), kPollMs);
-    if (ready < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + ::strerror(errno));
-    if (ready <= 0) continue;
-    for (size_t i = 1; i < fds.size(); ++i) {
-      if (fds[i].revents & (POLLIN | POLLHUP | POLLERR)) Drain(*owners[i].first, *owners[i].second, false);
-    }
-    if (fds[0].revents & POLLIN) {
-      for (int sig = signals::Take(); sig != 0; sig = signals::Take()) {
-        const double t = MonotonicNow();
-        if (sig == SIGCHLD) {
-          ReapAll(t);
-        } else if (!stopping_) {
-          BeginStop(sig == SIGHUP ? SIGTERM : sig, std::string("received ") + ::strsignal(sig), t);
-        } else if (!forced_ && AnyRunning()) {
-          logger->warn("second {} while stopping: SIGKILL to every process", ::strsignal(sig));
-          forced_ = true;
-          killed_after_timeout_ = true;
-          SignalAll(SIGKILL);
-        }
-      }
-      ReapAll(MonotonicNow());  // SIGCHLDs coalesce; never miss an exit
-    }
+    if (!stopping_) StartDue(now, t0);
+    if (stopping_ && AnyRunning() && now >= stop_deadline_s_ && !forced_) ForceStop();
+    if (stopping_ && !AnyRunning() && StreamsDone(now, all_ended_at)) break;
+    PollOnce();
   }
 
   KillOrphans();

@@ -74,6 +74,12 @@ class Supervisor {
   void ReapAll(double now_s);
   bool AnyRunning() const;
   bool AnyStreamOpen() const;
+  // The steps of Run's loop.
+  void StartDue(double now, double t0);
+  void ForceStop();
+  bool StreamsDone(double now, double& all_ended_at);
+  void PollOnce();
+  void HandleSignals();
 
   LaunchConfig config_;
   SupervisorOptions options_;

@@ -133,6 +133,8 @@ void WriteYaml(const fs::path& path, const YAML::Node& node) {
 
 // One live run: returns its frames (read back from the scheduler's frame log)
 // and the tasks flagged by calibration (from the scheduler's last log line).
+// long: one live run start to end (configs, processes, the wait, reading the
+// frame log back), in the order the processes must start and stop.
 std::vector<FrameRecord> RunLiveOnce(const ExperimentSpec& spec, const YAML::Node& root, const std::string& policy,
                                      bool conditional, uint64_t seed, const LiveOptions& opt, const fs::path& dir,
                                      int64_t& flags) {

@@ -141,27 +141,128 @@ Scenario OneClass(const Scenario& all, size_t c, const StereoHead& head, double 
   return s;
 }
 
+// The scenario's classes that --classes names (kMix: the whole mix); all by default.
+std::vector<size_t> SelectClasses(const StudyArgs& a, const Scenario& scenario, const std::string& path) {
+  std::vector<size_t> classes;
+  if (a.classes.empty()) {
+    for (size_t c = 0; c < scenario.classes.size(); ++c) classes.push_back(c);
+    return classes;
+  }
+  for (const auto& name : a.classes) {
+    if (name == "mix") {
+      classes.push_back(kMix);
+      continue;
+    }
+    size_t c = 0;
+    while (c < scenario.classes.size() && scenario.classes[c].label != name) ++c;
+    if (c == scenario.classes.size()) throw InputError("--classes", "scenario " + path + " has no class '" + name + "'");
+    classes.push_back(c);
+  }
+  return classes;
+}
+
+// a.pairs open-loop pairs of one class, matched by every matcher, on
+// a.threads workers (each its own rig, sharing the class' scenes). The
+// samples of matcher m go to cells[m]; `done` counts pairs across classes.
+void SampleClass(const StudyArgs& a, const Scenario& one, size_t class_index, std::vector<FovealMatcher>& matchers,
+                 Cell* cells, Progress& progress, std::atomic<int64_t>& done, int64_t total) {
+  auto pool = std::make_shared<ScenePool>(one);
+  std::atomic<int64_t> next{0};
+  std::mutex mutex;
+  std::exception_ptr error;
+  auto worker = [&] {
+    try {
+      RigConfig rc;
+      rc.vergence_axis = DefaultRigAxis();
+      rc.seed = a.seed;
+      SimRig rig(one, rc, pool);
+      std::vector<std::vector<Sample>> mine(matchers.size());
+      for (int64_t i; (i = next++) < a.pairs;) {
+        rig.BeginTrial(TrialSeed(a.seed * 1009 + (class_index == kMix ? 997 : class_index), i));
+        const double now = rig.loop().Now();
+        const auto pair = rig.camera().WaitForPairExposedAfter(now, now + 1.0);
+        const auto truth = rig.last_truth();
+        if (pair && truth) {
+          const double s = truth->offset_px;
+          for (size_t m = 0; m < matchers.size(); ++m) {
+            const MatchResult r = matchers[m].Match(pair->left, pair->right);
+            mine[m].push_back(Sample{std::abs(s), r.reliable, r.reliable && std::abs(r.p_px - s) <= 4.0,
+                                     std::abs(r.p_col) <= 1});
+          }
+        }
+        const int64_t d = ++done;
+        std::lock_guard lock(mutex);
+        progress.Update(d, total);
+      }
+      std::lock_guard lock(mutex);
+      for (size_t m = 0; m < matchers.size(); ++m) {
+        auto& dst = cells[m].samples;
+        dst.insert(dst.end(), mine[m].begin(), mine[m].end());
+      }
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      if (!error) error = std::current_exception();
+      next = a.pairs;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < a.threads; ++t) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+// One cell's table (Markdown) and rows (CSV): fractions by |s| bin.
+void WriteCell(Cell& cell, std::ostringstream& md, std::ostringstream& csv) {
+  // Sorted so that the result does not depend on which thread ran which pair.
+  std::sort(cell.samples.begin(), cell.samples.end(), [](const Sample& x, const Sample& y) {
+    return std::tie(x.abs_offset_px, x.reliable, x.ok, x.centred) < std::tie(y.abs_offset_px, y.reliable, y.ok, y.centred);
+  });
+  Counts all;
+  for (const auto& s : cell.samples) {
+    for (Counts* c : {&cell.bins[BinOf(s.abs_offset_px)], &all}) {
+      ++c->n;
+      c->rel += s.reliable;
+      c->rel_ok += s.ok;
+      c->centred_rel += s.reliable && s.centred;
+      c->centred_not += !s.reliable && s.centred;
+    }
+  }
+  const Slope slope = ReliabilitySlope(cell.samples);
+  md << "### matcher " << cell.matcher << ", class " << cell.scene_class << "\n\n";
+  md << "| \\|s\\| (px) | n | reliable | reliable, within 4 px | P(\\|p\\|<=1 \\| rel) | P(\\|p\\|<=1 \\| not rel) |\n"
+     << "|---|---|---|---|---|---|\n";
+  auto row = [&](const std::string& label, const Counts& c) {
+    md << "| " << label << " | " << c.n << " | " << Fraction(c.rel, c.n) << " | " << Fraction(c.rel_ok, c.n) << " | "
+       << Fraction(c.centred_rel, c.rel) << " | " << Fraction(c.centred_not, c.n - c.rel) << " |\n";
+  };
+  for (size_t b = 0; b < cell.bins.size(); ++b) {
+    const Counts& c = cell.bins[b];
+    if (c.n == 0) continue;
+    char label[32];
+    std::snprintf(label, sizeof label, "%.0f-%.0f", kEdges[b], kEdges[b + 1]);
+    row(label, c);
+    csv << cell.matcher << ',' << cell.scene_class << ',' << kEdges[b] << ',' << kEdges[b + 1] << ',' << c.n << ','
+        << (c.n ? double(c.rel) / c.n : 0) << ',' << (c.n ? double(c.rel_ok) / c.n : 0) << ','
+        << (c.rel ? double(c.centred_rel) / c.rel : 0) << ',' << c.rel << ','
+        << (c.n - c.rel ? double(c.centred_not) / (c.n - c.rel) : 0) << ',' << c.n - c.rel << '\n';
+  }
+  row("all", all);
+  char buf[160];
+  if (slope.defined)
+    std::snprintf(buf, sizeof buf, "\nSlope of the fraction reliable against |s|: %+.4f per 10 px [%+.4f, %+.4f].\n\n",
+                  slope.per_10px, slope.low, slope.high);
+  else
+    std::snprintf(buf, sizeof buf, "\nSlope: undefined (too few pairs).\n\n");
+  md << buf;
+}
+
 void RunStudy(const StudyArgs& a) {
   if (a.pairs < 10 || a.pairs > 10'000'000) throw InputError("--pairs", "must be in 10..10000000");
   if (!(a.max_offset_px > 0 && a.max_offset_px <= 400)) throw InputError("--max-offset", "must be in (0, 400] px");
   if (a.threads < 1 || a.threads > 64) throw InputError("--threads", "must be in 1..64");
   const std::string path = a.scenario.empty() ? DefaultScenarioPath() : a.scenario;
   const Scenario scenario = LoadScenario(path, DefaultTextureDir());
-  std::vector<size_t> classes;
-  if (a.classes.empty()) {
-    for (size_t c = 0; c < scenario.classes.size(); ++c) classes.push_back(c);
-  } else {
-    for (const auto& name : a.classes) {
-      if (name == "mix") {
-        classes.push_back(kMix);
-        continue;
-      }
-      size_t c = 0;
-      while (c < scenario.classes.size() && scenario.classes[c].label != name) ++c;
-      if (c == scenario.classes.size()) throw InputError("--classes", "scenario " + path + " has no class '" + name + "'");
-      classes.push_back(c);
-    }
-  }
+  const std::vector<size_t> classes = SelectClasses(a, scenario, path);
   std::vector<FovealMatcher> matchers;
   for (const auto& m : a.matchers) {
     FoveaConfig fc;
@@ -176,51 +277,9 @@ void RunStudy(const StudyArgs& a) {
   Progress progress("study", "pairs");
   const int64_t total = a.pairs * static_cast<int64_t>(classes.size());
   std::atomic<int64_t> done{0};
-  std::mutex mutex;
-  std::exception_ptr error;
   for (size_t ci = 0; ci < classes.size(); ++ci) {
     const Scenario one = OneClass(scenario, classes[ci], head, a.max_offset_px);
-    auto pool = std::make_shared<ScenePool>(one);  // the workers share the class' scenes
-    std::atomic<int64_t> next{0};
-    auto worker = [&] {
-      try {
-        RigConfig rc;
-        rc.vergence_axis = DefaultRigAxis();
-        rc.seed = a.seed;
-        SimRig rig(one, rc, pool);
-        std::vector<std::vector<Sample>> mine(matchers.size());
-        for (int64_t i; (i = next++) < a.pairs;) {
-          rig.BeginTrial(TrialSeed(a.seed * 1009 + (classes[ci] == kMix ? 997 : classes[ci]), i));
-          const double now = rig.loop().Now();
-          const auto pair = rig.camera().WaitForPairExposedAfter(now, now + 1.0);
-          const auto truth = rig.last_truth();
-          if (pair && truth) {
-            const double s = truth->offset_px;
-            for (size_t m = 0; m < matchers.size(); ++m) {
-              const MatchResult r = matchers[m].Match(pair->left, pair->right);
-              mine[m].push_back(Sample{std::abs(s), r.reliable, r.reliable && std::abs(r.p_px - s) <= 4.0,
-                                       std::abs(r.p_col) <= 1});
-            }
-          }
-          const int64_t d = ++done;
-          std::lock_guard lock(mutex);
-          progress.Update(d, total);
-        }
-        std::lock_guard lock(mutex);
-        for (size_t m = 0; m < matchers.size(); ++m) {
-          auto& dst = cells[ci * matchers.size() + m].samples;
-          dst.insert(dst.end(), mine[m].begin(), mine[m].end());
-        }
-      } catch (...) {
-        std::lock_guard lock(mutex);
-        if (!error) error = std::current_exception();
-        next = a.pairs;
-      }
-    };
-    std::vector<std::thread> threads;
-    for (int t = 0; t < a.threads; ++t) threads.emplace_back(worker);
-    for (auto& t : threads) t.join();
-    if (error) std::rethrow_exception(error);
+    SampleClass(a, one, classes[ci], matchers, &cells[ci * matchers.size()], progress, done, total);
   }
 
   std::ostringstream md, csv;
@@ -229,49 +288,7 @@ void RunStudy(const StudyArgs& a) {
   md << "Reliability study: scenario " << scenario.name << ", " << a.pairs << " pairs per class, true offsets up to +-"
      << a.max_offset_px << " px, seed " << a.seed << ". Fractions with 95 % Wilson intervals; paper (5.1, closed loop): "
      << "P(|p|<=1 | rel) 0.782, P(|p|<=1 | not rel) 0.095.\n\n";
-  for (auto& cell : cells) {
-    // Sorted so that the result does not depend on which thread ran which pair.
-    std::sort(cell.samples.begin(), cell.samples.end(), [](const Sample& x, const Sample& y) {
-      return std::tie(x.abs_offset_px, x.reliable, x.ok, x.centred) < std::tie(y.abs_offset_px, y.reliable, y.ok, y.centred);
-    });
-    Counts all;
-    for (const auto& s : cell.samples) {
-      for (Counts* c : {&cell.bins[BinOf(s.abs_offset_px)], &all}) {
-        ++c->n;
-        c->rel += s.reliable;
-        c->rel_ok += s.ok;
-        c->centred_rel += s.reliable && s.centred;
-        c->centred_not += !s.reliable && s.centred;
-      }
-    }
-    const Slope slope = ReliabilitySlope(cell.samples);
-    md << "### matcher " << cell.matcher << ", class " << cell.scene_class << "\n\n";
-    md << "| \\|s\\| (px) | n | reliable | reliable, within 4 px | P(\\|p\\|<=1 \\| rel) | P(\\|p\\|<=1 \\| not rel) |\n"
-       << "|---|---|---|---|---|---|\n";
-    auto row = [&](const std::string& label, const Counts& c) {
-      md << "| " << label << " | " << c.n << " | " << Fraction(c.rel, c.n) << " | " << Fraction(c.rel_ok, c.n) << " | "
-         << Fraction(c.centred_rel, c.rel) << " | " << Fraction(c.centred_not, c.n - c.rel) << " |\n";
-    };
-    for (size_t b = 0; b < cell.bins.size(); ++b) {
-      const Counts& c = cell.bins[b];
-      if (c.n == 0) continue;
-      char label[32];
-      std::snprintf(label, sizeof label, "%.0f-%.0f", kEdges[b], kEdges[b + 1]);
-      row(label, c);
-      csv << cell.matcher << ',' << cell.scene_class << ',' << kEdges[b] << ',' << kEdges[b + 1] << ',' << c.n << ','
-          << (c.n ? double(c.rel) / c.n : 0) << ',' << (c.n ? double(c.rel_ok) / c.n : 0) << ','
-          << (c.rel ? double(c.centred_rel) / c.rel : 0) << ',' << c.rel << ','
-          << (c.n - c.rel ? double(c.centred_not) / (c.n - c.rel) : 0) << ',' << c.n - c.rel << '\n';
-    }
-    row("all", all);
-    char buf[160];
-    if (slope.defined)
-      std::snprintf(buf, sizeof buf, "\nSlope of the fraction reliable against |s|: %+.4f per 10 px [%+.4f, %+.4f].\n\n",
-                    slope.per_10px, slope.low, slope.high);
-    else
-      std::snprintf(buf, sizeof buf, "\nSlope: undefined (too few pairs).\n\n");
-    md << buf;
-  }
+  for (auto& cell : cells) WriteCell(cell, md, csv);
   std::filesystem::create_directories(a.out);
   WriteFileAtomic(a.out + "/reliability.csv", csv.str());
   WriteFileAtomic(a.out + "/reliability.md", md.str());

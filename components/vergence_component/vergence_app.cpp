@@ -507,6 +507,54 @@ void VergenceApp::Stop() {
   });
 }
 
+// Online learning: the serving profile's budgets with enough recent trials
+// are re-evaluated and written again.
+void VergenceApp::RepublishLearnedProfiles() {
+  const std::vector<TrialRecord> window(recent_.begin(), recent_.end());
+  const auto fresh = ProfilesFromTrials(window, config_.task, max_k_, UnixTimeNow());
+  for (auto& p : profiles_) {
+    if (!p.serving) continue;
+    for (const auto& f : fresh) {
+      if (f.policy != p.policy) continue;
+      for (size_t k = 0; k < f.budgets.size() && k < p.budgets.size(); ++k) {
+        if (static_cast<int>(f.budgets[k].trials) >= config_.online.min_trials) p.budgets[k] = f.budgets[k];
+      }
+      p.computed_at_unix_s = f.computed_at_unix_s;
+    }
+    profile_writer_->Write(dds::ToMsg(p));
+    ++stats_.profile_publications;
+  }
+  last_republish_unix_s_ = UnixTimeNow();
+  profiles_dirty_ = false;
+}
+
+// After the serving loop: every queued grant answered, outcomes acknowledged,
+// the learner saved, the drives disabled, the counters logged.
+void VergenceApp::Shutdown() {
+  // Grants that never started still get their one outcome.
+  while (!queue_.empty()) {
+    PublishOutcome(queue_.front(), 0, 0, queue_.front().total, nullptr, "component shutting down");
+    queue_.pop_front();
+  }
+  grant_reader_.reset();
+  const auto t_stop = std::chrono::steady_clock::now();
+  auto since_stop = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stop).count(); };
+  const bool acked = outcome_writer_->WaitForAcknowledgments(1.0);
+  Log()->info("shutdown: outcomes acknowledged={} after {:.3f} s", acked, since_stop());
+  if (config_.online.enabled && learner_) {
+    learner_->explorer_rng = explorer_->SaveRng();
+    SaveLearnerState(config_.online.checkpoint, *learner_);
+  }
+  // Drives stopped: disable every axis (the drive decelerates to standstill).
+  for (auto it = axes_.rbegin(); it != axes_.rend(); ++it) (*it)->Disable(0.5);
+  Log()->info("shutdown: axes disabled after {:.3f} s", since_stop());
+  stats_.grants_rejected = rejected_.load();
+  Log()->info("stopped grants={} ignored={} rejected={} source_conflicts={} revisions={} outcomes={} telemetry={}",
+              stats_.grants_started, stats_.grants_ignored, stats_.grants_rejected, pin_.conflicts(), stats_.revisions,
+              stats_.outcomes, stats_.telemetry);
+  for (const auto& line : skew_->Summary()) Log()->info("clock {}", line);
+}
+
 int VergenceApp::Run() {
   SignalWatch signals(*loop_, [this](int signo) {
     if (signo == SIGUSR1) return;
@@ -548,23 +596,7 @@ int VergenceApp::Run() {
     const uint64_t arrivals = stats_.grants_started;
     loop_->RunUntil([this, arrivals] { return stop_.load() || stats_.grants_started != arrivals; }, wake);
     if (profiles_dirty_ && UnixTimeNow() - last_republish_unix_s_ >= config_.online.republish_min_interval_s) {
-      // Online learning: the serving profile's budgets with enough recent trials are re-evaluated.
-      const std::vector<TrialRecord> window(recent_.begin(), recent_.end());
-      const auto fresh = ProfilesFromTrials(window, config_.task, max_k_, UnixTimeNow());
-      for (auto& p : profiles_) {
-        if (!p.serving) continue;
-        for (const auto& f : fresh) {
-          if (f.policy != p.policy) continue;
-          for (size_t k = 0; k < f.budgets.size() && k < p.budgets.size(); ++k) {
-            if (static_cast<int>(f.budgets[k].trials) >= config_.online.min_trials) p.budgets[k] = f.budgets[k];
-          }
-          p.computed_at_unix_s = f.computed_at_unix_s;
-        }
-        profile_writer_->Write(dds::ToMsg(p));
-        ++stats_.profile_publications;
-      }
-      last_republish_unix_s_ = UnixTimeNow();
-      profiles_dirty_ = false;
+      RepublishLearnedProfiles();
     }
     if (auto next = earliest(); !stop_ && next != queue_.end() &&
                                  next->grant.start_unix_s() - UnixTimeNow() <= kStartLeadS) {
@@ -573,28 +605,7 @@ int VergenceApp::Run() {
       Execute(std::move(p));
     }
   }
-  // Grants that never started still get their one outcome.
-  while (!queue_.empty()) {
-    PublishOutcome(queue_.front(), 0, 0, queue_.front().total, nullptr, "component shutting down");
-    queue_.pop_front();
-  }
-  grant_reader_.reset();
-  const auto t_stop = std::chrono::steady_clock::now();
-  auto since_stop = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stop).count(); };
-  const bool acked = outcome_writer_->WaitForAcknowledgments(1.0);
-  Log()->info("shutdown: outcomes acknowledged={} after {:.3f} s", acked, since_stop());
-  if (config_.online.enabled && learner_) {
-    learner_->explorer_rng = explorer_->SaveRng();
-    SaveLearnerState(config_.online.checkpoint, *learner_);
-  }
-  // Drives stopped: disable every axis (the drive decelerates to standstill).
-  for (auto it = axes_.rbegin(); it != axes_.rend(); ++it) (*it)->Disable(0.5);
-  Log()->info("shutdown: axes disabled after {:.3f} s", since_stop());
-  stats_.grants_rejected = rejected_.load();
-  Log()->info("stopped grants={} ignored={} rejected={} source_conflicts={} revisions={} outcomes={} telemetry={}",
-              stats_.grants_started, stats_.grants_ignored, stats_.grants_rejected, pin_.conflicts(), stats_.revisions,
-              stats_.outcomes, stats_.telemetry);
-  for (const auto& line : skew_->Summary()) Log()->info("clock {}", line);
+  Shutdown();
   return kExitOk;
 }
 

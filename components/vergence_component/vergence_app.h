@@ -143,6 +143,8 @@ class VergenceApp {
   void ApplyDecision(const dds::msg::CycleGrant& grant, dds::GrantTracker::Result r, double received);  // loop
   struct GrantTiming;
   void Execute(Pending pending);
+  void RepublishLearnedProfiles();
+  void Shutdown();
   ExecutorConfig ExecutorConfigFor(double period_s) const;
   // "" when the vergence drive is usable (recovered from a fault if it was
   // in one); else why not, for the outcome of a grant that could not run.

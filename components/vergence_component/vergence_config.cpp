@@ -61,6 +61,7 @@ void ValidateVergenceConfig(const VergenceConfig& c, const std::string& where) {
   RequireInRange(c.opencv_threads, 0, 64, where + ": opencv_threads");
 }
 
+// long: one block per key of the configuration (docs/COMPONENTS.md), in its order.
 VergenceConfig LoadVergenceConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const std::string dir = fs::path(path).parent_path().string();

@@ -254,6 +254,31 @@ std::unique_ptr<VideoStereoCamera::Source> OpenSource(const std::string& spec, c
 
 }  // namespace
 
+// The grabbed frame of `source` as 8-bit grey, undistorted and at the
+// output size; false when it cannot be retrieved or undistorted.
+bool VideoStereoCamera::Retrieve(Source& source, cv::Mat& out) const {
+  cv::Mat raw;
+  if (!source.cap.retrieve(raw) || raw.empty()) return false;
+  cv::Mat grey;
+  if (raw.channels() == 3) {
+    cv::cvtColor(raw, grey, cv::COLOR_BGR2GRAY);
+  } else if (raw.channels() == 4) {
+    cv::cvtColor(raw, grey, cv::COLOR_BGRA2GRAY);
+  } else {
+    grey = raw;
+  }
+  if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U);
+  try {
+    if (source.undistort) grey = source.undistort->Apply(grey);
+  } catch (const InputError& e) {
+    log::Get("camera")->warn("camera frame not undistorted: {}", e.what());
+    return false;
+  }
+  if (grey.size() != config_.output_size) cv::resize(grey, grey, config_.output_size, 0, 0, cv::INTER_AREA);
+  out = grey.clone();
+  return true;
+}
+
 void VideoStereoCamera::CaptureLoop() {
   static auto log = log::Get("camera");
   using WallClock = std::chrono::steady_clock;
@@ -301,33 +326,7 @@ void VideoStereoCamera::CaptureLoop() {
       continue;
     }
     cv::Mat images[2];
-    Source* sources[2] = {left_.get(), right_.get()};
-    bool ok = true;
-    for (int i = 0; i < 2; ++i) {
-      cv::Mat raw;
-      if (!sources[i]->cap.retrieve(raw) || raw.empty()) {
-        ok = false;
-        break;
-      }
-      cv::Mat grey;
-      if (raw.channels() == 3) {
-        cv::cvtColor(raw, grey, cv::COLOR_BGR2GRAY);
-      } else if (raw.channels() == 4) {
-        cv::cvtColor(raw, grey, cv::COLOR_BGRA2GRAY);
-      } else {
-        grey = raw;
-      }
-      if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U);
-      try {
-        if (sources[i]->undistort) grey = sources[i]->undistort->Apply(grey);
-      } catch (const InputError& e) {
-        log->warn("camera frame not undistorted: {}", e.what());
-        ok = false;
-        break;
-      }
-      if (grey.size() != config_.output_size) cv::resize(grey, grey, config_.output_size, 0, 0, cv::INTER_AREA);
-      images[i] = grey.clone();
-    }
+    const bool ok = Retrieve(*left_, images[0]) && Retrieve(*right_, images[1]);
     if (!ok) {
       ++unreadable_;
       continue;

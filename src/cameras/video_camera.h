@@ -110,6 +110,7 @@ class VideoStereoCamera final : public PushedStereoCamera {
   uint64_t rejected_unreadable() const { return unreadable_.load(); }
   bool finished() const { return finished_.load(); }  // a file source ended
   struct Source;  // one opened capture (video_camera.cpp)
+  bool Retrieve(Source& source, cv::Mat& out) const;
 
  private:
   void CaptureLoop();

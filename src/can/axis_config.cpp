@@ -20,6 +20,7 @@ uint32_t AxisConfig::ToCountRate(double deg_per_s) const {
 
 namespace {
 
+// long: one block per key of the axis file (docs/CAN.md), in its order.
 AxisConfig FromNode(const YAML::Node& root, const std::string& where) {
   if (!root.IsMap()) throw InputError(where, "expected a mapping with the axis settings");
   RejectUnknownKeys(root, {"axis", "node_id", "counts_per_degree", "limits_deg", "profile", "heartbeat",

@@ -48,6 +48,7 @@ bool DriveEmulator::Send(const CanFrame& f) { return powered_ && bus_.Send(f); }
 double DriveEmulator::position_deg() const { return model_.Position(loop_.Now()); }
 double DriveEmulator::velocity_deg_s() const { return model_.Velocity(loop_.Now()); }
 
+// long: the object dictionary as a table, one entry per CiA 301/402 object.
 void DriveEmulator::BuildDictionary() {
   const AxisConfig& a = axis_;
   od_.Add(0x1000, 0, "device type", Access::kConst, 4, cia402::kDeviceTypeServo);

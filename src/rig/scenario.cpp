@@ -118,6 +118,7 @@ double Scenario::DrawStartError(std::mt19937_64& rng) const {
   return DrawFrom(start_error_min_deg, start_error_max_deg, start_error_values_deg, rng);
 }
 
+// long: one block per key of the scenario file (docs/SIMULATOR.md), in its order.
 Scenario ParseScenario(const std::string& text, const std::string& name, const std::string& texture_dir,
                        const std::string& base_dir) {
   const YAML::Node doc = ParseYaml(text, name);

@@ -144,6 +144,8 @@ void StereoRenderer::RenderDepthPhotoEye(const Scene& scene, const HeadPose& pos
   }
 }
 
+// long: one pass of the ray caster (pose, rays, planes, texture lookup, noise) over
+// shared per-call buffers; each step is commented below.
 void StereoRenderer::RenderEye(const Scene& scene, const HeadPose& pose, Eye eye, double t_s, cv::Mat* out,
                                const RenderOptions& options) {
   if (scene.depth_photo) return RenderDepthPhotoEye(scene, pose, eye, out, options);

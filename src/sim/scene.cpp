@@ -249,6 +249,7 @@ void ValidateSceneSpec(const SceneSpec& s, const std::string& where) {
   }
 }
 
+// long: one block per key of the scene file (docs/SIMULATOR.md), in its order.
 SceneSpec ParseScene(const std::string& yaml_text, const std::string& name, const std::string& texture_dir) {
   const YAML::Node root = ParseYaml(yaml_text, name);
   if (!root.IsMap()) throw InputError(name, "a scene file must be a mapping");

@@ -41,6 +41,8 @@ cv::Size FixedFoveaLayout::MinImageSize(const FoveaConfig& c) {
   return {side, side};
 }
 
+// long: the layout's checks and its level-by-level cells, one commented step per
+// quantity of docs/VISION.md.
 std::shared_ptr<const FixedFoveaLayout> FixedFoveaLayout::Create(const FoveaConfig& config, cv::Size image) {
   const cv::Size need = MinImageSize(config);
   if (image.width < need.width || image.height < need.height)

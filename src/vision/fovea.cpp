@@ -222,6 +222,8 @@ cv::Size FoveaLayout::MinImageSize(const FoveaConfig& config) {
   return {smallest(e.half_x), smallest(e.half_y)};
 }
 
+// long: the layout's checks and its level-by-level geometry, one commented step
+// per quantity of docs/VISION.md.
 std::shared_ptr<const FoveaLayout> FoveaLayout::Create(const FoveaConfig& config, cv::Size image) {
   ValidateFoveaConfig(config);
   std::shared_ptr<FoveaLayout> lay(new FoveaLayout());

@@ -133,6 +133,8 @@ MatchResult MatchPeakAligned(const FoveaLayout& lay, ScoreAt& score_at, MatchTra
 
 }  // namespace
 
+// long: the paper's column match of fixed cells (Figure 5) in the order of
+// docs/VISION.md, on buffers shared by the steps.
 MatchResult MatchFixed(const FixedFovealImage& left, const FixedFovealImage& right, MatchTrace* trace) {
   const FixedFoveaLayout& lay = left.layout();
   if (&lay != &right.layout() && lay.image_size() != right.layout().image_size())
@@ -274,6 +276,8 @@ MatchResult FovealMatcher::Match(const cv::Mat& left_gray, const cv::Mat& right_
   }
 }
 
+// long: the dense match in the order of docs/VISION.md (levels, column scores,
+// p and p', refinement, trace), on buffers shared by the steps.
 MatchResult FovealMatcher::Match(const FovealImage& left, const FovealImage& right, MatchTrace* trace) const {
   const FoveaLayout& lay = left.layout();
   if (&lay != &right.layout() && lay.image_size() != right.layout().image_size())
