@@ -12,6 +12,8 @@ past the seam that the link graph draws:
     include nothing of the simulator (src/sim) or the rig (src/rig). The one
     exception is the component's --train mode (train.cpp), which learns on the
     in-process simulated rig by design;
+  * the real axis client (src/can) includes nothing of the drive emulator
+    (src/emulator), the simulator or the rig;
   * src/common includes only src/common; src/head only src/head and src/common;
   * no process folder under components/ includes another's files.
 """
@@ -28,6 +30,11 @@ NO_SIMULATOR = {
     "folders": ["src/vergence", "src/cameras", "src/head", "components/vergence_component"],
     "exempt": {"components/vergence_component/train.cpp": "--train learns on the in-process simulated rig"},
     "forbidden": ["sim/", "rig/"],
+}
+# The real axis client: nothing of the drive emulator or the simulator.
+REAL_CLIENT = {
+    "folders": ["src/can"],
+    "forbidden": ["emulator/", "sim/", "rig/"],
 }
 ONLY = [
     ("src/common", ["common/"]),
@@ -68,6 +75,12 @@ def main():
                 if any(target.startswith(p) for p in NO_SIMULATOR["forbidden"]):
                     problems.append(f"{rel}:{number}: includes \"{target}\": the vergence runtime and the real "
                                     "head's libraries use nothing of src/sim or src/rig")
+    for folder in REAL_CLIENT["folders"]:
+        for rel, path in files_under(folder):
+            for number, target in includes(path):
+                if any(target.startswith(p) for p in REAL_CLIENT["forbidden"]):
+                    problems.append(f"{rel}:{number}: includes \"{target}\": the real axis client (src/can) uses "
+                                    "nothing of the drive emulator (src/emulator) or the simulator")
     for folder, allowed in ONLY:
         for rel, path in files_under(folder):
             for number, target in includes(path):

@@ -85,17 +85,19 @@ SimHeadApp::SimHeadApp(SimHeadConfig config)
   // The drives: one emulator per axis on an in-memory bus, bridged to the transport.
   hub_ = std::make_unique<can::MemoryBusHub>(*loop_, 1000000, "head");
   for (const std::string& file : config_.axes) {
-    can::AxisConfig axis = can::ScaleHeartbeats(can::LoadAxisConfig(file), config_.time_scale);
-    if (axis.name == "vergence" && config_.vergence_simulator_dynamics) {
+    can::EmulatedAxis axis = can::LoadEmulatedAxis(file);
+    axis.axis = can::ScaleHeartbeats(std::move(axis.axis), config_.time_scale);
+    if (axis.axis.name == "vergence" && config_.vergence_simulator_dynamics) {
       axis = WithSimulatorVergenceDynamics(std::move(axis));
     }
     drive_ports_.push_back(hub_->Connect());
     drives_.push_back(std::make_unique<can::DriveEmulator>(*loop_, *drive_ports_.back(), axis,
                                                            config_.seed + drives_.size()));
-    if (axis.name == "pan") pan_ = drives_.back().get();
-    if (axis.name == "tilt") tilt_ = drives_.back().get();
-    if (axis.name == "vergence") vergence_ = drives_.back().get();
-    log->info("drive axis={} node=0x{:02x} file={}", axis.name, axis.node_id, file);
+    const std::string& name = axis.axis.name;
+    if (name == "pan") pan_ = drives_.back().get();
+    if (name == "tilt") tilt_ = drives_.back().get();
+    if (name == "vergence") vergence_ = drives_.back().get();
+    log->info("drive axis={} node=0x{:02x} file={}", name, axis.axis.node_id, file);
   }
   if (!vergence_) throw InputError("axes", "no axis named 'vergence' among the axis files");
   if (scenario_ && (pan_ || tilt_)) {

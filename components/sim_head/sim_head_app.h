@@ -24,7 +24,7 @@
 
 #include "can/axis_config.h"
 #include "can/bus_factory.h"
-#include "can/drive_emulator.h"
+#include "emulator/drive_emulator.h"
 #include "can/memory_bus.h"
 #include "common/event_loop.h"
 #include "dds/dds_choice.h"

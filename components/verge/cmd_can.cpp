@@ -26,7 +26,7 @@
 #include "can/bus_factory.h"
 #include "can/canopen_master.h"
 #include "can/cia402_axis.h"
-#include "can/drive_emulator.h"
+#include "emulator/drive_emulator.h"
 #include "can/memory_bus.h"
 #include "cli.h"
 #include "common/signals.h"
@@ -359,7 +359,7 @@ struct EmulateArgs {
 };
 
 void RunEmulate(const EmulateArgs& a) {
-  const auto axes = LoadAxisConfigs(a.axes_dir);
+  const auto axes = LoadEmulatedAxes(a.axes_dir);
   auto loop = EventLoop::MakeReal();
   auto bus = MakeBus(*loop, a.c.bus);
   // The drives share an in-memory bus bridged to the external one.
@@ -370,8 +370,9 @@ void RunEmulate(const EmulateArgs& a) {
   std::vector<std::unique_ptr<DriveEmulator>> drives;
   for (const auto& axis : axes) {
     ports.push_back(hub.Connect());
-    drives.push_back(std::make_unique<DriveEmulator>(*loop, *ports.back(), axis, axis.node_id));
-    std::cerr << "emulating " << axis.name << " as node " << static_cast<int>(axis.node_id) << " on " << a.c.bus << "\n";
+    drives.push_back(std::make_unique<DriveEmulator>(*loop, *ports.back(), axis, axis.axis.node_id));
+    std::cerr << "emulating " << axis.axis.name << " as node " << static_cast<int>(axis.axis.node_id) << " on "
+              << a.c.bus << "\n";
   }
   RunInterruptible(*loop, a.duration_s);
 }

@@ -103,22 +103,7 @@ AxisConfig FromNode(const YAML::Node& root, const std::string& where) {
                                     where + ": boot_timeout_s");
   c.sdo_timeout_s = RequireInRange(YamlGet<double>(root, "sdo_timeout_s", where, c.sdo_timeout_s), 0.001, 60,
                                    where + ": sdo_timeout_s");
-  if (const YAML::Node d = root["drive"]) {
-    const std::string w = where + ": drive";
-    RejectUnknownKeys(d, {"max_velocity_deg_s", "max_acceleration_deg_s2", "max_deceleration_deg_s2",
-                          "settle_base_s", "settle_jitter_s", "position_error_sd_deg", "power_on_deg"}, w);
-    c.drive_limits.max_velocity = RequireInRange(
-        YamlGet<double>(d, "max_velocity_deg_s", w, c.drive_limits.max_velocity), 0.001, 1e5, w + ".max_velocity_deg_s");
-    c.drive_limits.max_accel = RequireInRange(
-        YamlGet<double>(d, "max_acceleration_deg_s2", w, c.drive_limits.max_accel), 0.001, 1e6, w + ".max_acceleration_deg_s2");
-    c.drive_limits.max_decel = RequireInRange(YamlGet<double>(d, "max_deceleration_deg_s2", w, c.drive_limits.max_decel),
-                                              0.001, 1e6, w + ".max_deceleration_deg_s2");
-    c.settling.settle_base_s = RequireInRange(YamlGet<double>(d, "settle_base_s", w, 0.0), 0, 10, w + ".settle_base_s");
-    c.settling.settle_jitter_s = RequireInRange(YamlGet<double>(d, "settle_jitter_s", w, 0.0), 0, 10, w + ".settle_jitter_s");
-    c.settling.position_error_sd =
-        RequireInRange(YamlGet<double>(d, "position_error_sd_deg", w, 0.0), 0, 10, w + ".position_error_sd_deg");
-    c.power_on_deg = YamlGet<double>(d, "power_on_deg", w, 0.0);
-  }
+  // `drive:` is the drive emulator's (emulator/emulated_drive.h): checked there.
   return c;
 }
 
@@ -128,7 +113,11 @@ AxisConfig ParseAxisConfig(const std::string& yaml_text, const std::string& wher
   return FromNode(ParseYaml(yaml_text, where), where);
 }
 
-AxisConfig LoadAxisConfig(const std::string& path) { return FromNode(LoadYamlFile(path), path); }
+AxisConfig LoadAxisConfig(const std::string& path) {
+  AxisConfig c = FromNode(LoadYamlFile(path), path);
+  c.file = path;
+  return c;
+}
 
 std::vector<AxisConfig> LoadAxisConfigs(const std::string& dir) {
   std::vector<AxisConfig> out;
@@ -139,7 +128,7 @@ std::vector<AxisConfig> LoadAxisConfigs(const std::string& dir) {
     if (e.path().extension() == ".yaml") files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
-  for (const auto& f : files) out.push_back(LoadAxisConfig(f));
+  for (const auto& f : files) out.push_back(LoadAxisConfig(f));  // each with its `file`
   std::sort(out.begin(), out.end(), [](const AxisConfig& a, const AxisConfig& b) { return a.node_id < b.node_id; });
   for (size_t i = 1; i < out.size(); ++i) {
     if (out[i].node_id == out[i - 1].node_id) {

@@ -2,13 +2,15 @@
 // format in docs/CAN.md): the node, the angle <-> count conversion, the
 // software limits, the motion profile, heartbeat times and the reactions to
 // a lost controller. The axis client writes all of it to the drive by SDO at
-// boot; the drive emulator takes its dynamics from the `drive:` section.
+// boot. The file's `drive:` section (the emulated drive's own dynamics) is the
+// drive emulator's alone: emulator/emulated_drive.h reads it, AxisConfig does
+// not carry it.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
-#include "sim/drive_model.h"
 
 namespace verge::can {
 
@@ -38,10 +40,7 @@ struct AxisConfig {
   double home_deg = 0.0;
   double boot_timeout_s = 2.0;
   double sdo_timeout_s = 0.5;
-  // Drive emulator only: dynamics (deg, s) and the angle at power-on.
-  DriveLimits drive_limits;
-  SettlingModel settling;
-  double power_on_deg = 0.0;
+  std::string file;  // the axis file it was loaded from ("" when parsed from text)
 
   int32_t ToCounts(double deg) const;
   double ToDegrees(int64_t counts) const { return static_cast<double>(counts) / counts_per_degree; }

@@ -31,7 +31,7 @@ void PlaceTarget(Scene& scene, double d0, double d, double t_s, double ax_deg = 
 
 }  // namespace
 
-can::AxisConfig DefaultRigAxis() {
+can::EmulatedAxis DefaultRigAxis() {
   // The head's own axis file, never values made up here: a missing data
   // folder is an error that says where it was looked for.
   const std::string file = DataPath("axes/vergence.yaml");
@@ -39,17 +39,17 @@ can::AxisConfig DefaultRigAxis() {
     throw InputError(file, "the vergence axis file of the simulated head is missing (set VERGE_DATA_DIR to the "
                            "folder holding axes/, config/, qos/)");
   }
-  return WithSimulatorVergenceDynamics(can::LoadAxisConfig(file));
+  return WithSimulatorVergenceDynamics(can::LoadEmulatedAxis(file));
 }
 
-can::AxisConfig WithSimulatorVergenceDynamics(can::AxisConfig axis) {
+can::EmulatedAxis WithSimulatorVergenceDynamics(can::EmulatedAxis axis) {
   const DriveConfig dyn = DefaultVergenceDrive();
-  axis.drive_limits = dyn.limits;
-  axis.settling = dyn.settling;
+  axis.drive.limits = dyn.limits;
+  axis.drive.settling = dyn.settling;
   // The executor's own limits keep set-points fast: profile at the drive's limits.
-  axis.profile_velocity_deg_s = dyn.limits.max_velocity;
-  axis.profile_acceleration_deg_s2 = dyn.limits.max_accel;
-  axis.profile_deceleration_deg_s2 = dyn.limits.max_decel;
+  axis.axis.profile_velocity_deg_s = dyn.limits.max_velocity;
+  axis.axis.profile_acceleration_deg_s2 = dyn.limits.max_accel;
+  axis.axis.profile_deceleration_deg_s2 = dyn.limits.max_decel;
   return axis;
 }
 
@@ -85,8 +85,8 @@ SimRig::SimRig(const Scenario& scenario, RigConfig config, std::shared_ptr<Scene
   config_.fovea.matcher = scenario_.matcher;
   matcher_ = FovealMatcher(config_.fovea);
   // The scenario's transmission imperfection (docs/SIMULATOR.md "Drive imperfection").
-  config_.vergence_axis.settling.backlash_deg = scenario_.drive.backlash_deg;
-  config_.vergence_axis.settling.gain_error_sd = scenario_.drive.gain_error_sd;
+  config_.vergence_axis.drive.settling.backlash_deg = scenario_.drive.backlash_deg;
+  config_.vergence_axis.drive.settling.gain_error_sd = scenario_.drive.gain_error_sd;
   head_ = StereoHead(scenario_.classes.front().spec.head);
   if (!pool_) pool_ = std::make_shared<ScenePool>(scenario_);
   scene_ = pool_->Get(0, 0);
@@ -107,7 +107,7 @@ std::unique_ptr<SimRig::World> SimRig::MakeWorld(uint64_t drive_seed, const Came
   can::MasterConfig mc;
   mc.sync_period_s = 0;  // event-driven PDOs are enough in-process; SYNC would only cost events
   w->master = std::make_unique<can::CanOpenMaster>(*w->loop, *w->master_port, mc);
-  w->axis = std::make_unique<can::Cia402Axis>(*w->master, config_.vergence_axis);
+  w->axis = std::make_unique<can::Cia402Axis>(*w->master, config_.vergence_axis.axis);
   if (w->axis->Boot() != AxisResult::kOk) throw std::runtime_error("vergence drive did not boot on the in-memory bus");
   if (w->axis->Enable(1.0) != AxisResult::kOk) throw std::runtime_error("vergence drive did not enable");
   can::DriveEmulator* drive = w->drive.get();

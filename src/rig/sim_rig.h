@@ -28,9 +28,10 @@
 #include <vector>
 
 #include "can/axis_config.h"
+#include "emulator/emulated_drive.h"
 #include "can/canopen_master.h"
 #include "can/cia402_axis.h"
-#include "can/drive_emulator.h"
+#include "emulator/drive_emulator.h"
 #include "can/memory_bus.h"
 #include "common/event_loop.h"
 #include "rig/scenario.h"
@@ -45,18 +46,18 @@ struct RigConfig {
   FoveaConfig fovea;  // .matcher is set from the scenario (Scenario::matcher) by SimRig
   ExecutorConfig executor;
   CameraTimingConfig camera;
-  can::AxisConfig vergence_axis;  // DefaultRigAxis(): deploy/axes/vergence.yaml with the simulator's dynamics
+  can::EmulatedAxis vergence_axis;  // DefaultRigAxis(): deploy/axes/vergence.yaml with the simulator's dynamics
   uint64_t seed = 1;
 };
 
 // deploy/axes/vergence.yaml (DataPath) with the drive dynamics of
 // DefaultVergenceDrive() (the simulator's Table 1 model). InputError when the
 // file is absent or bad.
-can::AxisConfig DefaultRigAxis();
-// `axis` with the drive dynamics of DefaultVergenceDrive() and a motion
-// profile at the drive's limits (what DefaultRigAxis() applies to the file);
+can::EmulatedAxis DefaultRigAxis();
+// `axis` with the emulated drive's dynamics of DefaultVergenceDrive() (its
+// power-on angle kept) and a motion profile at the drive's limits (what DefaultRigAxis() applies to the file);
 // sim_head uses it for its emulated vergence drive (vergence_dynamics: simulator).
-can::AxisConfig WithSimulatorVergenceDynamics(can::AxisConfig axis);
+can::EmulatedAxis WithSimulatorVergenceDynamics(can::EmulatedAxis axis);
 
 struct TrialSetup {
   int class_index = 0;

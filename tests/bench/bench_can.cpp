@@ -13,7 +13,7 @@
 #include "can/bus_factory.h"
 #include "can/canopen_master.h"
 #include "can/cia402_axis.h"
-#include "can/drive_emulator.h"
+#include "emulator/drive_emulator.h"
 #include "can/memory_bus.h"
 
 namespace {
@@ -25,13 +25,15 @@ struct CanRig {
   std::unique_ptr<EventLoop> loop;
   std::unique_ptr<MemoryBusHub> hub;
   std::unique_ptr<CanBus> master_bus, drive_bus;
+  EmulatedAxis emulated;
   AxisConfig cfg;
   std::unique_ptr<CanOpenMaster> master;
   std::unique_ptr<DriveEmulator> drive;
   std::unique_ptr<Cia402Axis> axis;
 
   explicit CanRig(bool udp, uint16_t port = 29500) {
-    cfg = LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
+    emulated = LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
+    cfg = emulated.axis;
     if (udp) {
       loop = EventLoop::MakeReal();
       master_bus = MakeBus(*loop, "udp:127.0.0.1:" + std::to_string(port));
@@ -43,7 +45,7 @@ struct CanRig {
       drive_bus = hub->Connect();
     }
     master = std::make_unique<CanOpenMaster>(*loop, *master_bus);
-    drive = std::make_unique<DriveEmulator>(*loop, *drive_bus, cfg);
+    drive = std::make_unique<DriveEmulator>(*loop, *drive_bus, emulated);
     axis = std::make_unique<Cia402Axis>(*master, cfg);
     if (axis->Enable(5.0) != AxisResult::kOk) throw std::runtime_error("bench: the axis did not enable");
   }

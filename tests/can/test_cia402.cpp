@@ -9,7 +9,7 @@
 #include "can/axis_config.h"
 #include "can/canopen_master.h"
 #include "can/cia402_axis.h"
-#include "can/drive_emulator.h"
+#include "emulator/drive_emulator.h"
 #include "can/memory_bus.h"
 #include "common/error.h"
 
@@ -18,7 +18,7 @@ namespace {
 
 using cia402::State;
 
-AxisConfig Pan() { return LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml"); }
+EmulatedAxis Pan() { return LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml"); }
 
 struct Rig {
   std::unique_ptr<EventLoop> loop = EventLoop::MakeVirtual();
@@ -32,8 +32,8 @@ struct Rig {
   Cia402Axis axis;
   std::vector<CanFrame> seen;
 
-  explicit Rig(AxisConfig c = Pan())
-      : cfg(c), master(*loop, *master_bus), drive(*loop, *drive_bus, cfg, 7), axis(master, cfg) {
+  explicit Rig(EmulatedAxis c = Pan())
+      : cfg(c.axis), master(*loop, *master_bus), drive(*loop, *drive_bus, c, 7), axis(master, cfg) {
     sniffer->OnFrame([this](const CanFrame& f) { seen.push_back(f); });
   }
   // Writes a controlword by SDO and returns the state the drive reports.
@@ -298,9 +298,9 @@ TEST(Cia402, ControllerHeartbeatLossStopsTheDrive) {
 }
 
 TEST(Cia402, ControllerLossOptionsFaultAndStopped) {
-  AxisConfig c = Pan();
-  c.abort_connection_option = 1;
-  c.comm_error_behaviour = 2;
+  EmulatedAxis c = Pan();
+  c.axis.abort_connection_option = 1;
+  c.axis.comm_error_behaviour = 2;
   Rig r(c);
   ASSERT_EQ(r.axis.Enable(3.0), AxisResult::kOk);
   ASSERT_EQ(r.axis.MoveTo(80.0, false, 0.5), AxisResult::kOk);
@@ -382,10 +382,10 @@ TEST(Cia402, AMoveStoppedByAFaultIsNotReportedReached) {
 }
 
 TEST(Cia402, HomeHereStart) {
-  AxisConfig c = Pan();
-  c.start = "home-here";
-  c.home_deg = 12.5;
-  c.power_on_deg = -3.0;
+  EmulatedAxis c = Pan();
+  c.axis.start = "home-here";
+  c.axis.home_deg = 12.5;
+  c.drive.power_on_deg = -3.0;
   Rig r(c);
   ASSERT_EQ(r.axis.Enable(3.0), AxisResult::kOk);
   EXPECT_NEAR(r.axis.actual_position_deg(), 12.5, 1e-9);
@@ -440,10 +440,10 @@ TEST(Cia402, ThreeAxesShareOneBus) {
   std::vector<std::unique_ptr<CanBus>> buses;
   std::vector<std::unique_ptr<DriveEmulator>> drives;
   std::vector<std::unique_ptr<Cia402Axis>> axes;
-  for (const auto& c : LoadAxisConfigs(std::string(VERGE_SOURCE_DIR) + "/deploy/axes")) {
+  for (const auto& c : LoadEmulatedAxes(std::string(VERGE_SOURCE_DIR) + "/deploy/axes")) {
     buses.push_back(hub.Connect());
-    drives.push_back(std::make_unique<DriveEmulator>(*loop, *buses.back(), c, c.node_id));
-    axes.push_back(std::make_unique<Cia402Axis>(master, c));
+    drives.push_back(std::make_unique<DriveEmulator>(*loop, *buses.back(), c, c.axis.node_id));
+    axes.push_back(std::make_unique<Cia402Axis>(master, c.axis));
   }
   for (auto& a : axes) ASSERT_EQ(a->Enable(3.0), AxisResult::kOk) << a->name();
   for (auto& a : axes) ASSERT_EQ(a->MoveTo(10.0, false, 0.5), AxisResult::kOk);

@@ -10,7 +10,7 @@
 #include "can/bus_factory.h"
 #include "can/canopen_master.h"
 #include "can/cia402_axis.h"
-#include "can/drive_emulator.h"
+#include "emulator/drive_emulator.h"
 #include "can/fault_bus.h"
 #include "can/memory_bus.h"
 #include "can/socketcan_bus.h"
@@ -135,9 +135,10 @@ TEST(Udp, TwoProcessesWorthOfSocketsRunTheAxis) {
   auto loop = EventLoop::MakeReal();
   auto client_side = MakeBus(*loop, "udp:127.0.0.1:29400");              // 29400 -> 29401
   auto drive_side = MakeBus(*loop, "udp:127.0.0.1:29401:29400");
-  AxisConfig cfg = LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml");
+  const EmulatedAxis emulated = LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml");
+  AxisConfig cfg = emulated.axis;
   CanOpenMaster master(*loop, *client_side);
-  DriveEmulator drive(*loop, *drive_side, cfg);
+  DriveEmulator drive(*loop, *drive_side, emulated);
   Cia402Axis axis(master, cfg);
   ASSERT_EQ(axis.Enable(3.0), AxisResult::kOk) << (axis.fault() ? axis.fault()->message : "");
   ASSERT_EQ(axis.MoveTo(12.0, false, 0.5), AxisResult::kOk);
@@ -158,9 +159,10 @@ TEST(Udp, MonitorPortSeesBothDirectionsOnce) {
   auto drive_side = MakeBus(*loop, "udp:127.0.0.1:29411:29410,monitor=29412");
   std::vector<CanFrame> seen;
   monitor->OnFrame([&](const CanFrame& f) { seen.push_back(f); });
-  AxisConfig cfg = LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml");
+  const EmulatedAxis emulated = LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml");
+  AxisConfig cfg = emulated.axis;
   CanOpenMaster master(*loop, *client_side);
-  DriveEmulator drive(*loop, *drive_side, cfg);
+  DriveEmulator drive(*loop, *drive_side, emulated);
   Cia402Axis axis(master, cfg);
   ASSERT_EQ(axis.Enable(3.0), AxisResult::kOk) << (axis.fault() ? axis.fault()->message : "");
   ASSERT_EQ(axis.MoveTo(5.0, false, 0.5), AxisResult::kOk);
@@ -228,11 +230,12 @@ TEST(FaultBus, ErrorPassiveBusOffAndRestartEndToEnd) {
   MemoryBusHub hub(*loop);
   FaultInjectingBus fbus(*loop, hub.Connect());
   auto drive_bus = hub.Connect();
-  AxisConfig cfg = LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
+  const EmulatedAxis emulated = LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
+  AxisConfig cfg = emulated.axis;
   MasterConfig mc;
   mc.restart_delay_s = 0.05;
   CanOpenMaster master(*loop, fbus, mc);
-  DriveEmulator drive(*loop, *drive_bus, cfg);
+  DriveEmulator drive(*loop, *drive_bus, emulated);
   Cia402Axis axis(master, cfg);
   std::vector<BusState> states;
   master.OnBusState([&](BusState s) { states.push_back(s); });
@@ -269,11 +272,12 @@ TEST(FaultBus, LongBusOffStopsTheDriveByHeartbeat) {
   MemoryBusHub hub(*loop);
   FaultInjectingBus fbus(*loop, hub.Connect());
   auto drive_bus = hub.Connect();
-  AxisConfig cfg = LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
+  const EmulatedAxis emulated = LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
+  AxisConfig cfg = emulated.axis;
   MasterConfig mc;
   mc.restart_delay_s = 0;  // nobody restarts: the controller stays off the bus
   CanOpenMaster master(*loop, fbus, mc);
-  DriveEmulator drive(*loop, *drive_bus, cfg);
+  DriveEmulator drive(*loop, *drive_bus, emulated);
   Cia402Axis axis(master, cfg);
   ASSERT_EQ(axis.Enable(3.0), AxisResult::kOk);
   ASSERT_EQ(axis.MoveTo(-80.0, false, 0.5), AxisResult::kOk);
@@ -290,9 +294,10 @@ TEST(FaultBus, LossyBusStillBootsWithinTimeouts) {
   MemoryBusHub hub(*loop);
   FaultInjectingBus fbus(*loop, hub.Connect(), 5);
   auto drive_bus = hub.Connect();
-  AxisConfig cfg = LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
+  const EmulatedAxis emulated = LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
+  AxisConfig cfg = emulated.axis;
   CanOpenMaster master(*loop, fbus);
-  DriveEmulator drive(*loop, *drive_bus, cfg);
+  DriveEmulator drive(*loop, *drive_bus, emulated);
   Cia402Axis axis(master, cfg);
   fbus.set_rx_drop_probability(1.0);  // deaf: the boot fails by timeout, naming the node
   EXPECT_EQ(axis.Boot(), AxisResult::kTimeout);

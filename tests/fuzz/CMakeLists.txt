@@ -18,7 +18,7 @@ endfunction()
 
 verge_add_fuzzer(fuzz_can_frame fuzz_can_frame.cpp verge_can)
 verge_add_fuzzer(fuzz_cannelloni fuzz_cannelloni.cpp verge_can)
-verge_add_fuzzer(fuzz_canopen fuzz_canopen.cpp verge_can)
+verge_add_fuzzer(fuzz_canopen fuzz_canopen.cpp verge_can verge_emulator)
 verge_add_fuzzer(fuzz_checksummed_file fuzz_checksummed_file.cpp verge_learning verge_profiles verge_common)
 verge_add_fuzzer(fuzz_yaml_config fuzz_yaml_config.cpp verge_rig verge_sim verge_can verge_scheduler
                  verge_launch_core)

@@ -10,7 +10,7 @@
 #include "can/axis_config.h"
 #include "can/canopen.h"
 #include "can/canopen_master.h"
-#include "can/drive_emulator.h"
+#include "emulator/drive_emulator.h"
 #include "can/memory_bus.h"
 #include "can/sdo.h"
 #include "fuzz/fuzz_util.h"
@@ -35,8 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   MasterConfig mc;
   mc.sync_period_s = 0.01;
   CanOpenMaster master(*loop, *master_bus, mc);
-  AxisConfig axis;
-  axis.node_id = 0x10;
+  EmulatedAxis axis;
+  axis.axis.node_id = 0x10;
   DriveEmulator drive(*loop, *drive_bus, axis, 1, 0.001);
 
   ObjectDictionary od;

@@ -1,6 +1,6 @@
 # The CAN stack on a real Linux kernel under qemu (this machine's kernel has
 # no CAN). verge_kernel_test is statically linked from the same sources as
-# verge_can, verge_drive and the parts of verge_common it needs: Debian ships
+# verge_can, verge_emulator, verge_drive and the parts of verge_common it needs: Debian ships
 # no libspdlog.a or libfmt.a, so their compiled parts come from log_impl.cpp;
 # yaml-cpp links from libyaml-cpp.a. tools/kernel/run_qemu.sh builds the
 # initramfs, boots Debian's stock kernel and maps the result back.
@@ -22,6 +22,7 @@ add_executable(verge_kernel_test
   kernel_test_main.cpp
   log_impl.cpp
   ${VERGE_CAN_SOURCES}
+  ${PROJECT_SOURCE_DIR}/src/emulator/drive_emulator.cpp ${PROJECT_SOURCE_DIR}/src/emulator/emulated_drive.cpp
   ${PROJECT_SOURCE_DIR}/src/sim/drive_model.cpp
   ${_common}/error.cpp ${_common}/log.cpp ${_common}/clock.cpp ${_common}/event_loop.cpp
   ${_common}/yaml_util.cpp ${_common}/atomic_file.cpp ${_common}/data_dir.cpp)

@@ -31,7 +31,7 @@
 #include "can/can_netlink.h"
 #include "can/canopen_master.h"
 #include "can/cia402_axis.h"
-#include "can/drive_emulator.h"
+#include "emulator/drive_emulator.h"
 #include "can/socketcan_bus.h"
 #include "common/event_loop.h"
 #include "common/log.h"
@@ -91,14 +91,14 @@ void Run(const std::string& mode, const std::string& axes_dir) {
     throw Failure{"unknown mode '" + mode + "' (vcan, kvaser)"};
   }
   auto loop = EventLoop::MakeReal();
-  auto axes = LoadAxisConfigs(axes_dir);
+  auto axes = LoadEmulatedAxes(axes_dir);
   Check(axes.size() == 3, "loaded " + std::to_string(axes.size()) + " axis files from " + axes_dir);
   // TCG on a loaded host can stall the guest for a few hundred ms: wider
   // heartbeat and SDO windows than deploy/axes keep the test about the stack.
   for (auto& a : axes) {
-    a.drive_consumer_ms = 800;
-    a.controller_consumer_ms = 1200;
-    a.sdo_timeout_s = 1.5;
+    a.axis.drive_consumer_ms = 800;
+    a.axis.controller_consumer_ms = 1200;
+    a.axis.sdo_timeout_s = 1.5;
   }
 
   auto master_bus = std::make_unique<SocketCanBus>(*loop, master_if);
@@ -110,8 +110,8 @@ void Run(const std::string& mode, const std::string& axes_dir) {
   std::vector<std::unique_ptr<Cia402Axis>> clients;
   for (const auto& c : axes) {
     drive_buses.push_back(std::make_unique<SocketCanBus>(*loop, drive_if));
-    drives.push_back(std::make_unique<DriveEmulator>(*loop, *drive_buses.back(), c, c.node_id));
-    clients.push_back(std::make_unique<Cia402Axis>(master, c));
+    drives.push_back(std::make_unique<DriveEmulator>(*loop, *drive_buses.back(), c, c.axis.node_id));
+    clients.push_back(std::make_unique<Cia402Axis>(master, c.axis));
   }
   for (auto& a : clients) {
     const AxisResult r = a->Boot();

@@ -25,7 +25,7 @@ endif()
 # Faults inside a perception-action cycle: the real BudgetExecutor,
 # Cia402Axis, CanOpenMaster and DriveEmulator on the in-memory (and
 # fault-injecting) bus, virtual clock, scripted camera.
-verge_add_test(test_faults_cycle SOURCES test_faults_cycle.cpp LIBS verge_vergence verge_can verge_vision
+verge_add_test(test_faults_cycle SOURCES test_faults_cycle.cpp LIBS verge_vergence verge_can verge_emulator verge_vision
                LABELS reliability TIMEOUT 120)
 
 # Faults across processes: the real sim_head, vergence_component,

@@ -35,7 +35,7 @@
 #include "can/canopen_master.h"
 #include "can/cia402.h"
 #include "can/cia402_axis.h"
-#include "can/drive_emulator.h"
+#include "emulator/drive_emulator.h"
 #include "can/fault_bus.h"
 #include "can/memory_bus.h"
 #include "common/event_loop.h"
@@ -219,7 +219,9 @@ struct StepPolicy : VergencePolicy {
   bool final_valid = false;
 };
 
-can::AxisConfig VergenceAxis() { return can::LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml"); }
+can::EmulatedAxis VergenceAxis() {
+  return can::LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml");
+}
 
 can::MasterConfig Master() {
   can::MasterConfig mc;
@@ -231,13 +233,14 @@ can::MasterConfig Master() {
 struct Rig {
   Watchdog watchdog{60.0};
   std::unique_ptr<EventLoop> loop = EventLoop::MakeVirtual();
-  can::AxisConfig cfg = VergenceAxis();
+  can::EmulatedAxis emulated = VergenceAxis();
+  can::AxisConfig cfg = emulated.axis;
   can::MemoryBusHub hub{*loop};
   can::FaultInjectingBus master_bus{*loop, hub.Connect()};
   DrivePort drive_bus{hub.Connect(), can::co::kRpdo1 + cfg.node_id};
   std::unique_ptr<can::CanBus> sniffer = hub.Connect();
   can::CanOpenMaster master{*loop, master_bus, Master()};
-  can::DriveEmulator drive{*loop, drive_bus, cfg, 11};
+  can::DriveEmulator drive{*loop, drive_bus, emulated, 11};
   can::Cia402Axis axis{master, cfg};
   CountingAxis counted{*loop, axis};
   FovealMatcher matcher;
@@ -579,7 +582,7 @@ TEST(FaultsCycleCamera, BadFramesIssueNoMotorCommandAndLaterCyclesProceed) {
   EXPECT_EQ(r.counted.move_calls.size(), 3u);
   EXPECT_EQ(r.setpoints_on_wire.size(), 3u);
   EXPECT_TRUE(out.final_valid);
-  EXPECT_NEAR(r.axis.actual_position_deg(), r.cfg.power_on_deg + 3.0, 0.01);  // three 1-deg moves, no more
+  EXPECT_NEAR(r.axis.actual_position_deg(), r.emulated.drive.power_on_deg + 3.0, 0.01);  // three 1-deg moves, no more
 }
 
 // The camera delivers nothing at all: every cycle times out, no command;

@@ -1,4 +1,4 @@
-#include "can/drive_emulator.h"
+#include "emulator/drive_emulator.h"
 
 #include <cmath>
 
@@ -13,16 +13,18 @@ namespace {
 constexpr uint8_t kErrRegGeneric = 0x01, kErrRegCommunication = 0x10;
 }
 
-DriveEmulator::DriveEmulator(EventLoop& loop, CanBus& bus, const AxisConfig& axis, uint64_t seed, double boot_delay_s)
+DriveEmulator::DriveEmulator(EventLoop& loop, CanBus& bus, const EmulatedAxis& emulated, uint64_t seed,
+                             double boot_delay_s)
     : loop_(loop),
       bus_(bus),
-      axis_(axis),
-      node_(axis.node_id),
+      axis_(emulated.axis),
+      drive_(emulated.drive),
+      node_(emulated.axis.node_id),
       boot_delay_s_(boot_delay_s),
-      sdo_(loop, [this](const CanFrame& f) { return Send(f); }, axis.node_id, od_),
-      model_(axis.drive_limits, axis.settling, seed) {
-  model_.SetPosition(loop_.Now(), axis.power_on_deg);
-  commanded_deg_ = axis.power_on_deg;
+      sdo_(loop, [this](const CanFrame& f) { return Send(f); }, emulated.axis.node_id, od_),
+      model_(emulated.drive.limits, emulated.drive.settling, seed) {
+  model_.SetPosition(loop_.Now(), drive_.power_on_deg);
+  commanded_deg_ = drive_.power_on_deg;
   BuildDictionary();
   sdo_.OnWritten([this](uint16_t index, uint8_t sub) {
     if (index == cia402::kControlword) ProcessControlword();
@@ -124,7 +126,7 @@ void DriveEmulator::BuildDictionary() {
   od_.Add(cia402::kProfileAcceleration, 0, "profile acceleration", Access::kRW, 4, a.ToCountRate(100.0)).on_write = positive;
   od_.Add(cia402::kProfileDeceleration, 0, "profile deceleration", Access::kRW, 4, a.ToCountRate(100.0)).on_write = positive;
   od_.Add(cia402::kQuickStopDeceleration, 0, "quick stop deceleration", Access::kRW, 4,
-          a.ToCountRate(a.drive_limits.max_decel)).on_write = positive;
+          a.ToCountRate(drive_.limits.max_decel)).on_write = positive;
   od_.Add(cia402::kHomingMethod, 0, "homing method", Access::kRW, 1, cia402::kHomingCurrentPosition).on_write =
       [](std::span<const uint8_t> d) {
         const int8_t m = static_cast<int8_t>(d[0]);
@@ -145,7 +147,7 @@ void DriveEmulator::PowerOff() {
     if (*id) loop_.Cancel(*id);
     *id = 0;
   }
-  StopMotion(axis_.drive_limits.max_decel);
+  StopMotion(drive_.limits.max_decel);
   state_ = State::kNotReadyToSwitchOn;
   nmt_ = NmtState::kBootUp;
 }
@@ -358,7 +360,7 @@ void DriveEmulator::StartQuickStop() {
   const int16_t option = static_cast<int16_t>(od_.GetSigned(cia402::kQuickStopOption, 0));
   double decel = Decel(cia402::kQuickStopDeceleration);
   if (option == 1 || option == 5) decel = Decel(cia402::kProfileDeceleration);
-  if (option == 0) decel = axis_.drive_limits.max_decel;
+  if (option == 0) decel = drive_.limits.max_decel;
   StopMotion(decel);
   state_ = option == 0 ? State::kSwitchOnDisabled : State::kQuickStopActive;
 }

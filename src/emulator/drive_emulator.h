@@ -3,6 +3,7 @@
 // (0x1016), EMCY producer, the power state machine and profile position
 // mode, with the motion of verge::DriveModel (src/sim/drive_model.h) on the
 // event loop's clock. One emulator per axis; each needs its own bus port.
+// Library verge_emulator: the real axis client (verge_can) does not link it.
 //
 // Controller loss (CiA 301 / 402): when the controller's heartbeat is not
 // seen within 0x1016's consumer time (the consumer arms on the first
@@ -20,6 +21,7 @@
 #include <memory>
 
 #include "can/axis_config.h"
+#include "emulator/emulated_drive.h"
 #include "can/can_bus.h"
 #include "can/canopen.h"
 #include "can/cia402.h"
@@ -38,7 +40,7 @@ struct EmulatorCounters {
 class DriveEmulator {
  public:
   // Powers on at once: the boot-up message follows after `boot_delay_s`.
-  DriveEmulator(EventLoop& loop, CanBus& bus, const AxisConfig& axis, uint64_t seed = 1, double boot_delay_s = 0.02);
+  DriveEmulator(EventLoop& loop, CanBus& bus, const EmulatedAxis& axis, uint64_t seed = 1, double boot_delay_s = 0.02);
   ~DriveEmulator();
   DriveEmulator(const DriveEmulator&) = delete;
   DriveEmulator& operator=(const DriveEmulator&) = delete;
@@ -90,6 +92,7 @@ class DriveEmulator {
   EventLoop& loop_;
   CanBus& bus_;
   AxisConfig axis_;
+  EmulatedDrive drive_;
   uint8_t node_;
   double boot_delay_s_;
   ObjectDictionary od_;
