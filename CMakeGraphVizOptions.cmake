@@ -4,4 +4,4 @@
 set(GRAPHVIZ_EXTERNAL_LIBS FALSE)
 set(GRAPHVIZ_GENERATE_PER_TARGET FALSE)
 set(GRAPHVIZ_GENERATE_DEPENDERS FALSE)
-set(GRAPHVIZ_IGNORE_TARGETS "^test_;_test$;^fuzz_;^bench;_bench$;_peer$;^verge_kernel_test;^early_thread;^components_latency;^verge_soak;^verge_reliability_study;^cyclone;^gmock;^gtest")
+set(GRAPHVIZ_IGNORE_TARGETS "^test_;_test$;^fuzz_;^bench;_bench$;_peer$;^verge_kernel_test;^early_thread;^verge_test_support;^components_latency;^verge_soak;^verge_reliability_study;^cyclone;^gmock;^gtest")

@@ -1,7 +1,10 @@
 # Tests live in one folder per library (tests/<part>/test_*.cpp); each folder's
 # CMakeLists.txt calls verge_add_test. Benchmarks: tests/bench -> bin/verge_bench.
+# What the tests share (waits, child processes, domain, ports) is in
+# tests/support (the library verge_test_support), added first.
 include(GoogleTest)
 find_package(GTest REQUIRED)
+add_subdirectory(support)
 
 # The end-to-end tests whose whole run has a wall-clock budget (tools/demo.sh
 # in test_demo_short) multiply it by this: a sanitizer tree (VERGE_SANITIZE,
@@ -17,7 +20,7 @@ endif()
 function(verge_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock Threads::Threads)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} verge_test_support GTest::gtest_main GTest::gmock Threads::Threads)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -38,7 +41,7 @@ foreach(dir ${_test_dirs})
   if((_name STREQUAL "dds" OR _name STREQUAL "interop") AND NOT VERGE_WITH_DDS)
     continue()
   endif()
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT _name STREQUAL "bench")
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT _name STREQUAL "bench" AND NOT _name STREQUAL "support")
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -7,19 +7,15 @@ if(NOT VERGE_WITH_DDS)
   return()
 endif()
 set(_learned ${PROJECT_BINARY_DIR}/components_learned)
-# A thread before main() with an empty signal mask, preloaded into children
-# by the shutdown tests (as OpenBLAS's library constructor starts one).
-add_library(early_thread_preload SHARED ${PROJECT_SOURCE_DIR}/tests/support/early_thread_preload.c)
-target_link_libraries(early_thread_preload PRIVATE Threads::Threads)
-target_compile_options(early_thread_preload PRIVATE -fno-sanitize=all)
-target_link_options(early_thread_preload PRIVATE -fno-sanitize=all)
 add_executable(test_components test_components.cpp)
-target_link_libraries(test_components PRIVATE verge_dds verge_learning verge_profiles verge_common GTest::gtest_main Threads::Threads)
+target_link_libraries(test_components PRIVATE verge_dds verge_learning verge_profiles verge_common verge_test_support
+                                              GTest::gtest_main Threads::Threads)
 target_include_directories(test_components PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_components PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
                                                    COMPONENTS_LEARNED_DIR="${_learned}"
                                                    EARLY_THREAD_PRELOAD="$<TARGET_FILE:early_thread_preload>")
+# early_thread_preload: tests/support (a thread before main() for the shutdown tests).
 add_dependencies(test_components sim_head vergence_component scheduler anytime_task early_thread_preload)
 add_test(NAME components_learn
          COMMAND vergence_component --train-only --train-trials 400 --eval-trials 40 --train-out ${_learned}
@@ -32,7 +28,8 @@ gtest_discover_tests(test_components DISCOVERY_TIMEOUT 60
 
 # Forged samples from a second participant (tests/components/test_rogue_writers.cpp).
 add_executable(test_rogue_writers test_rogue_writers.cpp)
-target_link_libraries(test_rogue_writers PRIVATE verge_dds verge_common GTest::gtest_main Threads::Threads)
+target_link_libraries(test_rogue_writers PRIVATE verge_dds verge_common verge_test_support GTest::gtest_main
+                                                 Threads::Threads)
 target_include_directories(test_rogue_writers PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_rogue_writers PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -52,7 +49,7 @@ verge_add_test(test_video_camera
 
 # The latency figures of docs/BENCHMARKS.md (a command, not a test).
 add_executable(components_latency components_latency.cpp)
-target_link_libraries(components_latency PRIVATE verge_dds verge_common Threads::Threads)
+target_link_libraries(components_latency PRIVATE verge_dds verge_common verge_test_support Threads::Threads)
 target_include_directories(components_latency PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(components_latency PRIVATE VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
                                                       COMPONENTS_LEARNED_DIR="${_learned}")

@@ -21,7 +21,9 @@
 #include <regex>
 #include <sstream>
 
-#include "component_test_util.h"
+#include "support/components.h"
+#include "support/ports.h"
+#include "support/test_domain.h"
 
 using namespace verge;
 using namespace verge::testing;
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
   }
   ::setenv("SKIP_DEFAULT_XML_FILE", "1", 1);
   const int domain = TestDomain();
-  const int port = TestCanPort();
+  const std::vector<uint16_t> ports = FreeUdpPorts(2);  // sim_head's and the component's CAN-over-UDP ports
   const std::string dir = "/tmp/verge_latency_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   if (!EnsureLearnedFiles(learned, dir + "/train.log")) {
@@ -75,14 +77,15 @@ int main(int argc, char** argv) {
   std::vector<double> dds_us, setpoint_us, outcome_us, outcome_nomotor_us, fresh_us, match_us;
   std::vector<double> setpoint_waited_us, first_frame_wait_us;
   {
-    Child head({Bin("sim_head"), "--bus", "udp:127.0.0.1:" + std::to_string(port) + ":" + std::to_string(port + 1),
-                "--domain", std::to_string(domain), "--time-scale", s},
-               dir + "/sim_head.log");
-    Child comp({Bin("vergence_component"), "--bus",
-                "udp:127.0.0.1:" + std::to_string(port + 1) + ":" + std::to_string(port), "--domain",
-                std::to_string(domain), "--time-scale", s, "--task", task, "--qtable", learned + "/qtable.yaml",
-                "--profiles", learned + "/profiles.yaml", "--log-level", "info", "--realtime-priority", rt_priority},
-               dir + "/vergence.log");
+    const std::string p0 = std::to_string(ports[0]), p1 = std::to_string(ports[1]);
+    ChildProcess head({Bin("sim_head"), "--bus", "udp:127.0.0.1:" + p0 + ":" + p1, "--domain", std::to_string(domain),
+                       "--time-scale", s},
+                      dir + "/sim_head.log");
+    ChildProcess comp({Bin("vergence_component"), "--bus", "udp:127.0.0.1:" + p1 + ":" + p0, "--domain",
+                       std::to_string(domain), "--time-scale", s, "--task", task, "--qtable",
+                       learned + "/qtable.yaml", "--profiles", learned + "/profiles.yaml", "--log-level", "info",
+                       "--realtime-priority", rt_priority},
+                      dir + "/vergence.log");
     SchedulerPeer peer(domain);
     std::atomic<bool> up{false};
     verge::dds::Reader<verge::dds::msg::PerformanceProfile> profiles(

@@ -10,7 +10,9 @@
 #include <random>
 #include <set>
 
-#include "component_test_util.h"
+#include "support/components.h"
+#include "support/ports.h"
+#include "support/test_domain.h"
 #include "learning/qtable_file.h"
 #include "profiles/profile_file.h"
 #include "vergence/policy.h"
@@ -24,12 +26,12 @@ class Components : public ::testing::Test {
  protected:
   void SetUp() override {
     domain_ = TestDomain();
-    const int port = TestCanPort();
+    const std::vector<uint16_t> ports = FreeUdpPorts(2);  // sim_head's, the component's
     dir_ = fs::temp_directory_path() / ("verge_components_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     task_ = "vergence_" + std::to_string(::getpid());
-    sim_bus_ = "udp:127.0.0.1:" + std::to_string(port) + ":" + std::to_string(port + 1);
-    comp_bus_ = "udp:127.0.0.1:" + std::to_string(port + 1) + ":" + std::to_string(port);
+    sim_bus_ = "udp:127.0.0.1:" + std::to_string(ports[0]) + ":" + std::to_string(ports[1]);
+    comp_bus_ = "udp:127.0.0.1:" + std::to_string(ports[1]) + ":" + std::to_string(ports[0]);
     ::setenv("VERGE_DDS_DOMAIN", std::to_string(domain_).c_str(), 1);
     learned_ = served_ = COMPONENTS_LEARNED_DIR;
     ASSERT_TRUE(EnsureLearnedFiles(learned_.string(), (dir_ / "train.log").string())) << "training did not finish";
@@ -62,13 +64,13 @@ class Components : public ::testing::Test {
     std::vector<std::string> h = {Bin("sim_head"), "--bus", sim_bus_, "--domain", std::to_string(domain_),
                                   "--time-scale", scale, "--log-level", "info"};
     h.insert(h.end(), head_args.begin(), head_args.end());
-    head_ = std::make_unique<Child>(h, (dir_ / "sim_head.log").string(), child_env_);
+    head_ = std::make_unique<ChildProcess>(h, (dir_ / "sim_head.log").string(), child_env_);
     std::vector<std::string> c = {Bin("vergence_component"), "--bus", comp_bus_, "--domain", std::to_string(domain_),
                                   "--task", task_, "--time-scale", scale, "--qtable",
                                   (served_ / "qtable.yaml").string(), "--profiles",
                                   (served_ / "profiles.yaml").string(), "--log-level", "debug"};
     c.insert(c.end(), comp_args.begin(), comp_args.end());
-    component_ = std::make_unique<Child>(c, (dir_ / "vergence.log").string(), child_env_);
+    component_ = std::make_unique<ChildProcess>(c, (dir_ / "vergence.log").string(), child_env_);
   }
 
   std::vector<std::string> child_env_;  // added to the children's environment by Start()
@@ -116,7 +118,7 @@ class Components : public ::testing::Test {
   fs::path dir_, learned_;
   fs::path served_;  // the folder whose qtable.yaml and profiles.yaml Start() serves (default learned_)
   std::string task_, sim_bus_, comp_bus_;
-  std::unique_ptr<Child> head_, component_;
+  std::unique_ptr<ChildProcess> head_, component_;
 };
 
 TEST_F(Components, LateJoiningReaderReceivesEveryProfile) {
@@ -209,9 +211,9 @@ TEST_F(Components, GrantOfKCyclesGivesOneOutcomeAndTelemetryPerCycle) {
 // with Theta_m: what is tested is that the served actions are the file's.
 TEST_F(Components, ServesAGainTableWithTheFilesActions) {
   served_ = dir_ / "gain";
-  Child train({Bin("vergence_component"), "--train-only", "--train-trials", "300", "--eval-trials", "20",
-               "--train-actions", "gain", "--train-out", served_.string(), "--task", "vergence"},
-              (dir_ / "train_gain.log").string());
+  ChildProcess train({Bin("vergence_component"), "--train-only", "--train-trials", "300", "--eval-trials", "20",
+                      "--train-actions", "gain", "--train-out", served_.string(), "--task", "vergence"},
+                     (dir_ / "train_gain.log").string());
   ASSERT_TRUE(WaitUntil([&] { return !train.Running(); }, 300.0));
   const std::string qpath = (served_ / "qtable.yaml").string();
   {
@@ -500,7 +502,7 @@ TEST_F(Components, OnlineLearningSigkillResumesFromTheLastCheckpoint) {
                                   (learned_ / "profiles.yaml").string(), "--log-level", "info"};
     c.insert(c.end(), args.begin(), args.end());
     const std::string log = (dir_ / ("vergence_restart" + std::to_string(round) + ".log")).string();
-    component_ = std::make_unique<Child>(c, log);
+    component_ = std::make_unique<ChildProcess>(c, log);
     ASSERT_TRUE(WaitUntil(
         [&] {
           std::ifstream in(log);
@@ -559,7 +561,7 @@ bool CatchesSigterm(pid_t pid) {
   return (caught >> (SIGTERM - 1)) & 1ULL;
 }
 
-void ExpectCleanExit(Child& child, const std::string& name) {
+void ExpectCleanExit(ChildProcess& child, const std::string& name) {
   const int status = child.Stop(SIGTERM, 10.0);
   EXPECT_FALSE(child.needed_sigkill()) << name;
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
@@ -575,11 +577,11 @@ TEST_F(Components, SigtermEndsEveryProcessCleanlyWhicheverThreadTakesIt) {
   child_env_ = EarlyThreadEnvironment();
   Start(4.0);
   const std::string domain = std::to_string(domain_);
-  Child scheduler({Bin("scheduler"), "--domain", domain, "--time-scale", "4", "--log-level", "info"},
-                  (dir_ / "scheduler.log").string(), child_env_);
-  Child task({Bin("anytime_task"), "--domain", domain, "--task", "other_" + std::to_string(::getpid()),
-              "--time-scale", "4", "--log-level", "info"},
-             (dir_ / "anytime.log").string(), child_env_);
+  ChildProcess scheduler({Bin("scheduler"), "--domain", domain, "--time-scale", "4", "--log-level", "info"},
+                         (dir_ / "scheduler.log").string(), child_env_);
+  ChildProcess task({Bin("anytime_task"), "--domain", domain, "--task", "other_" + std::to_string(::getpid()),
+                     "--time-scale", "4", "--log-level", "info"},
+                    (dir_ / "anytime.log").string(), child_env_);
   SchedulerPeer peer(domain_);
   WaitForService(peer);
   std::this_thread::sleep_for(std::chrono::seconds(2));  // the real scheduler grants meanwhile
@@ -601,15 +603,15 @@ TEST_F(Components, SigtermDuringStartUpEndsCleanly) {
   child_env_ = EarlyThreadEnvironment();
   Start(4.0);
   const std::string domain = std::to_string(domain_);
-  Child scheduler({Bin("scheduler"), "--domain", domain, "--log-level", "info"}, (dir_ / "scheduler.log").string(),
-                  child_env_);
-  Child task({Bin("anytime_task"), "--domain", domain, "--task", "other_" + std::to_string(::getpid())},
-             (dir_ / "anytime.log").string(), child_env_);
+  ChildProcess scheduler({Bin("scheduler"), "--domain", domain, "--log-level", "info"},
+                         (dir_ / "scheduler.log").string(), child_env_);
+  ChildProcess task({Bin("anytime_task"), "--domain", domain, "--task", "other_" + std::to_string(::getpid())},
+                    (dir_ / "anytime.log").string(), child_env_);
   // (A plain pair, not a structured binding: clang 14, the sanitizer tree's
   // compiler, cannot capture a binding in a lambda.)
   for (const auto& entry : {std::pair{component_.get(), "vergence_component"}, {head_.get(), "sim_head"},
                             {&scheduler, "scheduler"}, {&task, "anytime_task"}}) {
-    Child* child = entry.first;
+    ChildProcess* child = entry.first;
     ASSERT_TRUE(WaitUntil([&] { return !child->Running() || CatchesSigterm(child->pid()); }, 10.0)) << entry.second;
     ExpectCleanExit(*child, entry.second);
   }
@@ -703,7 +705,7 @@ TEST(ComponentInput, BadFlagsAndConfigurationAreNamed) {
   };
   for (const auto& c : cases) {
     const std::string log = (dir / "out.log").string();
-    Child child(c.argv, log, c.env);
+    ChildProcess child(c.argv, log, c.env);
     ASSERT_TRUE(WaitUntil([&] { return !child.Running(); }, 30.0)) << c.argv[1];
     const int status = child.Stop(SIGTERM, 1.0);
     std::ifstream in(log);

@@ -12,7 +12,9 @@
 #include <fstream>
 #include <memory>
 
-#include "component_test_util.h"
+#include "support/components.h"
+#include "support/ports.h"
+#include "support/test_domain.h"
 
 namespace verge::testing {
 namespace {
@@ -23,12 +25,12 @@ class RogueWriters : public ::testing::Test {
  protected:
   void SetUp() override {
     domain_ = TestDomain();
-    const int port = TestCanPort();
+    const std::vector<uint16_t> ports = FreeUdpPorts(2);  // sim_head's, the component's
     dir_ = fs::temp_directory_path() / ("verge_rogue_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     task_ = "vergence_" + std::to_string(::getpid());
-    sim_bus_ = "udp:127.0.0.1:" + std::to_string(port) + ":" + std::to_string(port + 1);
-    comp_bus_ = "udp:127.0.0.1:" + std::to_string(port + 1) + ":" + std::to_string(port);
+    sim_bus_ = "udp:127.0.0.1:" + std::to_string(ports[0]) + ":" + std::to_string(ports[1]);
+    comp_bus_ = "udp:127.0.0.1:" + std::to_string(ports[1]) + ":" + std::to_string(ports[0]);
     ::setenv("VERGE_DDS_DOMAIN", std::to_string(domain_).c_str(), 1);
     ASSERT_TRUE(EnsureLearnedFiles(COMPONENTS_LEARNED_DIR, (dir_ / "train.log").string())) << "training did not finish";
   }
@@ -48,14 +50,14 @@ class RogueWriters : public ::testing::Test {
   // `grant_period_s` wall seconds; waits until the component serves `peer`.
   void Start(SchedulerPeer& peer, double time_scale, double grant_period_s = 0.7) {
     const std::string scale = std::to_string(time_scale);
-    head_ = std::make_unique<Child>(std::vector<std::string>{Bin("sim_head"), "--bus", sim_bus_, "--domain",
-                                                             std::to_string(domain_), "--time-scale", scale},
-                                    (dir_ / "sim_head.log").string());
+    head_ = std::make_unique<ChildProcess>(std::vector<std::string>{Bin("sim_head"), "--bus", sim_bus_, "--domain",
+                                                                    std::to_string(domain_), "--time-scale", scale},
+                                           (dir_ / "sim_head.log").string());
     const std::string config = ComponentConfig((dir_ / "component.yaml").string(),
                                                std::string(VERGE_SOURCE_DIR) + "/deploy/axes", grant_period_s,
                                                time_scale);
     const std::string learned = COMPONENTS_LEARNED_DIR;
-    component_ = std::make_unique<Child>(
+    component_ = std::make_unique<ChildProcess>(
         std::vector<std::string>{Bin("vergence_component"), "--config", config, "--bus", comp_bus_, "--domain",
                                  std::to_string(domain_), "--task", task_, "--time-scale", scale, "--qtable",
                                  learned + "/qtable.yaml", "--profiles", learned + "/profiles.yaml", "--log-level",
@@ -97,7 +99,7 @@ class RogueWriters : public ::testing::Test {
   int domain_ = 0;
   fs::path dir_;
   std::string task_, sim_bus_, comp_bus_;
-  std::unique_ptr<Child> head_, component_;
+  std::unique_ptr<ChildProcess> head_, component_;
 };
 
 // Forged grants from a second participant are neither executed nor

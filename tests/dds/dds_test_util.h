@@ -1,5 +1,6 @@
-// Helpers of the DDS tests: a domain id of this test process, sample makers,
-// bounded waits, and a raw Fast DDS participant for garbage writers.
+// Helpers of the DDS tests: task names of this test process, sample makers,
+// and a raw Fast DDS participant for garbage writers. The domain and the wait
+// are tests/support's, named here too.
 #pragma once
 
 #include <unistd.h>
@@ -11,37 +12,27 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
-#include <chrono>
 #include <cstring>
 #include <functional>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "common/clock.h"
 #include "dds/participant.h"
 #include "dds/topics.h"
+#include "support/test_domain.h"
+#include "support/wait.h"
 
 namespace verge::dds::testing {
 
-// Each ctest case is its own process: a domain from its pid keeps concurrent
-// tests apart (1..230; domains above 232 have no valid UDP ports).
-inline int TestDomain() { return 1 + static_cast<int>(::getpid() % 230); }
+using verge::testing::TestDomain;
+using verge::testing::WaitUntil;
+
 // A task name no other test process uses, so that a rare domain collision
 // cannot mix samples into the counts.
 inline std::string TestTask(const std::string& base = "task") {
   return base + "-" + std::to_string(::getpid());
-}
-
-// Polls `done` every millisecond until it holds or `timeout_s` passed.
-inline bool WaitUntil(const std::function<bool()>& done, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return done();
 }
 
 // A participant with raw Fast DDS writers (none of verge_dds's writers), for

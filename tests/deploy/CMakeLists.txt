@@ -28,7 +28,8 @@ if(VERGE_WITH_DDS)
   # case per variant: discovery server, initial peers), serving the Q-table of
   # the fixture components_learn (tests/components).
   add_executable(test_deploy_multihost test_multihost.cpp)
-  target_link_libraries(test_deploy_multihost PRIVATE verge_scheduler verge_common GTest::gtest_main Threads::Threads)
+  target_link_libraries(test_deploy_multihost PRIVATE verge_scheduler verge_common verge_test_support GTest::gtest_main
+                                                      Threads::Threads)
   target_include_directories(test_deploy_multihost PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(test_deploy_multihost PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                            VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -75,7 +76,7 @@ if(VERGE_WITH_DDS)
   # scheduler, two anytime tasks, verge record/top) against intruders; serves
   # the Q-table and profiles of the fixture components_learn (tests/components).
   add_executable(test_deploy_secure_deployment test_secure_deployment.cpp)
-  target_link_libraries(test_deploy_secure_deployment PRIVATE GTest::gtest_main Threads::Threads)
+  target_link_libraries(test_deploy_secure_deployment PRIVATE verge_test_support GTest::gtest_main Threads::Threads)
   target_include_directories(test_deploy_secure_deployment PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(test_deploy_secure_deployment PRIVATE
       VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"

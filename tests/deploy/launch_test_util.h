@@ -1,5 +1,7 @@
 // Helpers of the deployment tests: scratch folders, running an executable
-// with a time limit and captured output, and checking that a pid is gone.
+// with a time limit and captured output, checking that a pid is gone, and
+// reading logfmt lines. Processes in the background are tests/support's
+// ChildProcess, the wait its WaitUntil (both named here too).
 #pragma once
 
 #include <fcntl.h>
@@ -17,11 +19,17 @@
 #include <thread>
 #include <vector>
 
+#include "support/child_process.h"
+#include "support/wait.h"
+
 extern char** environ;
 
 namespace verge::deploy_testing {
 
 using Clock = std::chrono::steady_clock;
+using verge::testing::ChildProcess;
+using verge::testing::ExitCode;
+using verge::testing::WaitUntil;
 
 // A fresh folder for one test, removed by the destructor.
 class ScratchDir {
@@ -144,16 +152,6 @@ inline bool Alive(pid_t pid) {
   return close != std::string::npos && close + 2 < line.size() && line[close + 2] != 'Z';
 }
 
-// Polls `done` every 5 ms until it holds or `timeout_s` passed.
-inline bool WaitUntil(const std::function<bool()>& done, double timeout_s) {
-  const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
-  while (Clock::now() < end) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return done();
-}
-
 // Reads a pid written by a test script; 0 when the file is not there (yet).
 inline pid_t ReadPid(const std::string& path) {
   std::ifstream in(path);
@@ -161,75 +159,6 @@ inline pid_t ReadPid(const std::string& path) {
   in >> pid;
   return static_cast<pid_t>(pid);
 }
-
-// A process started in the background with its stdout and stderr in one
-// file; killed (SIGKILL) and reaped by the destructor if still running.
-class BackgroundProcess {
- public:
-  BackgroundProcess(const std::vector<std::string>& argv, const std::string& output_path,
-                    const std::vector<std::string>& extra_env = {})
-      : output_path_(output_path) {
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    std::vector<std::string> env_strings;
-    for (char** e = environ; e && *e; ++e) {
-      const std::string entry(*e);
-      bool overridden = false;
-      for (const auto& x : extra_env) overridden |= x.substr(0, x.find('=') + 1) == entry.substr(0, entry.find('=') + 1);
-      if (!overridden) env_strings.push_back(entry);
-    }
-    for (const auto& e : extra_env) env_strings.push_back(e);
-    std::vector<char*> envp;
-    for (auto& e : env_strings) envp.push_back(e.data());
-    envp.push_back(nullptr);
-    if (posix_spawnp(&pid_, args[0], &actions, nullptr, args.data(), envp.data()) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&actions);
-  }
-  ~BackgroundProcess() { Kill(); }
-  BackgroundProcess(const BackgroundProcess&) = delete;
-  BackgroundProcess& operator=(const BackgroundProcess&) = delete;
-
-  pid_t pid() const { return pid_; }
-  std::string output() const { return ReadText(output_path_); }
-  // Waits up to `timeout_s` for the exit; the exit status, or -1 (killed at the timeout or by a signal).
-  int Wait(double timeout_s) {
-    if (pid_ <= 0) return status_;
-    const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
-    int status = 0;
-    for (;;) {
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) break;
-      if (Clock::now() > end) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, &status, 0);
-        pid_ = -1;
-        return status_ = -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    pid_ = -1;
-    return status_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  void Signal(int sig) {
-    if (pid_ > 0) ::kill(pid_, sig);
-  }
-  void Kill() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-      pid_ = -1;
-    }
-  }
-
- private:
-  std::string output_path_;
-  pid_t pid_ = -1;
-  int status_ = -1;
-};
 
 // Lines of `text` containing `needle`.
 inline std::vector<std::string> LinesWith(const std::string& text, const std::string& needle) {

@@ -32,6 +32,7 @@
 #include <regex>
 
 #include "launch_test_util.h"
+#include "support/test_domain.h"
 #include "scheduler/frame_log.h"
 
 namespace verge::deploy_testing {
@@ -232,7 +233,8 @@ class Multihost : public ::testing::TestWithParam<bool> {  // true: with a disco
            "first_frame_s: 1.0\nrequest_grace_s: 1.0\n";
   }
   void TearDown() override {
-    launch_.reset();     // SIGKILLs the launcher if still running: its children die with it
+    if (launch_) launch_->Kill();  // SIGKILL if still running: its children die with it
+    launch_.reset();
     if ((HasFailure() || std::getenv("VERGE_MULTIHOST_KEEP_LOG")) && dir_) {  // keep the whole log (the scratch folder goes)
       const std::string keep = std::filesystem::temp_directory_path().string() + "/verge_multihost_" +
                                (GetParam() ? "ds_" : "peers_") + std::to_string(::getpid()) + ".log";
@@ -240,6 +242,7 @@ class Multihost : public ::testing::TestWithParam<bool> {  // true: with a disco
       std::filesystem::copy_file(dir_->path() + "/launch.log", keep, std::filesystem::copy_options::overwrite_existing, ec);
       if (!ec) std::printf("multihost: the launch log is kept in %s\n", keep.c_str());
     }
+    if (discovery_) discovery_->Kill();
     discovery_.reset();
     net_.reset();        // the namespaces
   }
@@ -271,21 +274,21 @@ class Multihost : public ::testing::TestWithParam<bool> {  // true: with a disco
     if (GetParam()) {
       // `fastdds discovery -i 0 -l <address> -p 11811` runs this program as a
       // child; run it directly so that it is the process killed at the end.
-      discovery_ = std::make_unique<BackgroundProcess>(
+      discovery_ = std::make_unique<ChildProcess>(
           std::vector<std::string>{"ip", "netns", "exec", net_->ns("sched"), "fast-discovery-server", "-i", "0",
                                    "-l", net_->address(0), "-p", "11811"},
           dir_->path() + "/discovery.log");
       // Its banner may sit in a stdio buffer; the clients retry every 0.25 s anyway.
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
-      ASSERT_TRUE(discovery_->pid() > 0 && Alive(discovery_->pid())) << discovery_->output();
+      ASSERT_TRUE(discovery_->pid() > 0 && Alive(discovery_->pid())) << discovery_->Log();
     }
-    launch_ = std::make_unique<BackgroundProcess>(
+    launch_ = std::make_unique<ChildProcess>(
         std::vector<std::string>{VERGE_LAUNCH_BIN, std::string(VERGE_SOURCE_DIR) + "/tests/deploy/multihost.yaml"},
         dir_->path() + "/launch.log",
         std::vector<std::string>{"VERGE_NETNS_SCHED=" + net_->ns("sched"), "VERGE_NETNS_ROBOT=" + net_->ns("robot"),
                                  "VERGE_NETNS_TASK=" + net_->ns("task"), "VERGE_QOS_DIR_SCHED=" + qos[0],
                                  "VERGE_QOS_DIR_ROBOT=" + qos[1], "VERGE_QOS_DIR_TASK=" + qos[2],
-                                 "VERGE_DDS_DOMAIN=" + std::to_string(1 + ::getpid() % 230),
+                                 "VERGE_DDS_DOMAIN=" + std::to_string(verge::testing::TestDomain()),
                                  "VERGE_MULTIHOST_OUT=" + dir_->path(), "VERGE_LEARNED=" + learned_,
                                  "VERGE_TIME_SCALE=" + std::to_string(TimeScale()), "SKIP_DEFAULT_XML_FILE=1"});
   }
@@ -297,7 +300,7 @@ class Multihost : public ::testing::TestWithParam<bool> {  // true: with a disco
     for (const std::string p : {"sim_head", "vergence", "watch", "scheduler"}) {
       bool field = false;  // launcher prefix: the name padded with spaces, then "| "
       const std::regex own("^" + p + " *\\| .*qos_profile=field profile_from=VERGE_QOS_PROFILE");
-      for (const auto& line : LinesWith(launch_->output(), "qos_profile=")) field |= std::regex_search(line, own);
+      for (const auto& line : LinesWith(launch_->Log(), "qos_profile=")) field |= std::regex_search(line, own);
       EXPECT_TRUE(field) << p << " did not start on the field profile\n" << Output();
     }
     for (const std::string host : Network::kHosts) {
@@ -314,12 +317,12 @@ class Multihost : public ::testing::TestWithParam<bool> {  // true: with a disco
   }
 
   std::string csv() const { return dir_->path() + "/frames.csv"; }
-  std::string Output() const { return launch_ ? Tail(launch_->output()) : ""; }
+  std::string Output() const { return launch_ ? Tail(launch_->Log()) : ""; }
 
   std::string learned_;
   std::unique_ptr<Network> net_;
   std::unique_ptr<ScratchDir> dir_;
-  std::unique_ptr<BackgroundProcess> discovery_, launch_;
+  std::unique_ptr<ChildProcess> discovery_, launch_;
 };
 
 TEST_P(Multihost, ServeBothTasksNoticeALinkCutAndRediscoverTheTask) {
@@ -337,11 +340,11 @@ TEST_P(Multihost, ServeBothTasksNoticeALinkCutAndRediscoverTheTask) {
   // 2. Cut the task host's link: the scheduler notices within the lease (the
   // writers' liveliness or the participant lease), the head is still served.
   const std::string lost = "task=watch";
-  const size_t before = launch_->output().size();
+  const size_t before = launch_->Log().size();
   const double cut_at = UnixNow();
   ASSERT_TRUE(net_->SetTaskLink(false));
   auto noticed = [&] {
-    const std::string out = launch_->output().substr(before);
+    const std::string out = launch_->Log().substr(before);
     return out.find("msg=\"liveliness lost\" " + lost) != std::string::npos ||
            out.find("msg=\"task left\" " + lost) != std::string::npos;
   };
@@ -358,11 +361,11 @@ TEST_P(Multihost, ServeBothTasksNoticeALinkCutAndRediscoverTheTask) {
   // its profile and request again when a grant writer matches (a durable
   // sample already written is not delivered twice to the same reader).
   const uint64_t up_frame = LastFrame(Frames(csv()));
-  const size_t up_log = launch_->output().size();
+  const size_t up_log = launch_->Log().size();
   const auto up_at = std::chrono::steady_clock::now();
   ASSERT_TRUE(net_->SetTaskLink(true));
   ASSERT_TRUE(WaitUntil([&] {
-    return launch_->output().find("msg=\"grant reader matched\" task=watch", up_log) != std::string::npos;
+    return launch_->Log().find("msg=\"grant reader matched\" task=watch", up_log) != std::string::npos;
   }, 10.0)) << Output();
   const double rejoin_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - up_at).count();
   ASSERT_TRUE(WaitUntil([&] { return Served(Frames(csv()), "watch", up_frame + 1) >= 2; }, 20.0)) << Output();
@@ -370,14 +373,14 @@ TEST_P(Multihost, ServeBothTasksNoticeALinkCutAndRediscoverTheTask) {
 
   // 4. The grant timings of the vergence component.
   const int wanted = WantedGrants();
-  ASSERT_TRUE(WaitUntil([&] { return ParseGrantTimings(launch_->output()).count() >= static_cast<size_t>(wanted); },
+  ASSERT_TRUE(WaitUntil([&] { return ParseGrantTimings(launch_->Log()).count() >= static_cast<size_t>(wanted); },
                         15.0 + 1.5 * wanted * kHorizon * 0.7 / TimeScale()))
-      << ParseGrantTimings(launch_->output()).count() << " of " << wanted << " vergence grants\n" << Output();
+      << ParseGrantTimings(launch_->Log()).count() << " of " << wanted << " vergence grants\n" << Output();
   const auto frames = Frames(csv());
   launch_->Signal(SIGTERM);
-  EXPECT_EQ(launch_->Wait(15), 0) << Output();
+  EXPECT_EQ(ExitCode(launch_->Wait(15)), 0) << Output();
 
-  const GrantTimings t = ParseGrantTimings(launch_->output());
+  const GrantTimings t = ParseGrantTimings(launch_->Log());
   ASSERT_GE(t.at_hand_us.size(), static_cast<size_t>(wanted) / 2) << "too few grants with the frame at hand";
   int complete = 0;
   for (const auto& f : frames) complete += f.grants > 0 && f.complete();

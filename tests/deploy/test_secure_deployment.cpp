@@ -10,8 +10,8 @@
 // the scheduler's grants, the scheduler never plans with a forged profile,
 // and the deployment keeps serving.
 //
-// Private DDS domain (1 + pid % 230) and CAN-over-UDP ports; certificates in
-// the build folder; time scale 5 (a frame of 10 slots x 0.7 s = 1.4 s wall).
+// Private DDS domain (TestDomain) and CAN-over-UDP ports from the kernel
+// (FreeUdpPorts); certificates in the build folder; time scale 5 (a frame of 10 slots x 0.7 s = 1.4 s wall).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -24,13 +24,16 @@
 #include <set>
 
 #include "launch_test_util.h"
+#include "support/paths.h"
+#include "support/ports.h"
+#include "support/test_domain.h"
 
 namespace verge::deploy_testing {
 namespace {
 
 namespace fs = std::filesystem;
+using verge::testing::Bin;
 
-std::string Bin(const std::string& name) { return std::string(VERGE_BINARY_DIR) + "/bin/" + name; }
 std::string Config(const std::string& name) { return std::string(VERGE_SOURCE_DIR) + "/deploy/config/" + name; }
 double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -106,18 +109,18 @@ class SecureDeployment : public ::testing::Test {
     }
     return env;
   }
-  BackgroundProcess& Start(const std::string& name, std::vector<std::string> argv, const std::string& profile,
-                           const std::string& qos_dir = "") {
-    auto p = std::make_unique<BackgroundProcess>(argv, Log(name), Env(profile, qos_dir));
+  ChildProcess& Start(const std::string& name, std::vector<std::string> argv, const std::string& profile,
+                      const std::string& qos_dir = "") {
+    auto p = std::make_unique<ChildProcess>(argv, Log(name), Env(profile, qos_dir));
     return *(procs_[name] = std::move(p));
   }
   std::string Log(const std::string& name) const { return logs_.path() + "/" + name + ".log"; }
-  std::string Out(const std::string& name) const { return procs_.at(name)->output(); }
+  std::string Out(const std::string& name) const { return procs_.at(name)->Log(); }
 
   // The five processes and the recorder, each with its identity's profile
   // (--qos-profile for the processes, VERGE_QOS_PROFILE for the rest).
   void StartDeployment() {
-    const std::string scale = "5", p0 = std::to_string(port_), p1 = std::to_string(port_ + 1);
+    const std::string scale = "5", p0 = std::to_string(ports_[0]), p1 = std::to_string(ports_[1]);
     Start("record", {Bin("verge"), "record", "--out", logs_.path() + "/record", "--duration", "60"},
           "secure_recorder");
     Start("sim_head", {Bin("sim_head"), "--bus", "udp:127.0.0.1:" + p0 + ":" + p1, "--time-scale", scale,
@@ -255,7 +258,7 @@ class SecureDeployment : public ::testing::Test {
   std::string Diagnostics() const {
     std::string s;
     for (const auto& [name, p] : procs_) {
-      std::string log = p->output();
+      std::string log = p->Log();
       if (log.size() > 3000) log = "..." + log.substr(log.size() - 3000);
       s += "---- " + name + " ----\n" + log + "\n";
     }
@@ -265,9 +268,9 @@ class SecureDeployment : public ::testing::Test {
   ScratchDir logs_{"secure_deployment"};
   const std::string learned_ = COMPONENTS_LEARNED_DIR;
   const std::string certs_root_ = std::string(VERGE_BINARY_DIR) + "/secure-deployment-certs-" + std::to_string(::getpid());
-  const std::string domain_ = std::to_string(1 + ::getpid() % 230);
-  const int port_ = 31000 + static_cast<int>(::getpid() % 15000) * 2;  // as the component tests: pids differ, ports differ
-  std::map<std::string, std::unique_ptr<BackgroundProcess>> procs_;
+  const std::string domain_ = std::to_string(verge::testing::TestDomain());
+  const std::vector<uint16_t> ports_ = verge::testing::FreeUdpPorts(2);  // sim_head's, the component's
+  std::map<std::string, std::unique_ptr<ChildProcess>> procs_;
 };
 
 TEST_F(SecureDeployment, RealProcessesServeGrantsAndKeepIntrudersOut) {
@@ -288,8 +291,8 @@ TEST_F(SecureDeployment, RealProcessesServeGrantsAndKeepIntrudersOut) {
   const int served_before = FullyServedFrames(Out("scheduler"));
   StartIntruders();
   for (const std::string name : {"i_monitor", "i_rogue", "i_plain"})
-    EXPECT_EQ(procs_[name]->Wait(20), 0) << name << ": " << Out(name);
-  EXPECT_NE(procs_["i_partition"]->Wait(20), 0) << Out("i_partition");
+    EXPECT_EQ(ExitCode(procs_[name]->Wait(20)), 0) << name << ": " << Out(name);
+  EXPECT_NE(ExitCode(procs_["i_partition"]->Wait(20)), 0) << Out("i_partition");
   const int served_after_intrusion = FullyServedFrames(Out("scheduler"));
   // The deployment keeps serving: more fully served frames after the intrusion.
   EXPECT_GT(served_after_intrusion, served_before) << Diagnostics();
@@ -298,7 +301,7 @@ TEST_F(SecureDeployment, RealProcessesServeGrantsAndKeepIntrudersOut) {
 
   for (const std::string name : {"scheduler", "task_a", "task_b", "vergence", "sim_head", "record"}) {
     procs_[name]->Signal(SIGTERM);
-    EXPECT_EQ(procs_[name]->Wait(10), 0) << name << ": " << Out(name);
+    EXPECT_EQ(ExitCode(procs_[name]->Wait(10)), 0) << name << ": " << Out(name);
   }
   std::cout << "whole run " << Since(t0) << " s\n";
   CheckIntruders();

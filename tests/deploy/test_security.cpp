@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "launch_test_util.h"
+#include "support/test_domain.h"
 
 namespace verge::deploy_testing {
 namespace {
@@ -31,12 +32,12 @@ TEST(Security, OnlyPermittedParticipantsPublishGrantsAndProfiles) {
     ~Cleanup() { std::filesystem::remove_all(dir); }
   } cleanup{certs};
 
-  const std::string domain = std::to_string(1 + ::getpid() % 230);
+  const std::string domain = std::to_string(verge::testing::TestDomain());
   auto peer = [&](const std::string& name, const std::string& profile, std::vector<std::string> args,
                   const std::string& qos_dir = "") {
     std::vector<std::string> argv{DEPLOY_PEER};
     argv.insert(argv.end(), args.begin(), args.end());
-    return std::make_unique<BackgroundProcess>(
+    return std::make_unique<ChildProcess>(
         argv, logs.path() + "/" + name + ".log",
         std::vector<std::string>{"VERGE_PROCESS=" + name, "VERGE_QOS_PROFILE=" + profile,
                                  "VERGE_QOS_DIR=" + (qos_dir.empty() ? certs + "/qos" : qos_dir),
@@ -56,10 +57,10 @@ TEST(Security, OnlyPermittedParticipantsPublishGrantsAndProfiles) {
 
   for (auto* p : {grant_listener.get(), profile_listener.get(), scheduler.get(), task.get(), not_permitted.get(),
                   untrusted.get(), unsecured.get()}) {
-    EXPECT_EQ(p->Wait(20), 0) << p->output();
+    EXPECT_EQ(ExitCode(p->Wait(20)), 0) << p->Log();
   }
-  const std::string grants = grant_listener->output();
-  const std::string profiles = profile_listener->output();
+  const std::string grants = grant_listener->Log();
+  const std::string profiles = profile_listener->Log();
 
   // The legitimate traffic flows.
   const auto received_grants = LinesWith(grants, "event=grant_received");
@@ -72,12 +73,12 @@ TEST(Security, OnlyPermittedParticipantsPublishGrantsAndProfiles) {
   EXPECT_TRUE(LinesWith(grants, "task=intruder-").empty()) << grants;
 
   // How each intruder was kept out.
-  const std::string monitor = not_permitted->output();
+  const std::string monitor = not_permitted->Log();
   EXPECT_FALSE(LinesWith(monitor, "event=writer_refused topic=cycle_grant").empty())
       << "access control refuses the monitor a grant writer:\n" << monitor;
   EXPECT_FALSE(LinesWith(monitor, "event=writer_refused topic=performance_profile").empty()) << monitor;
   for (auto* intruder : {untrusted.get(), unsecured.get()}) {
-    const std::string out = intruder->output();
+    const std::string out = intruder->Log();
     const auto attempts = LinesWith(out, "event=intrusion");
     EXPECT_GE(attempts.size(), 20u) << out;
     for (const auto& line : attempts) {

@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "launch_test_util.h"
+#include "support/test_domain.h"
 
 namespace verge::deploy_testing {
 namespace {
@@ -12,7 +13,7 @@ namespace {
 TEST(Top, ShowsParticipantsTasksProfilesGrantsAndOutcomes) {
   ScratchDir dir("top");
   const std::string tag = std::to_string(::getpid());
-  const std::string domain = std::to_string(1 + ::getpid() % 230);
+  const std::string domain = std::to_string(verge::testing::TestDomain());
   const std::vector<std::string> env = {"VERGE_DDS_DOMAIN=" + domain, "VERGE_QOS_PROFILE=loopback",
                                         "SKIP_DEFAULT_XML_FILE=1", "VERGE_QOS_DIR=" VERGE_SOURCE_DIR "/deploy/qos"};
   auto with = [&](const std::string& name) {
@@ -21,10 +22,10 @@ TEST(Top, ShowsParticipantsTasksProfilesGrantsAndOutcomes) {
     return e;
   };
   const std::string task = "toptask-" + tag;
-  BackgroundProcess scheduler({DEPLOY_PEER, "--role", "scheduler", "--task", task, "--period", "0.1", "--duration", "12"},
-                              dir.path() + "/scheduler.log", with("topsched-" + tag));
-  BackgroundProcess worker({DEPLOY_PEER, "--role", "task", "--task", task, "--duration", "12"},
-                           dir.path() + "/task.log", with("topworker-" + tag));
+  ChildProcess scheduler({DEPLOY_PEER, "--role", "scheduler", "--task", task, "--period", "0.1", "--duration", "12"},
+                         dir.path() + "/scheduler.log", with("topsched-" + tag));
+  ChildProcess worker({DEPLOY_PEER, "--role", "task", "--task", task, "--duration", "12"},
+                      dir.path() + "/task.log", with("topworker-" + tag));
 
   const auto once = RunProcess({VERGE_BIN, "top", "--once", "--window", "3"}, dir.path(), 20, {}, env);
   ASSERT_EQ(once.exit_status, 0) << once.out << once.err;

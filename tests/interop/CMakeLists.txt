@@ -39,7 +39,7 @@ target_link_options(cyclone_peer PRIVATE -fno-sanitize=all)
 # is split into properties), and this test has two. One ctest case per gtest
 # case, as discovery would make them.
 add_executable(test_cyclone_interop test_cyclone_interop.cpp)
-target_link_libraries(test_cyclone_interop PRIVATE verge_dds GTest::gtest_main Threads::Threads)
+target_link_libraries(test_cyclone_interop PRIVATE verge_dds verge_test_support GTest::gtest_main Threads::Threads)
 target_include_directories(test_cyclone_interop PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_cyclone_interop PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                         CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>")

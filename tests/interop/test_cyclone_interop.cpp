@@ -12,7 +12,6 @@
 // message: clean exit (endpoints deleted) and SIGKILL (participant lease only).
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,10 +27,9 @@
 #include <thread>
 #include <vector>
 
-#include "dds/endpoint.h"
 #include "dds/dds_test_util.h"
-
-extern char** environ;
+#include "dds/endpoint.h"
+#include "support/child_process.h"
 
 namespace verge::dds {
 namespace {
@@ -40,6 +38,7 @@ using Clock = std::chrono::steady_clock;
 using testing::TestDomain;
 using testing::TestTask;
 using testing::WaitUntil;
+using verge::testing::ExitCode;
 
 constexpr double kComputedAt = 1700000000.25;  // cyclone_peer.c: COMPUTED_AT
 constexpr const char* kConditional = "pbin=2,nb=1";
@@ -245,47 +244,29 @@ class FastDdsSide {
   Writer<msg::CycleGrant> grants_;
 };
 
+// The Cyclone DDS peer (cyclone_peer.c) for `task` in `mode`, on this test's
+// domain with deploy/qos/cyclonedds.xml; its stdout and stderr are this
+// test's. A ChildProcess with the peer's exit status at hand.
 class Peer {
  public:
-  Peer(const std::string& task, const std::string& mode) {
-    const std::string domain = std::to_string(TestDomain());
-    const std::string uri = "CYCLONEDDS_URI=file://" + std::string(VERGE_SOURCE_DIR) + "/deploy/qos/cyclonedds.xml";
-    std::vector<char*> env;
-    for (char** e = environ; *e; ++e)
-      if (std::string(*e).rfind("CYCLONEDDS_URI=", 0) != 0) env.push_back(*e);
-    env.push_back(const_cast<char*>(uri.c_str()));
-    env.push_back(nullptr);
-    char* argv[] = {const_cast<char*>(CYCLONE_PEER), const_cast<char*>(domain.c_str()),
-                    const_cast<char*>(task.c_str()), const_cast<char*>(mode.c_str()), nullptr};
-    if (posix_spawn(&pid_, CYCLONE_PEER, nullptr, nullptr, argv, env.data()) != 0) pid_ = 0;
-  }
+  Peer(const std::string& task, const std::string& mode)
+      : process_({CYCLONE_PEER, std::to_string(TestDomain()), task, mode}, "",
+                 {"CYCLONEDDS_URI=file://" + std::string(VERGE_SOURCE_DIR) + "/deploy/qos/cyclonedds.xml"}) {}
   ~Peer() { Kill(); }
-  bool started() const { return pid_ > 0 || status_ >= 0; }
+  bool started() const { return process_.pid() > 0; }
   // Whether it has exited (then status() is its exit status); does not block.
-  bool Exited() {
-    int status = 0;
-    if (pid_ > 0 && ::waitpid(pid_, &status, WNOHANG) == pid_) {
-      pid_ = 0;
-      status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    }
-    return pid_ <= 0;
-  }
-  int status() const { return status_; }
+  bool Exited() { return !process_.Running(); }
+  // The exit status (128 + the signal when one ended it), -1 while it runs.
+  int status() const { return ExitCode(process_.status()); }
   // The exit status, or -1 when it did not exit within `timeout_s` (then killed).
   int Wait(double timeout_s) {
-    if (!WaitUntil([&] { return Exited(); }, timeout_s)) Kill();
-    return status_;
+    if (!process_.Wait(timeout_s)) Kill();
+    return status();
   }
-  void Kill() {
-    if (pid_ <= 0) return;
-    ::kill(pid_, SIGKILL);
-    ::waitpid(pid_, nullptr, 0);
-    pid_ = 0;
-  }
+  void Kill() { process_.Kill(); }
 
  private:
-  pid_t pid_ = 0;
-  int status_ = -1;
+  verge::testing::ChildProcess process_;
 };
 
 void ExpectProfileEq(const msg::PerformanceProfile& got, const msg::PerformanceProfile& want) {

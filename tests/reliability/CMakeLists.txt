@@ -11,7 +11,7 @@ endif()
 # only that no outcome is lost or duplicated (no RSS check).
 if(VERGE_WITH_DDS AND TARGET sim_head AND TARGET vergence_component AND TARGET anytime_task)
   add_executable(verge_soak soak.cpp)
-  target_link_libraries(verge_soak PRIVATE verge_dds verge_common Threads::Threads)
+  target_link_libraries(verge_soak PRIVATE verge_dds verge_common verge_test_support Threads::Threads)
   target_include_directories(verge_soak PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(verge_soak PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -35,7 +35,7 @@ verge_add_test(test_faults_cycle SOURCES test_faults_cycle.cpp LIBS verge_vergen
 if(VERGE_WITH_DDS AND TARGET vergence_component AND TARGET scheduler AND TARGET sim_head AND TARGET anytime_task)
   add_executable(test_faults_processes test_faults_processes.cpp)
   target_link_libraries(test_faults_processes PRIVATE verge_scheduler verge_dds verge_can verge_common
-                                                      GTest::gtest_main Threads::Threads)
+                                                      verge_test_support GTest::gtest_main Threads::Threads)
   target_include_directories(test_faults_processes PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(test_faults_processes PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                            VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"

@@ -25,7 +25,9 @@
 #include <set>
 #include <sstream>
 
-#include "components/component_test_util.h"
+#include "support/components.h"
+#include "support/ports.h"
+#include "support/test_domain.h"
 
 using namespace verge;
 using namespace verge::testing;
@@ -45,7 +47,7 @@ long RssKb(pid_t pid) {
 
 struct Task {
   std::string name, label;
-  std::unique_ptr<Child> child;  // null for the vergence task (its process is `comp`)
+  std::unique_ptr<ChildProcess> child;  // null for the vergence task (its process is `comp`)
   pid_t pid = 0;
   int quota = 0, sent = 0;
   double period_s = 0.1;
@@ -111,7 +113,7 @@ int main(int argc, char** argv) {
   ::setenv("SKIP_DEFAULT_XML_FILE", "1", 1);
   ::setenv("VERGE_LOG", "warn", 0);
   const int domain = TestDomain();
-  const int port = TestCanPort();
+  const std::vector<uint16_t> ports = FreeUdpPorts(2);  // sim_head's and the component's CAN-over-UDP ports
   const std::string dir = "/tmp/verge_soak_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   if (!std::filesystem::exists(learned + "/profiles.yaml")) {
@@ -126,16 +128,16 @@ int main(int argc, char** argv) {
   const std::string vtask = "soak_vergence_" + suffix;
   int exit_code = 0;
   {
-    Child head({Bin("sim_head"), "--bus", "udp:127.0.0.1:" + std::to_string(port) + ":" + std::to_string(port + 1),
-                "--domain", std::to_string(domain), "--time-scale", s, "--frame-rate", "15"},
-               dir + "/sim_head.log");
-    Child comp({Bin("vergence_component"), "--bus",
-                "udp:127.0.0.1:" + std::to_string(port + 1) + ":" + std::to_string(port), "--domain",
-                std::to_string(domain), "--time-scale", s, "--task", vtask, "--qtable", learned + "/qtable.yaml",
-                "--profiles", learned + "/profiles.yaml", "--config",
-                ComponentConfig(dir + "/vergence.yaml", std::string(VERGE_SOURCE_DIR) + "/deploy/axes",
-                                vergence_period, scale)},
-               dir + "/vergence.log");
+    const std::string p0 = std::to_string(ports[0]), p1 = std::to_string(ports[1]);
+    ChildProcess head({Bin("sim_head"), "--bus", "udp:127.0.0.1:" + p0 + ":" + p1, "--domain", std::to_string(domain),
+                       "--time-scale", s, "--frame-rate", "15"},
+                      dir + "/sim_head.log");
+    ChildProcess comp({Bin("vergence_component"), "--bus", "udp:127.0.0.1:" + p1 + ":" + p0, "--domain",
+                       std::to_string(domain), "--time-scale", s, "--task", vtask, "--qtable",
+                       learned + "/qtable.yaml", "--profiles", learned + "/profiles.yaml", "--config",
+                       ComponentConfig(dir + "/vergence.yaml", std::string(VERGE_SOURCE_DIR) + "/deploy/axes",
+                                       vergence_period, scale)},
+                      dir + "/vergence.log");
     std::vector<Task> tasks;
     {
       Task v;
@@ -151,7 +153,7 @@ int main(int argc, char** argv) {
       t.name = std::string("soak_") + static_cast<char>('a' + i) + "_" + suffix;
       t.label = std::string("anytime_task ") + static_cast<char>('a' + i);
       t.period_s = anytime_period;
-      t.child = std::make_unique<Child>(
+      t.child = std::make_unique<ChildProcess>(
           std::vector<std::string>{Bin("anytime_task"), "--config",
                                    std::string(VERGE_SOURCE_DIR) + "/deploy/config/" + configs[i], "--task", t.name,
                                    "--domain", std::to_string(domain), "--time-scale", s, "--seed",

@@ -1,6 +1,6 @@
 // Faults across processes ("Faults"): the real sim_head,
 // vergence_component, scheduler and one anytime_task as child processes on a
-// private DDS domain (1 + pid % 230), every process at time scale 5 (a frame
+// private DDS domain (TestDomain), every process at time scale 5 (a frame
 // of 10 slots x 0.7 s lasts 1.4 s wall). The test sits on the CAN link as a
 // tap (CanTap): sim_head and the component send their CAN-over-UDP packets to
 // the tap, which records and forwards them, so the test sees every set-point
@@ -69,18 +69,23 @@
 #include "can/cia402.h"
 #include "can/udp_bus.h"
 #include "common/clock.h"
-#include "components/component_test_util.h"
 #include "dds/dds_test_util.h"
 #include "dds/endpoint.h"
 #include "dds/grant_tracker.h"
 #include "scheduler/frame_log.h"
-#include "scheduler_process/child_process.h"
+#include "support/child_process.h"
+#include "support/components.h"
+#include "support/paths.h"
+#include "support/ports.h"
+#include "support/test_domain.h"
+#include "support/wait.h"
 
 namespace verge::faults {
 namespace {
 
 namespace fs = std::filesystem;
 namespace fdds = eprosima::fastdds::dds;
+using testing::Bin;
 using testing::ChildProcess;
 using testing::WaitUntil;
 
@@ -92,7 +97,6 @@ constexpr int kDurationS = 100;  // every child's own limit (wall seconds)
 // adds 0.5 s for a loaded 2-core host and this test's 5 ms log polling.
 constexpr double kNoticeBoundS = 2.5;
 
-std::string Bin(const std::string& name) { return std::string(VERGE_BINARY_DIR) + "/bin/" + name; }
 std::string Deploy(const std::string& rel) { return std::string(VERGE_SOURCE_DIR) + "/deploy/" + rel; }
 
 // Seconds since the first call (the test's own clock for every observation).
@@ -333,8 +337,9 @@ struct Rig {
 
   explicit Rig(const std::string& test) {
     domain = testing::TestDomain();
-    head_port = static_cast<uint16_t>(testing::TestCanPort());
-    component_port = static_cast<uint16_t>(head_port + 1);
+    const std::vector<uint16_t> ports = testing::FreeUdpPorts(2);
+    head_port = ports[0];
+    component_port = ports[1];
     sfx = std::to_string(::getpid());
     dir = fs::temp_directory_path() / ("verge_faults_" + test + "_" + sfx);
     fs::remove_all(dir);
@@ -651,9 +656,9 @@ TEST(FaultsProcesses, ComponentKilledMidGrantIsNoticedDrivesStopAndARestartIsSer
                                                    : "took the task for dead, then back")
               << "\n";
   }
-  EXPECT_TRUE(rig.scheduler->running());
-  EXPECT_TRUE(rig.task->running());
-  EXPECT_TRUE(rig.head->running());
+  EXPECT_TRUE(rig.scheduler->Running());
+  EXPECT_TRUE(rig.task->Running());
+  EXPECT_TRUE(rig.head->Running());
   std::cout << "wall time " << Now() - t_start << " s\n";
 }
 
@@ -715,9 +720,9 @@ TEST(FaultsProcesses, SchedulerKilledNoAxisMovesTasksKeepStateAndResumeWithANewS
   EXPECT_TRUE(rig.obs->Telemetry(rig.vergence, w0).empty());
   EXPECT_TRUE(rig.obs->Outcomes(rig.vergence, w0).empty());
   // The tasks keep their state: processes up, drives still enabled.
-  EXPECT_TRUE(rig.component->running()) << rig.Diagnostics();
-  EXPECT_TRUE(rig.task->running()) << rig.Diagnostics();
-  EXPECT_TRUE(rig.head->running()) << rig.Diagnostics();
+  EXPECT_TRUE(rig.component->Running()) << rig.Diagnostics();
+  EXPECT_TRUE(rig.task->Running()) << rig.Diagnostics();
+  EXPECT_TRUE(rig.head->Running()) << rig.Diagnostics();
   // The drives stay enabled (no heartbeat lost) -- unless the host itself
   // stalled for longer than the heartbeat tolerance (0.3 s wall), which cuts
   // the link both ways and is no fault of the processes: then only the claims
@@ -783,7 +788,7 @@ TEST(FaultsProcesses, CanLinkCutBrieflyTheComponentMovesTheHeadAgain) {
   double first = Now();
   for (const auto& e : rig.SetPoints(va, t_back, Now())) first = std::min(first, e.t);
   std::cout << "link cut 0.6 s: first set-point " << first - t_back << " s after it came back\n";
-  EXPECT_TRUE(rig.component->running() && rig.scheduler->running() && rig.head->running());
+  EXPECT_TRUE(rig.component->Running() && rig.scheduler->Running() && rig.head->Running());
   std::cout << "wall time " << Now() - t_start << " s\n";
 }
 
@@ -1050,10 +1055,10 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
   std::cout << "garbage written in " << t_after - t_garbage << " s\n";
 
   // Nothing crashed.
-  ASSERT_TRUE(rig.component->running()) << rig.Diagnostics();
-  ASSERT_TRUE(rig.scheduler->running()) << rig.Diagnostics();
-  ASSERT_TRUE(rig.head->running()) << rig.Diagnostics();
-  ASSERT_TRUE(rig.task->running()) << rig.Diagnostics();
+  ASSERT_TRUE(rig.component->Running()) << rig.Diagnostics();
+  ASSERT_TRUE(rig.scheduler->Running()) << rig.Diagnostics();
+  ASSERT_TRUE(rig.head->Running()) << rig.Diagnostics();
+  ASSERT_TRUE(rig.task->Running()) << rig.Diagnostics();
 
   // The rejections are logged with their reasons.
   std::vector<std::string> component_says, scheduler_says;
@@ -1211,7 +1216,7 @@ TEST(FaultsProcesses, SimHeadKilledMidGrantFailsItsGrantsByNameAndARestartedHead
   std::cout << "head gone " << Now() - t_kill << " s: " << answered << " vergence grants answered, failures:";
   for (const auto& r : reasons) std::cout << " \"" << r << "\"";
   std::cout << "\n";
-  EXPECT_TRUE(rig.component->running() && rig.scheduler->running() && rig.task->running());
+  EXPECT_TRUE(rig.component->Running() && rig.scheduler->Running() && rig.task->Running());
 
   // A new head: the component boots the drive again and moves it.
   const double t_restart = Now();
@@ -1268,7 +1273,7 @@ TEST(FaultsProcesses, ComponentStoppedAndContinuedIsTakenBackAndMovesTheHeadAgai
   // (the scheduler had forgotten it and would not get them again otherwise).
   EXPECT_TRUE(WaitForLog(*rig.component, "profiles written again", 5.0).has_value()) << rig.component->Log();
   std::cout << "continued component: first set-point " << rig.FirstSetPoint(t_cont) - t_cont << " s after SIGCONT\n";
-  EXPECT_TRUE(rig.component->running() && rig.scheduler->running() && rig.task->running() && rig.head->running());
+  EXPECT_TRUE(rig.component->Running() && rig.scheduler->Running() && rig.task->Running() && rig.head->Running());
   std::cout << "wall time " << Now() - t_start << " s\n";
 }
 

@@ -6,14 +6,13 @@ if(VERGE_WITH_DDS)
     LIBS verge_scheduler verge_dds
     LABELS dds multiprocess
     TIMEOUT 120)
-  target_include_directories(test_scheduler_process PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
   add_dependencies(test_scheduler_process scheduler anytime_task)
   # The full deployment (scheduler, sim_head, vergence_component, two anytime
   # tasks) serves the Q-table trained by the fixture components_learn of
   # tests/components.
   add_executable(test_full_deployment test_full_deployment.cpp)
-  target_link_libraries(test_full_deployment PRIVATE verge_scheduler verge_dds verge_common GTest::gtest_main
-                                                     Threads::Threads)
+  target_link_libraries(test_full_deployment PRIVATE verge_scheduler verge_dds verge_common verge_test_support
+                                                     GTest::gtest_main Threads::Threads)
   target_include_directories(test_full_deployment PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(test_full_deployment PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                           VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"

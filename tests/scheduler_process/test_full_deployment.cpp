@@ -1,10 +1,10 @@
 // The full deployment as child processes: scheduler, sim_head,
 // vergence_component (serving the Q-table and profiles of the ctest fixture
 // components_learn) and two anytime tasks, on a private DDS domain
-// (1 + pid % 230) and private CAN ports (31000 + 2 (pid % 15000), +1), every
-// process at time scale 5 (a frame of 10 slots x 0.7 s lasts 1.4 s wall).
-// Children get PR_SET_PDEATHSIG and are SIGKILLed at the end of the test
-// whatever happens (ChildProcess); each also has a --duration limit.
+// (TestDomain) and CAN-over-UDP ports taken from the kernel (FreeUdpPorts),
+// every process at time scale 5 (a frame of 10 slots x 0.7 s lasts 1.4 s
+// wall). Children get PR_SET_PDEATHSIG and are SIGKILLed at the end of the
+// test whatever happens (ChildProcess); each also has a --duration limit.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,14 +14,18 @@
 #include <memory>
 #include <regex>
 
-#include "child_process.h"
-#include "components/component_test_util.h"
 #include "scheduler/frame_log.h"
+#include "support/child_process.h"
+#include "support/components.h"
+#include "support/paths.h"
+#include "support/ports.h"
+#include "support/test_domain.h"
 
 namespace verge::sched {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::Bin;
 using testing::ChildProcess;
 using testing::WaitUntil;
 
@@ -29,7 +33,6 @@ constexpr double kTimeScale = 5.0;
 constexpr int kHorizon = 10;
 constexpr int kDurationS = 55;  // every child's own limit (wall seconds)
 
-std::string Bin(const std::string& name) { return std::string(VERGE_BINARY_DIR) + "/bin/" + name; }
 std::string Config(const std::string& name) { return std::string(VERGE_SOURCE_DIR) + "/deploy/config/" + name; }
 
 const TaskPlan* PlanOf(const FrameRecord& f, const std::string& task) {
@@ -49,13 +52,14 @@ bool Served(const FrameRecord& f, const std::string& task) {
 
 struct FullDeployment {
   fs::path dir, learned = COMPONENTS_LEARNED_DIR;
-  int domain = 0, port = 0;
+  int domain = 0;
+  std::vector<uint16_t> ports;  // sim_head's and the component's CAN-over-UDP ports
   std::string sfx, vergence, task_a, task_b;
   std::unique_ptr<ChildProcess> head, component, scheduler, a, b;
 
   FullDeployment() {
     domain = testing::TestDomain();
-    port = testing::TestCanPort();
+    ports = testing::FreeUdpPorts(2);
     sfx = std::to_string(::getpid());
     dir = fs::temp_directory_path() / ("verge_fulldep_" + sfx);
     fs::remove_all(dir);
@@ -86,7 +90,7 @@ struct FullDeployment {
     const std::string d = std::to_string(domain), scale = std::to_string(kTimeScale),
                       dur = std::to_string(kDurationS);
     const std::vector<std::string> env{"SKIP_DEFAULT_XML_FILE=1", "VERGE_LOG=info"};
-    const std::string p0 = std::to_string(port), p1 = std::to_string(port + 1);
+    const std::string p0 = std::to_string(ports[0]), p1 = std::to_string(ports[1]);
     // The vergence side first: it needs the drives up and a first pair before
     // it publishes its profiles.
     head = std::make_unique<ChildProcess>(
@@ -147,7 +151,7 @@ TEST(FullDeployment, EveryTaskIsServedAndAKilledTasksCyclesGoToTheOthers) {
     return v && a && b;
   };
   ASSERT_TRUE(WaitUntil(all_served, 30.0)) << dep.Diagnostics();
-  ASSERT_TRUE(dep.head->running() && dep.component->running()) << dep.Diagnostics();
+  ASSERT_TRUE(dep.head->Running() && dep.component->Running()) << dep.Diagnostics();
   const auto before = dep.Frames();
   int b_max = 0;
   for (const auto& f : before) {
@@ -208,9 +212,9 @@ TEST(FullDeployment, EveryTaskIsServedAndAKilledTasksCyclesGoToTheOthers) {
     }
     return v && a;
   }, 10.0)) << dep.Diagnostics();
-  EXPECT_TRUE(dep.scheduler->running());
-  EXPECT_TRUE(dep.component->running());
-  EXPECT_TRUE(dep.head->running());
+  EXPECT_TRUE(dep.scheduler->Running());
+  EXPECT_TRUE(dep.component->Running());
+  EXPECT_TRUE(dep.head->Running());
   std::cout << "wall time " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
             << " s\n";
 }

@@ -33,15 +33,18 @@
 #include <set>
 #include <thread>
 
-#include "child_process.h"
+#include "dds/dds_test_util.h"
 #include "dds/endpoint.h"
-#include "dds_test_util.h"
+#include "support/child_process.h"
+#include "support/test_domain.h"
+#include "support/wait.h"
 
 namespace verge::sched {
 namespace {
 
 namespace fs = std::filesystem;
 using testing::ChildProcess;
+using testing::WaitUntil;
 
 constexpr double kTimeScale = 10.0;
 constexpr int kHorizon = 40;  // 40 slots x 0.7 s clock: a frame lasts 2.8 s wall
@@ -49,16 +52,6 @@ constexpr double kFrameWallS = kHorizon * 0.7 / kTimeScale;
 constexpr int kRoundsPerKind = 12;
 
 double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-// Like dds::testing::WaitUntil, polling more slowly (`done` may read a log file).
-bool WaitFor(const std::function<bool()>& done, double timeout_s, int poll_ms = 5) {
-  const double end = Now() + timeout_s;
-  while (Now() < end) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(poll_ms));
-  }
-  return done();
-}
 
 // (sequence, revision) of the grants of one task, thread-safe.
 class GrantSet {
@@ -92,7 +85,7 @@ std::string Describe(const std::set<GrantSet::Key>& keys) {
 
 struct SchedulerUnderTest {
   fs::path dir;
-  int domain = dds::testing::TestDomain();
+  int domain = testing::TestDomain();
   std::unique_ptr<ChildProcess> process;
 
   SchedulerUnderTest() {
@@ -171,7 +164,7 @@ TEST(SchedulerGrantRace, EveryGrantToATaskThatJustStartedReachesItsGrantReader) 
     if (reader_late) {
       const std::string report = "msg=\"no grant reader\" task=" + task + " ";
       bool reported = false;
-      ASSERT_TRUE(WaitFor([&] {
+      ASSERT_TRUE(WaitUntil([&] {
         if (!observed_of(task).empty()) return true;
         reported = scheduler.Log().find(report) != std::string::npos;
         return reported;
@@ -181,9 +174,9 @@ TEST(SchedulerGrantRace, EveryGrantToATaskThatJustStartedReachesItsGrantReader) 
       reader = make_reader();
     }
     // The task's first grant arrives (at once, or at the next frame if this one is full) ...
-    const bool granted = WaitFor([&] { return !received.keys().empty(); }, 2 * kFrameWallS + 2.0);
+    const bool granted = WaitUntil([&] { return !received.keys().empty(); }, 2 * kFrameWallS + 2.0);
     // ... and so does every grant and revision the scheduler sent it.
-    const bool all = WaitFor([&] {
+    const bool all = WaitUntil([&] {
       const auto got = received.keys();
       const auto sent = observed_of(task);
       return granted && std::includes(got.begin(), got.end(), sent.begin(), sent.end());
@@ -209,7 +202,7 @@ TEST(SchedulerGrantRace, EveryGrantToATaskThatJustStartedReachesItsGrantReader) 
   std::cout << "wall time " << Now() - t_start << " s\n";
   // The reader-late rounds were held back and said so (the bound of 0.3 s).
   EXPECT_EQ(kinds[1].waits_reported, kRoundsPerKind) << scheduler.Tail();
-  EXPECT_TRUE(scheduler.process->running()) << scheduler.Tail();
+  EXPECT_TRUE(scheduler.process->Running()) << scheduler.Tail();
 }
 
 }  // namespace

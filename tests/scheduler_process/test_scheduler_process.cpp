@@ -12,23 +12,26 @@
 #include <map>
 #include <regex>
 
-#include "child_process.h"
 #include "common/clock.h"
+#include "dds/dds_test_util.h"
 #include "dds/endpoint.h"
-#include "dds_test_util.h"
 #include "scheduler/frame_log.h"
+#include "support/child_process.h"
+#include "support/paths.h"
+#include "support/test_domain.h"
+#include "support/wait.h"
 
 namespace verge::sched {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::Bin;
 using testing::ChildProcess;
-using dds::testing::WaitUntil;
+using testing::WaitUntil;
 
 constexpr double kTimeScale = 5.0;
 constexpr int kHorizon = 10;
 
-std::string Bin(const std::string& name) { return std::string(VERGE_BINARY_DIR) + "/bin/" + name; }
 std::string Config(const std::string& name) { return std::string(VERGE_SOURCE_DIR) + "/deploy/config/" + name; }
 
 struct Deployment {
@@ -39,7 +42,7 @@ struct Deployment {
   std::unique_ptr<ChildProcess> scheduler, a, b;
 
   explicit Deployment(const std::string& test) {
-    domain = dds::testing::TestDomain();
+    domain = testing::TestDomain();
     pid_suffix = std::to_string(::getpid());
     dir = fs::temp_directory_path() / ("verge_schedp_" + test + "_" + pid_suffix);
     fs::remove_all(dir);
@@ -251,7 +254,7 @@ TEST(SchedulerProcess, RejectsBadRequestsAndProfilesAndKeepsServing) {
   for (const auto& f : dep.Frames()) last = std::max(last, f.frame);
   EXPECT_TRUE(WaitUntil([&] { return FramesServingBoth(dep.Frames(), dep.task_a, dep.task_b, last + 1) >= 2; }, 10.0))
       << dep.Diagnostics();
-  EXPECT_TRUE(dep.scheduler->running());
+  EXPECT_TRUE(dep.scheduler->Running());
 }
 
 // A second participant publishes a profile, a request and an outcome for a
@@ -315,7 +318,7 @@ TEST(SchedulerProcess, ASecondParticipantCannotTakeOverAServedTask) {
   const uint64_t after = last_frame() + 1;
   EXPECT_TRUE(WaitUntil([&] { return FramesServingBoth(dep.Frames(), dep.task_a, dep.task_b, after) >= 2; }, 12.0))
       << dep.Diagnostics();
-  EXPECT_TRUE(dep.scheduler->running());
+  EXPECT_TRUE(dep.scheduler->Running());
 }
 
 // A task that takes its grants and never answers: each grant's outcome is

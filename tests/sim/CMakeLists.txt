@@ -9,6 +9,6 @@ endif()
 # (docs/REPRODUCTION.md); prints a table.
 if(TARGET verge_vision)
   add_executable(verge_reliability_study reliability_study.cpp)
-  target_link_libraries(verge_reliability_study PRIVATE verge_sim verge_vision CLI11::CLI11)
+  target_link_libraries(verge_reliability_study PRIVATE verge_sim verge_vision verge_test_support CLI11::CLI11)
   set_target_properties(verge_reliability_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()

@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "photo_pose_set.h"
+#include "support/photo_pose_set.h"
 #include "vision/stereo_match.h"
 
 namespace {

@@ -16,7 +16,7 @@
 #include "sim/renderer.h"
 #include "sim/scene.h"
 #include "vision/stereo_match.h"
-#include "photo_pose_set.h"
+#include "support/photo_pose_set.h"
 
 namespace verge {
 namespace {

@@ -1,111 +1,23 @@
-// Multi-process test harness: child processes that are always killed (RAII,
-// and PR_SET_PDEATHSIG should the test process itself die), per-test DDS
-// domains and UDP ports, and a test participant in the scheduler's role.
+// The real component processes as the multi-process tests and the tools
+// (tools/soak, tools/latency) run them: the learned files they serve, a
+// vergence_component configuration, and a participant in the scheduler's
+// role. Needs verge_dds.
 #pragma once
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <atomic>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <map>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "common/clock.h"
 #include "dds/endpoint.h"
 #include "dds/grant_tracker.h"
+#include "support/child_process.h"
+#include "support/paths.h"
+#include "support/wait.h"
 
 namespace verge::testing {
-
-inline int TestDomain() { return 1 + static_cast<int>(::getpid() % 230); }
-// Two UDP ports (sim_head's and the component's) of this test process.
-inline int TestCanPort() { return 31000 + static_cast<int>(::getpid() % 15000) * 2; }
-inline std::string Bin(const std::string& name) { return std::string(VERGE_BINARY_DIR) + "/bin/" + name; }
-
-inline bool WaitUntil(const std::function<bool()>& cond, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    if (cond()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return cond();
-}
-
-// A child process; the destructor stops it (SIGTERM, then SIGKILL after
-// `grace_s`) and reaps it. The child gets SIGKILL if this process dies.
-class Child {
- public:
-  // `environment`: NAME=VALUE entries added to the child's environment.
-  Child(const std::vector<std::string>& argv, const std::string& log_file,
-        const std::vector<std::string>& environment = {}) {
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    const pid_t parent = ::getpid();
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (::getppid() != parent) ::_exit(127);
-      sigset_t none;
-      sigemptyset(&none);
-      ::sigprocmask(SIG_SETMASK, &none, nullptr);
-      const int fd = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (fd >= 0) {
-        ::dup2(fd, 1);
-        ::dup2(fd, 2);
-        ::close(fd);
-      }
-      for (const auto& entry : environment) ::putenv(const_cast<char*>(entry.c_str()));
-      ::execv(args[0], args.data());
-      ::_exit(127);
-    }
-  }
-  ~Child() { Stop(SIGTERM, 5.0); }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
-  pid_t pid() const { return pid_; }
-  // Still running?
-  bool Running() {
-    if (pid_ <= 0 || exited_) return false;
-    int status = 0;
-    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-      exited_ = true;
-      status_ = status;
-      return false;
-    }
-    return true;
-  }
-  // Sends `sig`, waits up to grace_s, then SIGKILL. Returns the wait status.
-  int Stop(int sig, double grace_s) {
-    if (pid_ <= 0) return -1;
-    if (!exited_) {
-      ::kill(pid_, sig);
-      if (!WaitUntil([&] { return !Running(); }, grace_s)) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, &status_, 0);
-        exited_ = true;
-        killed_ = true;
-      }
-    }
-    return status_;
-  }
-  bool needed_sigkill() const { return killed_; }
-
- private:
-  pid_t pid_ = -1;
-  bool exited_ = false, killed_ = false;
-  int status_ = -1;
-};
 
 // The Q-table and profiles the multi-process tests serve: in ctest the fixture
 // `components_learn` trains them once (tests/components/CMakeLists.txt, the
@@ -117,9 +29,9 @@ inline bool EnsureLearnedFiles(const std::string& learned_dir, const std::string
   namespace fs = std::filesystem;
   auto present = [&] { return fs::exists(learned_dir + "/profiles.yaml") && fs::exists(learned_dir + "/qtable.yaml"); };
   if (present()) return true;
-  Child train({Bin("vergence_component"), "--train-only", "--train-trials", "400", "--eval-trials", "40",
-               "--train-out", learned_dir, "--task", "vergence"},
-              log_file);
+  ChildProcess train({Bin("vergence_component"), "--train-only", "--train-trials", "400", "--eval-trials", "40",
+                      "--train-out", learned_dir, "--task", "vergence"},
+                     log_file);
   WaitUntil([&] { return !train.Running(); }, timeout_s);
   return present();
 }

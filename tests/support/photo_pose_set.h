@@ -1,9 +1,9 @@
 // A set of rendered stereo pairs for matcher measurements on photographs and
-// natural textures (tests/sim): the eight photographs of
+// natural textures: the eight photographs of
 // deploy/scenarios/textured.yaml and eight natural 1/f targets, each pair
 // with the target at a random distance (0.3..6 m), the gaze up to 6 deg off
 // its centre in x and y and a chosen true per-image offset. Used by
-// test_matcher_on_renders.cpp and reliability_study.cpp.
+// tests/sim/test_matcher_on_renders.cpp and tools/studies/reliability_study.cpp.
 #pragma once
 
 #include <filesystem>

@@ -1,0 +1,22 @@
+# The one place of test support (added first by tests/CMakeLists.txt):
+#   wait.h            WaitUntil, the one bounded wait
+#   test_domain.h     TestDomain, the DDS domain of a test process
+#   ports.h           FreeUdpPort(s): CAN-over-UDP ports taken from the kernel
+#   free_ports.py     the same for the shell tests
+#   child_process.h   ChildProcess, the one child-process class
+#   paths.h           Bin: the project's executables in the build tree
+#   components.h      the real components' learned files, configuration and a scheduler-role peer (verge_dds)
+#   photo_pose_set.h  rendered stereo pairs of the matcher measurements
+#   early_thread_preload.c  a thread before main() for the shutdown tests
+# verge_test_support is the compiled part; every test (verge_add_test) and the
+# tools of tools/ that drive processes link it, and include "support/...".
+add_library(verge_test_support STATIC child_process.cpp ports.cpp)
+target_include_directories(verge_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(verge_test_support PUBLIC Threads::Threads)
+
+# A thread before main() with an empty signal mask, preloaded into children
+# by the shutdown tests (as OpenBLAS's library constructor starts one).
+add_library(early_thread_preload SHARED early_thread_preload.c)
+target_link_libraries(early_thread_preload PRIVATE Threads::Threads)
+target_compile_options(early_thread_preload PRIVATE -fno-sanitize=all)
+target_link_options(early_thread_preload PRIVATE -fno-sanitize=all)
