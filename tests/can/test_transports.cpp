@@ -16,9 +16,21 @@
 #include "can/socketcan_bus.h"
 #include "can/udp_bus.h"
 #include "common/error.h"
+#include "support/ports.h"
 
 namespace verge::can {
 namespace {
+
+using verge::testing::FreeConsecutiveUdpPorts;
+using verge::testing::FreeUdpPorts;
+
+// "udp:127.0.0.1:<local>[:<remote>][,monitor=<port>]" (0: left out).
+std::string UdpSpec(uint16_t local, uint16_t remote = 0, uint16_t monitor = 0) {
+  std::string spec = "udp:127.0.0.1:" + std::to_string(local);
+  if (remote) spec += ":" + std::to_string(remote);
+  if (monitor) spec += ",monitor=" + std::to_string(monitor);
+  return spec;
+}
 
 TEST(SocketCan, KernelFrameConversion) {
   can_frame cf{};
@@ -133,8 +145,9 @@ TEST(Udp, CannelloniLayout) {
 
 TEST(Udp, TwoProcessesWorthOfSocketsRunTheAxis) {
   auto loop = EventLoop::MakeReal();
-  auto client_side = MakeBus(*loop, "udp:127.0.0.1:29400");              // 29400 -> 29401
-  auto drive_side = MakeBus(*loop, "udp:127.0.0.1:29401:29400");
+  const uint16_t p = FreeConsecutiveUdpPorts(2);
+  auto client_side = MakeBus(*loop, UdpSpec(p));  // the remote port is the next one
+  auto drive_side = MakeBus(*loop, UdpSpec(static_cast<uint16_t>(p + 1), p));
   AxisConfig cfg = LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml");
   CanOpenMaster master(*loop, *client_side);
   DriveEmulator drive(*loop, *drive_side, cfg);
@@ -153,9 +166,10 @@ TEST(Udp, TwoProcessesWorthOfSocketsRunTheAxis) {
 // sees the whole conversation once (what candump sees on SocketCAN).
 TEST(Udp, MonitorPortSeesBothDirectionsOnce) {
   auto loop = EventLoop::MakeReal();
-  auto monitor = MakeBus(*loop, "udp-monitor:127.0.0.1:29412");
-  auto client_side = MakeBus(*loop, "udp:127.0.0.1:29410:29411,monitor=29412");
-  auto drive_side = MakeBus(*loop, "udp:127.0.0.1:29411:29410,monitor=29412");
+  const std::vector<uint16_t> p = FreeUdpPorts(3);  // client, drive, monitor
+  auto monitor = MakeBus(*loop, "udp-monitor:127.0.0.1:" + std::to_string(p[2]));
+  auto client_side = MakeBus(*loop, UdpSpec(p[0], p[1], p[2]));
+  auto drive_side = MakeBus(*loop, UdpSpec(p[1], p[0], p[2]));
   std::vector<CanFrame> seen;
   monitor->OnFrame([&](const CanFrame& f) { seen.push_back(f); });
   AxisConfig cfg = LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml");
@@ -187,8 +201,9 @@ TEST(Udp, MonitorPortSeesBothDirectionsOnce) {
 
 TEST(Udp, MirroringWithoutAListenerLeavesTheLinkAlone) {
   auto loop = EventLoop::MakeReal();
-  auto a = MakeBus(*loop, "udp:127.0.0.1:29420:29421,monitor=29422");  // nobody on 29422
-  auto b = MakeBus(*loop, "udp:127.0.0.1:29421:29420");
+  const std::vector<uint16_t> p = FreeUdpPorts(3);
+  auto a = MakeBus(*loop, UdpSpec(p[0], p[1], p[2]));  // nobody on p[2]
+  auto b = MakeBus(*loop, UdpSpec(p[1], p[0]));
   int got = 0;
   b->OnFrame([&](const CanFrame&) { ++got; });
   for (int i = 0; i < 50; ++i) {

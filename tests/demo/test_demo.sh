@@ -3,7 +3,8 @@
 # [BUDGET_S: the whole demo's bound, default 110; 330 in sanitizer trees].
 set -euo pipefail
 src=$1 bin=$2 budget=${3:-110}
-port=$((34000 + 3 * ($$ % 10000)))  # head, component, CAN monitor
+# head, component, CAN monitor: tools/demo.sh takes DEMO_CAN_PORT and the next two
+port=$(python3 "$src/tests/support/free_ports.py" 3 --consecutive)
 work=$(mktemp -d /tmp/verge_demo_test.XXXXXX)
 fail() { echo "FAIL: $*"; echo "---- launch.log (tail) ----"; tail -40 "$work/out/demo/launch.log" 2>/dev/null || true; exit 1; }
 start=$(date +%s)

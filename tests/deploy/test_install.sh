@@ -18,8 +18,9 @@
 set -euo pipefail
 
 if [ "${1:-}" = --inside ]; then
-  # Runs with the source tree hidden. Args: --inside SOURCE_DIR BINARY_DIR PREFIX WORK PORT BUDGET_S
-  src=$2 bin=$3 prefix=$4 work=$5 port=$6 budget=$7
+  # Runs with the source tree hidden. Args: --inside SOURCE_DIR BINARY_DIR PREFIX WORK BUDGET_S
+  # (WORK holds this script and tests/support/free_ports.py, copied before the source was hidden)
+  src=$2 bin=$3 prefix=$4 work=$5 budget=$6
   fail() { echo "FAIL (installed tree, source hidden): $*"; tail -40 "$work/out/launch.log" 2>/dev/null || true; exit 1; }
   [ ! -e "$src/deploy" ] && [ ! -e "$bin/bin" ] || fail "$src or $bin is still visible"
   unset VERGE_DATA_DIR VERGE_QOS_DIR VERGE_QOS_PROFILE VERGE_SOURCE_DIR VERGE_TEXTURE_DIR
@@ -43,7 +44,8 @@ if [ "${1:-}" = --inside ]; then
   mkdir -p "$work/out/record"
   export VERGE_DDS_DOMAIN=$((1 + $$ % 230)) VERGE_DEMO_OUT=$work/out VERGE_TIME_SCALE=10 VERGE_FRAMES=6
   export VERGE_DEMO_QTABLE=$work/train/qtable.yaml VERGE_DEMO_PROFILES=$prefix/share/verge/profiles/vergence_default.yaml
-  export VERGE_CAN_PORT_HEAD=$port VERGE_CAN_PORT_COMPONENT=$((port + 1)) VERGE_CAN_PORT_MONITOR=$((port + 2))
+  read -r head_port comp_port monitor_port < <(python3 "$work/free_ports.py" 3)  # from the kernel
+  export VERGE_CAN_PORT_HEAD=$head_port VERGE_CAN_PORT_COMPONENT=$comp_port VERGE_CAN_PORT_MONITOR=$monitor_port
   launch=$prefix/share/verge/launch/demo.yaml
   "$prefix/bin/verge_launch" "$launch" --check >"$work/check.txt" || fail "verge_launch --check: $(cat "$work/check.txt")"
   grep -q "sim_head: $prefix/bin/sim_head --config $prefix/share/verge/config/sim_head.yaml" "$work/check.txt" \
@@ -114,7 +116,7 @@ prefix=$work/moved/opt/verge
 mkdir -p "$(dirname "$prefix")"
 mv "$stage" "$prefix"
 cp "$0" "$work/inside.sh"
-port=$((36000 + 3 * ($$ % 9000)))
+cp "$src/tests/support/free_ports.py" "$work/free_ports.py"
 if ! has_sys_admin; then skip "this root lacks CAP_SYS_ADMIN (a container's default capabilities): no mount namespace to hide $src"; fi
 if ! unshare -m true 2>/dev/null; then skip "unshare -m is refused here (no mount namespace): cannot hide $src"; fi
 if ! unshare -m sh -c "mount -t tmpfs tmpfs '$src'" 2>/dev/null; then skip "mount in a private namespace is refused: cannot hide $src"; fi
@@ -124,7 +126,7 @@ hide=$src
 case "$(cd "$bin" && pwd -P)/" in "$(cd "$src" && pwd -P)"/*) ;; *) hide=$bin ;; esac
 unshare -m --propagation private bash -c \
   'mount -t tmpfs -o size=1m tmpfs "$1" && { [ "$2" = "$1" ] || mount -t tmpfs -o size=1m tmpfs "$2"; } && shift 2 && exec bash "$@"' \
-  _ "$src" "$hide" "$work/inside.sh" --inside "$src" "$bin" "$prefix" "$work" "$port" "$budget" \
+  _ "$src" "$hide" "$work/inside.sh" --inside "$src" "$bin" "$prefix" "$work" "$budget" \
   || fail "the installed tree without the source tree"
 
 # -- 3. the Debian package ----------------------------------------------------------------

@@ -4,14 +4,14 @@ set -euo pipefail
 src=$1 bin=$2/bin
 work=$(mktemp -d /tmp/verge_record_test.XXXXXX)
 export VERGE_DDS_DOMAIN=$((1 + $$ % 230)) SKIP_DEFAULT_XML_FILE=1
-port=$((36000 + 2 * ($$ % 10000)))
+read -r head_port comp_port < <(python3 "$src/tests/support/free_ports.py" 2)  # from the kernel
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
 trap cleanup EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
 # 1. Record a short run of sim_head's frames.
-"$bin/sim_head" --config "$src/deploy/config/sim_head.yaml" --bus "udp:127.0.0.1:$port:$((port + 1))" \
+"$bin/sim_head" --config "$src/deploy/config/sim_head.yaml" --bus "udp:127.0.0.1:$head_port:$comp_port" \
   --frame-rate 10 >"$work/sim_head.log" 2>&1 &
 pids+=($!)
 timeout 30 "$bin/verge" record --out "$work/rec" --frames --max-frames 20 --duration 4 || fail "verge record"

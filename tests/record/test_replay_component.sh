@@ -11,7 +11,8 @@ set -euo pipefail
 src=$1 bin=$2/bin learned=${3:-$2/components_learned}
 work=$(mktemp -d /tmp/verge_replay_component.XXXXXX)
 export VERGE_DDS_DOMAIN=$((1 + ($$ + 101) % 230)) SKIP_DEFAULT_XML_FILE=1
-port=$((36000 + 3 * (($$ + 7) % 9000)))  # head, component, CAN monitor
+# head, component, CAN monitor: free ports from the kernel
+read -r head_port comp_port monitor_port < <(python3 "$src/tests/support/free_ports.py" 3)
 scale=2
 pids=()
 cleanup() {
@@ -40,11 +41,11 @@ fi
 #    The recording starts once sim_head is up (its start-up, seconds under
 #    ASan on a busy host, must not eat into the recording).
 start "$bin/sim_head" --config "$src/deploy/config/sim_head.yaml" --time-scale $scale --frame-rate 15 \
-  --log-level info --bus "udp:127.0.0.1:$port:$((port + 1)),monitor=$((port + 2))" >"$work/sim_head_rec.log" 2>&1
+  --log-level info --bus "udp:127.0.0.1:$head_port:$comp_port,monitor=$monitor_port" >"$work/sim_head_rec.log" 2>&1
 head_pid=${pids[-1]}
 for _ in $(seq 300); do grep -q "msg=up " "$work/sim_head_rec.log" && break; sleep 0.1; done
 grep -q "msg=up " "$work/sim_head_rec.log" || fail "sim_head did not come up within 30 s"
-start "$bin/verge" can dump --bus "udp-monitor:127.0.0.1:$((port + 2))" --log "$work/rec/can.log" --ifname can0 --quiet \
+start "$bin/verge" can dump --bus "udp-monitor:127.0.0.1:$monitor_port" --log "$work/rec/can.log" --ifname can0 --quiet \
   --duration 4
 "$bin/verge" record --out "$work/rec" --frames --max-frames 60 --duration 30 --flush-every 0.2 \
   2>"$work/record1.log" &
@@ -64,12 +65,12 @@ tail -n +2 "$work/rec/frames.csv" | cut -d, -f2 | sort -u >"$work/recorded_seqs"
 
 # 2. The component against sim_head's drives only; frames from verge replay.
 start "$bin/sim_head" --config "$src/deploy/config/sim_head.yaml" --time-scale $scale --no-frames --log-level info \
-  --bus "udp:127.0.0.1:$port:$((port + 1))" 2>"$work/sim_head.log"
+  --bus "udp:127.0.0.1:$head_port:$comp_port" 2>"$work/sim_head.log"
 start timeout 60 "$bin/verge" record --out "$work/run" --duration 40 2>"$work/record2.log"
 rec_pid=${pids[-1]}
 start "$bin/vergence_component" --config "$src/deploy/config/vergence_component.yaml" --task vergence \
   --time-scale $scale --qtable "$learned/qtable.yaml" --profiles "$learned/profiles.yaml" --log-level info \
-  --bus "udp:127.0.0.1:$((port + 1)):$port" 2>"$work/vergence.log"
+  --bus "udp:127.0.0.1:$comp_port:$head_port" 2>"$work/vergence.log"
 comp_pid=${pids[-1]}
 # The recording looped (2 s each pass) for as long as the grants come.
 start "$bin/verge" replay --in "$work/rec" --repeat 12 --wait-for-subscriber 20 2>"$work/replay.log"
