@@ -69,4 +69,6 @@ include(cmake/Packaging.cmake)
 if(VERGE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The C++ commands of tools/ (soak, latency, studies) use tests/support.
+  add_subdirectory(tools)
 endif()

@@ -46,11 +46,3 @@ verge_add_test(test_video_camera
   LIBS verge_vergence verge_common
   LABELS components
   TIMEOUT 120)
-
-# The latency figures of docs/BENCHMARKS.md (a command, not a test).
-add_executable(components_latency components_latency.cpp)
-target_link_libraries(components_latency PRIVATE verge_dds verge_common verge_test_support Threads::Threads)
-target_include_directories(components_latency PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(components_latency PRIVATE VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
-                                                      COMPONENTS_LEARNED_DIR="${_learned}")
-add_dependencies(components_latency sim_head vergence_component)

@@ -6,21 +6,8 @@ if(TARGET verge)
   add_dependencies(test_persistence verge)
 endif()
 
-# The soak driver (docs/RELIABILITY.md "Soak"): a command, bin/verge_soak
-# --grants 10000 --rss-check; the ctest version below runs 300 grants and checks
-# only that no outcome is lost or duplicated (no RSS check).
-if(VERGE_WITH_DDS AND TARGET sim_head AND TARGET vergence_component AND TARGET anytime_task)
-  add_executable(verge_soak soak.cpp)
-  target_link_libraries(verge_soak PRIVATE verge_dds verge_common verge_test_support Threads::Threads)
-  target_include_directories(verge_soak PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(verge_soak PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
-                                                COMPONENTS_LEARNED_DIR="${PROJECT_BINARY_DIR}/components_learned")
-  add_dependencies(verge_soak sim_head vergence_component anytime_task)
-  add_test(NAME soak_short COMMAND verge_soak --grants 300 --vergence-period 0.2)
-  set_tests_properties(soak_short PROPERTIES TIMEOUT 300 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1
-                       LABELS "reliability;multiprocess;dds" FIXTURES_REQUIRED components_learned)
-endif()
+# The soak (bin/verge_soak and its ctest version soak_short) is a command:
+# tools/soak (tools/CMakeLists.txt).
 
 # Faults inside a perception-action cycle: the real BudgetExecutor,
 # Cia402Axis, CanOpenMaster and DriveEmulator on the in-memory (and
