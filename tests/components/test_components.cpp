@@ -9,6 +9,7 @@
 #include <memory>
 #include <random>
 #include <set>
+#include <vector>
 
 #include "support/components.h"
 #include "support/ports.h"
@@ -114,6 +115,17 @@ class Components : public ::testing::Test {
     return peer.OutcomesOf(seq);
   }
 
+  // In place of a fixed wait before a "nothing more came" check: one more
+  // grant, `seq` (k = 1, of `period_s`), and its outcome. The component runs
+  // its grants one after another and its outcome writer is reliable: an
+  // outcome it wrote before that one (a duplicate, an answer to a grant it
+  // must ignore) has arrived by then, and the grants before it had at least
+  // the marker's tick for their last telemetry.
+  void AwaitALaterGrantsOutcome(SchedulerPeer& peer, uint64_t seq, double period_s = 0.7) {
+    peer.grants().Write(SchedulerPeer::MakeGrant(task_, seq, 1, period_s));
+    AwaitOutcome(peer, seq, 30.0);
+  }
+
   int domain_ = 0;
   fs::path dir_, learned_;
   fs::path served_;  // the folder whose qtable.yaml and profiles.yaml Start() serves (default learned_)
@@ -196,7 +208,7 @@ TEST_F(Components, GrantOfKCyclesGivesOneOutcomeAndTelemetryPerCycle) {
   EXPECT_EQ(none[0].cycles_returned(), 3);
   EXPECT_FALSE(none[0].success());
   EXPECT_EQ(none[0].utility(), 0.0);
-  std::this_thread::sleep_for(std::chrono::seconds(1));
+  AwaitALaterGrantsOutcome(peer, 11);
   EXPECT_EQ(peer.OutcomesOf(1).size(), 1u);
   EXPECT_EQ(peer.OutcomesOf(3).size(), 1u);
   EXPECT_EQ(peer.OutcomesOf(8).size(), 1u);
@@ -289,7 +301,7 @@ TEST_F(Components, ShortenedGrantStopsEarly) {
   EXPECT_GE(used, 1);
   EXPECT_LE(used, 2);
   EXPECT_EQ(r[0].revision(), 1u);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  AwaitALaterGrantsOutcome(peer, 23, 2.0);
   EXPECT_EQ(peer.TelemetryOf(22).size(), static_cast<size_t>(used));
   EXPECT_EQ(peer.OutcomesOf(21).size(), 1u);
   EXPECT_EQ(peer.OutcomesOf(22).size(), 1u);
@@ -305,7 +317,7 @@ TEST_F(Components, GrantsForAnotherTaskAndRepeatsAreIgnored) {
   ASSERT_TRUE(peer.grants().Write(mine));  // the same revision again: idempotent
   const auto outs = AwaitOutcome(peer, 32);
   ASSERT_EQ(outs.size(), 1u);
-  std::this_thread::sleep_for(std::chrono::seconds(2));
+  AwaitALaterGrantsOutcome(peer, 33);  // behind a second run of the repeat, were there one
   EXPECT_EQ(peer.OutcomesOf(32).size(), 1u);
   EXPECT_TRUE(peer.OutcomesOf(31).empty());
   EXPECT_TRUE(peer.TelemetryOf(31).empty());
@@ -332,9 +344,11 @@ TEST_F(Components, ThousandGrantsNoneLostOrDuplicated) {
         << "no outcome for 30 s after " << done << " outcomes";
   }
   ASSERT_TRUE(WaitUntil([&] { return peer.outcomes().size() >= static_cast<size_t>(kGrants); }, 30.0));
-  std::this_thread::sleep_for(std::chrono::seconds(1));
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto outs = peer.outcomes();
+  constexpr uint64_t kMarker = 5000;  // not one of the counted grants
+  AwaitALaterGrantsOutcome(peer, kMarker);
+  auto outs = peer.outcomes();
+  std::erase_if(outs, [](const dds::msg::TaskOutcome& o) { return o.grant_id().seq() == kMarker; });
   std::map<uint64_t, int> per_grant;
   int used_one = 0;
   for (const auto& o : outs) {

@@ -116,6 +116,8 @@ TEST_F(RogueWriters, GrantsAndRevisionsFromAnotherParticipantOrWriterAreRefused)
   ASSERT_TRUE(forged.Write(SchedulerPeer::MakeGrant(task_, 50, 1000)));
   ASSERT_TRUE(forged.Write(SchedulerPeer::MakeGrant(task_, 51, 2)));
   ASSERT_TRUE(WaitUntil([&] { return Count("not the scheduler participant") >= 2; }, 10.0));
+  // A fixed wait: a refused grant leaves no later sample to wait for (2 s: a
+  // grant that ran would have sent telemetry within its first 0.7 s tick).
   std::this_thread::sleep_for(std::chrono::seconds(2));
   EXPECT_TRUE(peer.TelemetryOf(50).empty()) << "a forged grant moved the axis";
   EXPECT_TRUE(peer.TelemetryOf(51).empty()) << "a forged grant moved the axis";

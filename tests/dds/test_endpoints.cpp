@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <map>
 #include <mutex>
@@ -56,14 +57,23 @@ TEST(DdsEndpoints, LateJoiningReaderReceivesEveryProfileOnce) {
   Participant late(Options("scheduler"));
   std::mutex mutex;
   std::map<std::tuple<std::string, std::string, std::string>, std::vector<double>> received;
+  const std::string marker = TestTask("marker");
+  bool marker_seen = false;
   Reader<msg::PerformanceProfile> reader(late, {.on_sample = [&](const msg::PerformanceProfile& p, const SampleMeta&) {
     std::lock_guard lock(mutex);
+    if (p.task().to_string() == marker) {
+      marker_seen = true;
+      return;
+    }
     received[{p.task().to_string(), p.policy().to_string(), p.condition().to_string()}].push_back(
         p.computed_at_unix_s());
   }});
   ASSERT_TRUE(WaitUntil([&] { std::lock_guard lock(mutex); return received.size() == latest.size(); }, 10.0))
       << "received " << received.size() << " of " << latest.size() << " profiles";
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let any duplicate arrive
+  // Any duplicate has arrived once a profile written after all of them has:
+  // the writer is reliable and its samples arrive in order.
+  writer.Write(MakeProfile(marker, "specialised", "", 10));
+  WaitUntil([&] { std::lock_guard lock(mutex); return marker_seen; }, 10.0);
   std::lock_guard lock(mutex);
   EXPECT_EQ(received.size(), latest.size());
   for (const auto& [key, times] : received) {
@@ -89,10 +99,13 @@ TEST(DdsEndpoints, ThousandGrantsInARowNoneLostOrDuplicated) {
   Participant scheduler(Options("scheduler"));
   Participant component(Options("component"));
   const std::string task = TestTask("vergence");
+  const std::string marker = TestTask("marker");
   std::mutex mutex;
   std::vector<uint64_t> seqs;
   std::set<std::string> sample_participants;  // SampleMeta::participant
+  std::atomic<bool> marker_seen{false};
   Reader<msg::CycleGrant> reader(component, {.on_sample = [&](const msg::CycleGrant& g, const SampleMeta& meta) {
+    if (g.task().to_string() == marker) marker_seen = true;
     if (g.task().to_string() != task) return;
     std::lock_guard lock(mutex);
     seqs.push_back(g.id().seq());
@@ -108,7 +121,10 @@ TEST(DdsEndpoints, ThousandGrantsInARowNoneLostOrDuplicated) {
   for (int i = 0; i < kGrants; ++i) ASSERT_TRUE(writer.Write(MakeGrant(task, static_cast<uint64_t>(i)))) << i;
   EXPECT_TRUE(writer.WaitForAcknowledgments(10.0));
   ASSERT_TRUE(WaitUntil([&] { std::lock_guard lock(mutex); return seqs.size() >= kGrants; }, 20.0));
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // Any duplicate has arrived once a grant written after all of them has (a
+  // reliable writer: in order).
+  writer.Write(MakeGrant(marker, kGrants));
+  WaitUntil([&] { return marker_seen.load(); }, 10.0);
   std::lock_guard lock(mutex);
   ASSERT_EQ(seqs.size(), static_cast<size_t>(kGrants));
   for (int i = 0; i < kGrants; ++i) ASSERT_EQ(seqs[i], static_cast<uint64_t>(i)) << "out of order or lost";

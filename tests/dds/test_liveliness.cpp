@@ -2,8 +2,6 @@
 // lease (loopback.xml) and the writers' liveliness lease (topics.xml).
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -14,8 +12,7 @@
 
 #include "dds/endpoint.h"
 #include "dds_test_util.h"
-
-extern char** environ;
+#include "support/child_process.h"
 
 namespace verge::dds {
 namespace {
@@ -89,21 +86,16 @@ TEST(DdsLiveliness, KilledPeerIsNoticedWithinTwoSeconds) {
         if (!liveliness_lost) liveliness_lost = Clock::now();
       }});
 
-  const std::string domain = std::to_string(options.domain_id);
-  char* argv[] = {const_cast<char*>(DDS_TEST_PEER), const_cast<char*>(domain.c_str()),
-                  const_cast<char*>(task.c_str()), nullptr};
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, DDS_TEST_PEER, nullptr, nullptr, argv, environ), 0);
+  verge::testing::ChildProcess peer({DDS_TEST_PEER, std::to_string(options.domain_id), task});  // output: ours
   const bool served = WaitUntil([&] { return got_profile.load(); }, 15.0);
   if (!served) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, nullptr, 0);
+    peer.Kill();
     FAIL() << "the peer's profile never arrived";
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const auto killed_at = Clock::now();
-  ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  ::waitpid(pid, nullptr, 0);
+  ASSERT_EQ(::kill(peer.pid(), SIGKILL), 0);
+  peer.Kill();  // reap
 
   EXPECT_TRUE(WaitUntil([&] {
     std::lock_guard lock(mutex);

@@ -81,13 +81,13 @@ first_frame_s: 3.0
 YAML
 timeout 60 "$bin/scheduler" --config "$work/scheduler.yaml" --time-scale $scale --frames 8 --log-level info \
   2>"$work/scheduler.log" || fail "scheduler exited with $?"
-sleep 1  # the last outcome and telemetry reach the recorder
+sleep 1  # the last outcome and telemetry reach the recorder (fixed: their number is not known here)
 # No clock warning so far (replayed frames carry exposure times moved to the present).
 ! grep -q "peer clock offset beyond tolerance" "$work/vergence.log" || fail "clock warning in a synchronised run"
 # A stand-in scheduler whose clock runs 1 s ahead: the component warns.
 "$bin/deploy_peer" --role scheduler --task vergence --period 0.2 --duration 1.2 --clock-offset 1.0 \
   >"$work/skewed_peer.log" 2>&1 || fail "deploy_peer"
-sleep 0.3
+for _ in $(seq 50); do grep -q "peer clock offset beyond tolerance" "$work/vergence.log" && break; sleep 0.1; done
 kill "$comp_pid" "$replay_pid" "$rec_pid" 2>/dev/null || true
 wait "$comp_pid" 2>/dev/null || true
 wait "$rec_pid" 2>/dev/null || true

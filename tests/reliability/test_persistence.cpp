@@ -2,16 +2,13 @@
 // last good checkpoint, and the checkpoint file is never seen torn; a corrupt
 // or truncated Q-table or profiles file is refused (exit 2, a message naming
 // the file) and its bytes are left as they were.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
@@ -21,8 +18,7 @@
 #include "common/error.h"
 #include "learning/qtable_file.h"
 #include "profiles/profile_file.h"
-
-extern char** environ;
+#include "support/child_process.h"
 
 namespace verge {
 namespace {
@@ -52,30 +48,21 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-// Starts `verge args...` with stdout and stderr to `log`; returns its pid.
-pid_t Spawn(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> argv_s = {kVerge};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, kVerge.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  EXPECT_EQ(rc, 0) << "cannot start " << kVerge;
-  return pid;
+// Starts `verge args...` with stdout and stderr to `log`.
+std::unique_ptr<testing::ChildProcess> Spawn(const std::vector<std::string>& args, const std::string& log) {
+  EXPECT_EQ(::access(kVerge.c_str(), X_OK), 0) << "cannot start " << kVerge;
+  std::vector<std::string> argv = {kVerge};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return std::make_unique<testing::ChildProcess>(argv, log);
 }
 
-// Runs `verge args...` to the end; returns its exit status (-signal if killed).
+// Runs `verge args...` to the end (10 minutes at most); returns its exit
+// status (-signal if killed, -SIGKILL when it did not end).
 int RunVerge(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = Spawn(args, log);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  const auto child = Spawn(args, log);
+  const auto status = child->Wait(600.0);
+  if (!status) return -SIGKILL;
+  return WIFEXITED(*status) ? WEXITSTATUS(*status) : -WTERMSIG(*status);
 }
 
 TEST(Persistence, TrainingKilledWithSigkillResumesFromLastCheckpoint) {
@@ -90,14 +77,13 @@ TEST(Persistence, TrainingKilledWithSigkillResumesFromLastCheckpoint) {
   // Three kills at random moments once a checkpoint exists: the file read
   // between them (while the trainer rewrites it) must always load whole.
   for (int round = 0; round < 3; ++round) {
-    const pid_t pid = Spawn(args, dir.path + "/run" + std::to_string(round) + ".log");
+    const auto trainer = Spawn(args, dir.path + "/run" + std::to_string(round) + ".log");
     const auto t0 = std::chrono::steady_clock::now();
     const int64_t kill_after = last_seen + 50 + static_cast<int64_t>(rng() % 50);
     bool exited = false;
     while (!exited) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5 + rng() % 20));
-      int status = 0;
-      if (waitpid(pid, &status, WNOHANG) == pid) {
+      if (!trainer->Running()) {
         exited = true;
         break;
       }
@@ -117,9 +103,7 @@ TEST(Persistence, TrainingKilledWithSigkillResumesFromLastCheckpoint) {
     if (exited) break;  // finished before the kill (a fast machine)
     // Kill at a random point of the next trials, possibly in a write.
     std::this_thread::sleep_for(std::chrono::milliseconds(rng() % 200));
-    kill(pid, SIGKILL);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    trainer->Kill();
     const LearnerState after = LoadLearnerState(q);  // throws (fails) if torn
     EXPECT_EQ(after.trials_done % 50, 0);
     EXPECT_GE(after.trials_done, last_seen);

@@ -263,7 +263,8 @@ int main(int argc, char** argv) {
     }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sample(rss_end);
-    // Late duplicates would arrive now.
+    // Late duplicates would arrive now (a fixed wait: every grant is answered,
+    // so no later outcome of the processes is left to wait for).
     std::this_thread::sleep_for(std::chrono::seconds(2));
 
     // Every process still up?
