@@ -15,6 +15,7 @@
 #include "can/cia402_axis.h"
 #include "can/drive_emulator.h"
 #include "can/memory_bus.h"
+#include "support/ports.h"
 
 namespace {
 
@@ -30,10 +31,12 @@ struct CanRig {
   std::unique_ptr<DriveEmulator> drive;
   std::unique_ptr<Cia402Axis> axis;
 
-  explicit CanRig(bool udp, uint16_t port = 29500) {
+  explicit CanRig(bool udp) {
     cfg = LoadAxisConfig(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
     if (udp) {
       loop = EventLoop::MakeReal();
+      // udp:127.0.0.1:<port> talks to <port + 1>: two consecutive free ports.
+      const uint16_t port = verge::testing::FreeConsecutiveUdpPorts(2);
       master_bus = MakeBus(*loop, "udp:127.0.0.1:" + std::to_string(port));
       drive_bus = MakeBus(*loop, "udp:127.0.0.1:" + std::to_string(port + 1) + ":" + std::to_string(port));
     } else {
@@ -50,7 +53,7 @@ struct CanRig {
 };
 
 void SdoRoundTrip(benchmark::State& state, bool udp, uint16_t index) {
-  CanRig rig(udp, static_cast<uint16_t>(29500 + 10 * index % 7));
+  CanRig rig(udp);
   SdoClient& sdo = rig.axis->sdo();
   double bus_s = 0;
   int64_t n = 0;
@@ -68,7 +71,7 @@ void SdoRoundTrip(benchmark::State& state, bool udp, uint16_t index) {
 }
 
 void SetpointAck(benchmark::State& state, bool udp) {
-  CanRig rig(udp, 29520);
+  CanRig rig(udp);
   double ack_s = 0;
   int64_t n = 0;
   bool up = true;

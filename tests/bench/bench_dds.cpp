@@ -16,13 +16,15 @@
 
 #include "common/clock.h"
 #include "dds/endpoint.h"
+#include "support/test_domain.h"
 
 namespace {
 
 using namespace verge::dds;
 using SteadyClock = std::chrono::steady_clock;
 
-int BenchDomain(int offset) { return 1 + static_cast<int>((::getpid() + offset) % 230); }
+// The test domain of this process (tests/support), and the next ones.
+int BenchDomain(int offset) { return 1 + (verge::testing::TestDomain() - 1 + offset) % 230; }
 
 ParticipantOptions Options(const char* name, int domain) {
   if (!std::getenv("SKIP_DEFAULT_XML_FILE")) setenv("SKIP_DEFAULT_XML_FILE", "1", 1);

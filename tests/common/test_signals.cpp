@@ -14,18 +14,12 @@
 
 #include "common/event_loop.h"
 #include "common/signals.h"
+#include "support/wait.h"
 
 namespace verge {
 namespace {
 
-bool WaitFor(const std::function<bool()>& done, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
-}
+using testing::WaitUntil;
 
 // A thread that takes every signal (as OpenBLAS's workers), while this
 // thread blocks SIGTERM as the old start-up did: the kernel can only give the
@@ -49,7 +43,7 @@ TEST(Signals, SigtermTakenByAnotherThreadReachesTheSignalThread) {
   {
     SignalThread watcher([&](int signo) { heard = signo; });
     ASSERT_EQ(::kill(::getpid(), SIGTERM), 0);
-    EXPECT_TRUE(WaitFor([&] { return heard.load() != 0; }, 5.0));
+    EXPECT_TRUE(WaitUntil([&] { return heard.load() != 0; }, 5.0));
   }
   EXPECT_EQ(heard.load(), SIGTERM);
   EXPECT_TRUE(signals::StopRequested());
