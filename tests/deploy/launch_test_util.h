@@ -170,7 +170,9 @@ inline std::vector<std::string> LinesWith(const std::string& text, const std::st
   return out;
 }
 
-// The value of `key=` in a logfmt line ("" when absent).
+// The value of `key=` in a logfmt line ("" when absent): a bare value, or a
+// double-quoted one (common/log.h quotes an empty value, spaces, '=' and
+// quotes) without its quotes and \ escapes.
 inline std::string Field(const std::string& line, const std::string& key) {
   const std::string tag = key + "=";
   size_t at = line.find(" " + tag);
@@ -181,6 +183,14 @@ inline std::string Field(const std::string& line, const std::string& key) {
     at += 1;
   }
   at += tag.size();
+  if (at < line.size() && line[at] == '"') {
+    std::string value;
+    for (size_t i = at + 1; i < line.size() && line[i] != '"'; ++i) {
+      if (line[i] == '\\' && i + 1 < line.size()) ++i;
+      value += line[i];
+    }
+    return value;
+  }
   const size_t end = line.find(' ', at);
   return line.substr(at, end == std::string::npos ? std::string::npos : end - at);
 }
