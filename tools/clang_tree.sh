@@ -5,17 +5,8 @@
 # -fsanitize=fuzzer-no-link,address,undefined, linked with ASan + UBSan; the
 # fuzz targets add libFuzzer's main. The same tree runs the whole ctest suite
 # under ASan + UBSan (tools/sanitize.sh) and the fuzz targets (tools/fuzz.sh).
-verge_clang_packages=(clang-14 libclang-rt-14-dev)
-verge_clang_missing=()
-for p in "${verge_clang_packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || verge_clang_missing+=("$p")
-done
-if [ ${#verge_clang_missing[@]} -gt 0 ]; then
-  echo "[clang] installing: ${verge_clang_missing[*]}"
-  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${verge_clang_missing[@]}" >/dev/null
-fi
+source tools/lib/apt_install.sh
+verge_apt_install_missing clang clang-14 libclang-rt-14-dev
 CC_=${CC:-$(command -v clang-14 || command -v clang || true)}
 CXX_=${CXX:-$(command -v clang++-14 || command -v clang++ || true)}
 [ -n "$CXX_" ] && [ -x "$CXX_" ] || { echo "[clang] clang++ not found (Debian: clang-14 libclang-rt-14-dev)" >&2; exit 2; }

@@ -24,16 +24,8 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools libcycloneddsidl0
 )
 
-missing=()
-for p in "${PACKAGES[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "[setup] installing: ${missing[*]}"
-  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+source tools/lib/apt_install.sh
+verge_apt_install_missing setup "${PACKAGES[@]}"
 
 # Real photographs for textures (OpenCV's example data; never committed).
 tools/fetch_textures.sh "$BUILD_DIR/data/textures"
