@@ -34,6 +34,8 @@ while [ $# -gt 0 ]; do
     --discovery-server) [ $# -ge 2 ] || usage; server="$2"; shift 2 ;;
     --initial-peers) [ $# -ge 2 ] || usage; peers="$2"; shift 2 ;;
     --address) [ $# -ge 2 ] || usage; self="$2"; shift 2 ;;
+    # Alike the option loop of deploy/security/make_certs.sh on purpose: POSIX sh's
+    # idiom, each script with options of its own.
     -h|--help) usage ;;
     -*) echo "$0: unknown option $1" >&2; usage ;;
     *) break ;;

@@ -37,6 +37,8 @@ while [ $# -gt 0 ]; do
     --site) [ $# -ge 2 ] || usage; site="$2"; shift 2 ;;
     --rogue) rogue=1; shift ;;
     --days) [ $# -ge 2 ] || usage; days="$2"; shift 2 ;;
+    # Alike the option loop of deploy/launch/make_qos_dir.sh on purpose: POSIX sh's
+    # idiom, each script with options of its own.
     -h|--help) usage ;;
     -*) echo "$0: unknown option $1" >&2; usage ;;
     *) break ;;
@@ -67,23 +69,29 @@ T_TELEMETRY=verge/vergence_telemetry
 not_before=$(date -u -d '-1 day' +%Y-%m-%dT%H:%M:%S)
 not_after=$(date -u -d "+$days days" +%Y-%m-%dT%H:%M:%S)
 
+# new_key_and_cnf KEY CNF SUBJECT EXTENSIONS: a new ECDSA P-256 key in KEY and
+# in CNF the openssl req config of subject SUBJECT and the section EXTENSIONS.
+new_key_and_cnf() {
+  openssl ecparam -name prime256v1 -genkey -noout -out "$1" 2>/dev/null
+  cat > "$2" <<CNF
+[req]
+distinguished_name = dn
+prompt = no
+[dn]
+$3
+$4
+CNF
+}
+
 # make_ca DIR SUBJECT: an ECDSA P-256 CA that signs certificates and documents
 # (keyUsage digitalSignature as well as keyCertSign, or Fast DDS refuses the
 # permissions signatures).
 make_ca() {
   mkdir -p "$1"
-  openssl ecparam -name prime256v1 -genkey -noout -out "$1/ca.key" 2>/dev/null
-  cat > "$1/ca.cnf" <<CNF
-[req]
-distinguished_name = dn
-prompt = no
-[dn]
-$2
-[v3_ca]
+  new_key_and_cnf "$1/ca.key" "$1/ca.cnf" "$2" "[v3_ca]
 basicConstraints = critical, CA:TRUE
 keyUsage = critical, keyCertSign, cRLSign, digitalSignature
-subjectKeyIdentifier = hash
-CNF
+subjectKeyIdentifier = hash"
   openssl req -new -x509 -sha256 -key "$1/ca.key" -out "$1/ca.pem" -days "$days" \
     -config "$1/ca.cnf" -extensions v3_ca 2>/dev/null
 }
@@ -157,18 +165,10 @@ make_identity() {
   esac
   dir="$out/$name"
   mkdir -p "$dir"
-  openssl ecparam -name prime256v1 -genkey -noout -out "$dir/key.pem" 2>/dev/null
-  cat > "$dir/cert.cnf" <<CNF
-[req]
-distinguished_name = dn
-prompt = no
-[dn]
-O = verge$ou
-CN = $name
-[v3_id]
+  new_key_and_cnf "$dir/key.pem" "$dir/cert.cnf" "O = verge$ou
+CN = $name" "[v3_id]
 basicConstraints = CA:FALSE
-keyUsage = critical, digitalSignature, keyAgreement
-CNF
+keyUsage = critical, digitalSignature, keyAgreement"
   openssl req -new -sha256 -key "$dir/key.pem" -out "$dir/cert.csr" -config "$dir/cert.cnf" 2>/dev/null
   openssl x509 -req -sha256 -in "$dir/cert.csr" -CA "$ca/ca.pem" -CAkey "$ca/ca.key" -CAcreateserial \
     -out "$dir/cert.pem" -days "$days" -extfile "$dir/cert.cnf" -extensions v3_id 2>/dev/null
