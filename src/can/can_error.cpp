@@ -4,6 +4,7 @@
 #include <linux/can/error.h>
 
 #include <cstdio>
+#include <initializer_list>
 
 namespace verge::can {
 
@@ -23,16 +24,29 @@ const char* ToString(BusState s) {
 namespace {
 void Add(std::string& s, const std::string& part) { s += (s.empty() ? "" : "; ") + part; }
 
-std::string ProtocolType(uint8_t t) {
+struct BitName {
+  uint32_t bit;
+  const char* name;
+};
+
+// The names of the bits of `v` that are set, in the table's order.
+std::string BitNames(uint32_t v, std::initializer_list<BitName> table) {
   std::string s;
-  if (t & CAN_ERR_PROT_BIT) Add(s, "bit error");
-  if (t & CAN_ERR_PROT_FORM) Add(s, "form error");
-  if (t & CAN_ERR_PROT_STUFF) Add(s, "stuff error");
-  if (t & CAN_ERR_PROT_BIT0) Add(s, "dominant bit error");
-  if (t & CAN_ERR_PROT_BIT1) Add(s, "recessive bit error");
-  if (t & CAN_ERR_PROT_OVERLOAD) Add(s, "overload");
-  if (t & CAN_ERR_PROT_ACTIVE) Add(s, "active error announcement");
-  if (t & CAN_ERR_PROT_TX) Add(s, "during transmission");
+  for (const BitName& b : table) {
+    if (v & b.bit) Add(s, b.name);
+  }
+  return s;
+}
+
+std::string ProtocolType(uint8_t t) {
+  const std::string s = BitNames(t, {{CAN_ERR_PROT_BIT, "bit error"},
+                                     {CAN_ERR_PROT_FORM, "form error"},
+                                     {CAN_ERR_PROT_STUFF, "stuff error"},
+                                     {CAN_ERR_PROT_BIT0, "dominant bit error"},
+                                     {CAN_ERR_PROT_BIT1, "recessive bit error"},
+                                     {CAN_ERR_PROT_OVERLOAD, "overload"},
+                                     {CAN_ERR_PROT_ACTIVE, "active error announcement"},
+                                     {CAN_ERR_PROT_TX, "during transmission"}});
   return s.empty() ? "unspecified" : s;
 }
 }  // namespace
@@ -49,15 +63,14 @@ ErrorFrameInfo DecodeErrorFrame(const CanFrame& f) {
   if (cls & CAN_ERR_TX_TIMEOUT) Add(s, "tx timeout");
   if (cls & CAN_ERR_LOSTARB) Add(s, "lost arbitration at bit " + std::to_string(d[0]));
   if (cls & CAN_ERR_CRTL) {
-    std::string c;
     const uint8_t b = d[1];
-    if (b & CAN_ERR_CRTL_RX_OVERFLOW) Add(c, "rx overflow");
-    if (b & CAN_ERR_CRTL_TX_OVERFLOW) Add(c, "tx overflow");
-    if (b & CAN_ERR_CRTL_RX_WARNING) Add(c, "rx error-warning");
-    if (b & CAN_ERR_CRTL_TX_WARNING) Add(c, "tx error-warning");
-    if (b & CAN_ERR_CRTL_RX_PASSIVE) Add(c, "rx error-passive");
-    if (b & CAN_ERR_CRTL_TX_PASSIVE) Add(c, "tx error-passive");
-    if (b & CAN_ERR_CRTL_ACTIVE) Add(c, "back to error-active");
+    const std::string c = BitNames(b, {{CAN_ERR_CRTL_RX_OVERFLOW, "rx overflow"},
+                                       {CAN_ERR_CRTL_TX_OVERFLOW, "tx overflow"},
+                                       {CAN_ERR_CRTL_RX_WARNING, "rx error-warning"},
+                                       {CAN_ERR_CRTL_TX_WARNING, "tx error-warning"},
+                                       {CAN_ERR_CRTL_RX_PASSIVE, "rx error-passive"},
+                                       {CAN_ERR_CRTL_TX_PASSIVE, "tx error-passive"},
+                                       {CAN_ERR_CRTL_ACTIVE, "back to error-active"}});
     if (b & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE)) {
       info.state = BusState::kErrorPassive;
     } else if (b & (CAN_ERR_CRTL_RX_WARNING | CAN_ERR_CRTL_TX_WARNING)) {

@@ -84,6 +84,22 @@ class Message {
 
 int Index(const std::string& ifname) { return static_cast<int>(::if_nametoindex(ifname.c_str())); }
 
+// An RTM_NEWLINK on the CAN interface ifname whose IFLA_INFO_DATA holds the
+// attributes put_data puts; "" or the error, named by what.
+template <class PutData>
+std::string ChangeCanLink(const std::string& ifname, const std::string& what, PutData put_data) {
+  const int idx = Index(ifname);
+  if (!idx) return ifname + ": no such interface";
+  Message m(RTM_NEWLINK, 0, idx);
+  const size_t info = m.Begin(IFLA_LINKINFO);
+  m.Put(IFLA_INFO_KIND, "can", 3);
+  const size_t data = m.Begin(IFLA_INFO_DATA);
+  put_data(m);
+  m.End(data);
+  m.End(info);
+  return m.Transact(what);
+}
+
 }  // namespace
 
 std::string AddVcan(const std::string& ifname) {
@@ -103,33 +119,19 @@ std::string SetLinkUp(const std::string& ifname, bool up) {
 }
 
 std::string SetCanBitrate(const std::string& ifname, uint32_t bitrate, uint32_t restart_ms) {
-  const int idx = Index(ifname);
-  if (!idx) return ifname + ": no such interface";
-  Message m(RTM_NEWLINK, 0, idx);
-  const size_t info = m.Begin(IFLA_LINKINFO);
-  m.Put(IFLA_INFO_KIND, "can", 3);
-  const size_t data = m.Begin(IFLA_INFO_DATA);
-  can_bittiming bt{};
-  bt.bitrate = bitrate;
-  m.Put(IFLA_CAN_BITTIMING, &bt, sizeof bt);
-  m.Put(IFLA_CAN_RESTART_MS, &restart_ms, sizeof restart_ms);
-  m.End(data);
-  m.End(info);
-  return m.Transact("set " + ifname + " bitrate " + std::to_string(bitrate));
+  return ChangeCanLink(ifname, "set " + ifname + " bitrate " + std::to_string(bitrate), [&](Message& m) {
+    can_bittiming bt{};
+    bt.bitrate = bitrate;
+    m.Put(IFLA_CAN_BITTIMING, &bt, sizeof bt);
+    m.Put(IFLA_CAN_RESTART_MS, &restart_ms, sizeof restart_ms);
+  });
 }
 
 std::string RestartCan(const std::string& ifname) {
-  const int idx = Index(ifname);
-  if (!idx) return ifname + ": no such interface";
-  Message m(RTM_NEWLINK, 0, idx);
-  const size_t info = m.Begin(IFLA_LINKINFO);
-  m.Put(IFLA_INFO_KIND, "can", 3);
-  const size_t data = m.Begin(IFLA_INFO_DATA);
-  const uint32_t one = 1;
-  m.Put(IFLA_CAN_RESTART, &one, sizeof one);
-  m.End(data);
-  m.End(info);
-  return m.Transact("restart " + ifname);
+  return ChangeCanLink(ifname, "restart " + ifname, [](Message& m) {
+    const uint32_t one = 1;
+    m.Put(IFLA_CAN_RESTART, &one, sizeof one);
+  });
 }
 
 }  // namespace verge::can::netlink

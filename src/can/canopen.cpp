@@ -4,6 +4,8 @@
 
 namespace verge::can::co {
 
+// Alike the ToString switches of src/can/cia402.cpp on purpose: one case per enumerator of
+// another enum, so that the compiler names any left out.
 const char* ToString(NmtState s) {
   switch (s) {
     case NmtState::kBootUp: return "boot-up";

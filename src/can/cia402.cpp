@@ -2,6 +2,8 @@
 
 namespace verge::can::cia402 {
 
+// Alike the ToString switches of src/can/canopen.cpp on purpose: one case per enumerator of
+// another enum, so that the compiler names any left out.
 const char* ToString(State s) {
   switch (s) {
     case State::kNotReadyToSwitchOn: return "not-ready-to-switch-on";

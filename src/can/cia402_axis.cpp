@@ -203,13 +203,19 @@ bool Cia402Axis::SendRpdo() {
   return master_.Send(f);
 }
 
-void Cia402Axis::OnTpdo1(const CanFrame& f) {
-  if (f.dlc < 6) {
+bool Cia402Axis::CountTpdo(const CanFrame& f, const char* name, uint8_t dlc) {
+  if (f.dlc < dlc) {
     ++counters_.malformed_pdo;
-    log::Get("axis")->log(co::WarnWorthy(counters_.malformed_pdo) ? spdlog::level::warn : spdlog::level::debug, "{}: TPDO1 with DLC {} (expected 6) ignored", NodeName(config_), f.dlc);
-    return;
+    log::Get("axis")->log(co::WarnWorthy(counters_.malformed_pdo) ? spdlog::level::warn : spdlog::level::debug,
+                          "{}: {} with DLC {} (expected {}) ignored", NodeName(config_), name, f.dlc, dlc);
+    return false;
   }
   ++counters_.tpdo;
+  return true;
+}
+
+void Cia402Axis::OnTpdo1(const CanFrame& f) {
+  if (!CountTpdo(f, "TPDO1", 6)) return;
   statusword_ = GetU16(f.data.data());
   position_counts_ = static_cast<int32_t>(GetU32(f.data.data() + 2));
   status_seen_ = true;
@@ -241,12 +247,7 @@ void Cia402Axis::OnTpdo1(const CanFrame& f) {
 }
 
 void Cia402Axis::OnTpdo2(const CanFrame& f) {
-  if (f.dlc < 8) {
-    ++counters_.malformed_pdo;
-    log::Get("axis")->log(co::WarnWorthy(counters_.malformed_pdo) ? spdlog::level::warn : spdlog::level::debug, "{}: TPDO2 with DLC {} (expected 8) ignored", NodeName(config_), f.dlc);
-    return;
-  }
-  ++counters_.tpdo;
+  if (!CountTpdo(f, "TPDO2", 8)) return;
   position_counts_ = static_cast<int32_t>(GetU32(f.data.data()));
   velocity_counts_ = static_cast<int32_t>(GetU32(f.data.data() + 4));
 }

@@ -76,6 +76,9 @@ class Cia402Axis final : public HeadAxis {
   AxisResult CheckUsable() const;
   void OnTpdo1(const CanFrame& f);
   void OnTpdo2(const CanFrame& f);
+  // Counts TPDO `name` as received when it has `dlc` bytes at least; as
+  // malformed (logged, returns false) when shorter.
+  bool CountTpdo(const CanFrame& f, const char* name, uint8_t dlc);
   void SetFault(uint16_t code, std::string message);
   void WatchHeartbeat(double timeout_s);
 

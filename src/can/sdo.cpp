@@ -21,6 +21,28 @@ std::string Obj(uint16_t index, uint8_t sub) {
   std::snprintf(b, sizeof b, "0x%04X:%u", index, sub);
   return b;
 }
+
+// Sends the 8 data bytes `b` on COB-ID `cob_id`.
+void SendSdoFrame(const SendFn& send, uint32_t cob_id, const uint8_t (&b)[8]) {
+  CanFrame f;
+  f.id = cob_id;
+  f.dlc = 8;
+  std::copy(b, b + 8, f.data.begin());
+  send(f);
+}
+
+// (Re)arms `timer` to call `on_timeout` in `timeout_s`, with `timer` reset to
+// 0 first, unless the owner of `alive` is gone by then.
+void ArmTransferTimer(EventLoop& loop, EventLoop::TimerId& timer, double timeout_s, const std::shared_ptr<bool>& alive,
+                      std::function<void()> on_timeout) {
+  if (timer) loop.Cancel(timer);
+  std::weak_ptr<bool> weak = alive;
+  timer = loop.CallAfter(timeout_s, [&timer, weak, on_timeout = std::move(on_timeout)] {
+    if (weak.expired()) return;
+    timer = 0;
+    on_timeout();
+  });
+}
 }  // namespace
 
 uint32_t SdoResult::AsU32() const {
@@ -86,20 +108,10 @@ SdoResult SdoClient::Write(uint16_t index, uint8_t sub, std::vector<uint8_t> dat
   return RunBlocking(false, index, sub, std::move(data));
 }
 
-void SdoClient::SendFrame(const uint8_t (&b)[8]) {
-  CanFrame f;
-  f.id = kSdoRx + node_id_;
-  f.dlc = 8;
-  std::copy(b, b + 8, f.data.begin());
-  send_(f);
-}
+void SdoClient::SendFrame(const uint8_t (&b)[8]) { SendSdoFrame(send_, kSdoRx + node_id_, b); }
 
 void SdoClient::ArmTimer() {
-  if (timer_) loop_.Cancel(timer_);
-  std::weak_ptr<bool> alive = alive_;
-  timer_ = loop_.CallAfter(timeout_s_, [this, alive] {
-    if (alive.expired()) return;
-    timer_ = 0;
+  ArmTransferTimer(loop_, timer_, timeout_s_, alive_, [this] {
     ++counters_.timeouts;
     Abort(kAbortTimeout, "SDO timeout after " + std::to_string(timeout_s_) + " s");
   });
@@ -305,13 +317,7 @@ void SdoServer::Reset() {
   }
 }
 
-void SdoServer::Send(const uint8_t (&b)[8]) {
-  CanFrame f;
-  f.id = kSdoTx + node_id_;
-  f.dlc = 8;
-  std::copy(b, b + 8, f.data.begin());
-  send_(f);
-}
+void SdoServer::Send(const uint8_t (&b)[8]) { SendSdoFrame(send_, kSdoTx + node_id_, b); }
 
 void SdoServer::Abort(uint16_t index, uint8_t sub, uint32_t code) {
   uint8_t b[8] = {static_cast<uint8_t>(kCsAbort << 5)};
@@ -324,11 +330,7 @@ void SdoServer::Abort(uint16_t index, uint8_t sub, uint32_t code) {
 }
 
 void SdoServer::ArmTimer() {
-  if (timer_) loop_.Cancel(timer_);
-  std::weak_ptr<bool> alive = alive_;
-  timer_ = loop_.CallAfter(timeout_s_, [this, alive] {
-    if (alive.expired()) return;
-    timer_ = 0;
+  ArmTransferTimer(loop_, timer_, timeout_s_, alive_, [this] {
     if (mode_ == Mode::kIdle) return;
     ++counters_.timeouts;
     log::Get("sdo")->warn("node {}: SDO server transfer of {} timed out", node_id_, Obj(index_, sub_));
@@ -415,18 +417,25 @@ void SdoServer::OnInitiateDownload(const uint8_t* d) {
   Send(b);
 }
 
-void SdoServer::OnDownloadSegment(const uint8_t* d) {
-  if (mode_ != Mode::kDownload) {
+bool SdoServer::SegmentInTurn(const uint8_t* d, Mode mode) {
+  if (mode_ != mode) {
     ++counters_.malformed;
     Abort(index_, sub_, kAbortCommand);
-    return;
+    return false;
   }
   if (((d[0] >> 4) & 1) != toggle_) {
     ++counters_.malformed;
-    log::Get("sdo")->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO download of {}: toggle bit not alternated", node_id_, Obj(index_, sub_));
+    log::Get("sdo")->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug,
+                         "node {}: SDO {} of {}: toggle bit not alternated", node_id_,
+                         mode == Mode::kUpload ? "upload" : "download", Obj(index_, sub_));
     Abort(index_, sub_, kAbortToggle);
-    return;
+    return false;
   }
+  return true;
+}
+
+void SdoServer::OnDownloadSegment(const uint8_t* d) {
+  if (!SegmentInTurn(d, Mode::kDownload)) return;
   const size_t n = 7 - ((d[0] >> 1) & 0x7);
   buffer_.insert(buffer_.end(), d + 1, d + 1 + n);
   if (buffer_.size() > 255) {
@@ -488,17 +497,7 @@ void SdoServer::OnInitiateUpload(const uint8_t* d) {
 }
 
 void SdoServer::OnUploadSegment(const uint8_t* d) {
-  if (mode_ != Mode::kUpload) {
-    ++counters_.malformed;
-    Abort(index_, sub_, kAbortCommand);
-    return;
-  }
-  if (((d[0] >> 4) & 1) != toggle_) {
-    ++counters_.malformed;
-    log::Get("sdo")->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug, "node {}: SDO upload of {}: toggle bit not alternated", node_id_, Obj(index_, sub_));
-    Abort(index_, sub_, kAbortToggle);
-    return;
-  }
+  if (!SegmentInTurn(d, Mode::kUpload)) return;
   const size_t n = std::min<size_t>(7, buffer_.size() - offset_);
   const bool last = offset_ + n >= buffer_.size();
   uint8_t b[8] = {static_cast<uint8_t>(kScsUploadSegment << 5 | toggle_ << 4 | (7 - n) << 1 | (last ? 1 : 0))};

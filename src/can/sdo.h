@@ -129,13 +129,17 @@ class SdoServer {
   void OnDownloadSegment(const uint8_t* d);
   void OnInitiateUpload(const uint8_t* d);
   void OnUploadSegment(const uint8_t* d);
+  enum class Mode { kIdle, kDownload, kUpload };
+  // Whether segment `d` belongs to the transfer under way, a `mode` one, with
+  // the toggle bit alternated; if not, counts it malformed and aborts.
+  bool SegmentInTurn(const uint8_t* d, Mode mode);
 
   EventLoop& loop_;
   SendFn send_;
   uint8_t node_id_;
   ObjectDictionary& od_;
   double timeout_s_;
-  enum class Mode { kIdle, kDownload, kUpload } mode_ = Mode::kIdle;
+  Mode mode_ = Mode::kIdle;
   uint16_t index_ = 0;
   uint8_t sub_ = 0;
   uint8_t toggle_ = 0;
