@@ -267,6 +267,8 @@ AnytimeTaskProcess::AnytimeTaskProcess(AnytimeTaskOptions options) : impl_(std::
 }
 
 AnytimeTaskProcess::~AnytimeTaskProcess() {
+  // Alike ~SchedulerProcess on purpose: each resets its own endpoints, readers
+  // and writers before their participant.
   impl_->grants.reset();
   impl_->outcomes.reset();
   impl_->requests.reset();

@@ -58,6 +58,8 @@ struct AnytimeTaskSummary {
   int64_t cycles_executed = 0;
 };
 
+// Alike SchedulerProcess (components/scheduler) on purpose: the two processes
+// share the shape Run / thread-safe Stop / pimpl, not their code.
 class AnytimeTaskProcess {
  public:
   explicit AnytimeTaskProcess(AnytimeTaskOptions options);

@@ -4,7 +4,6 @@
 //   anytime_task [--config deploy/config/anytime_concave.yaml] [--task NAME] [--domain N]
 #include <CLI/CLI.hpp>
 
-#include <atomic>
 #include <iostream>
 #include <optional>
 
@@ -17,18 +16,16 @@
 
 int main(int argc, char** argv) {
   using namespace verge;
-  std::atomic<sched::AnytimeTaskProcess*> process_ptr{nullptr};
   signals::Install();  // before any thread: see common/signals.h
-  SignalThread signal_thread([&](int signo) {
-    if (signo == SIGUSR1) return;
-    if (auto* p = process_ptr.load()) p->Stop();
-  });
+  StopOnSignal<sched::AnytimeTaskProcess> stop_on_signal;
 
   CLI::App app{"anytime_task: a synthetic anytime task (profile from YAML) served by the scheduler over DDS"};
   std::string config, task;
   verge::dds::ProcessFlags flags;
   double duration = 0.0;
   uint64_t seed = 0;
+  // Alike the flags of components/scheduler/main.cpp on purpose: the shared ones are
+  // AddProcessFlags', the rest each process's own.
   app.add_option("--config", config, "task YAML (deploy/config/anytime_*.yaml); default: a concave profile, K = 10");
   app.add_option("--task", task, "task name (overrides the config's `task`)");
   verge::dds::AddProcessFlags(
@@ -49,16 +46,8 @@ int main(int argc, char** argv) {
     options.time_scale = verge::dds::CheckTimeScale(flags.time_scale.value_or(1.0), "--time-scale");
     options.duration_s = duration;
     if (seed) options.seed = seed;
-    if (flags.clock_skew_tolerance) {
-      options.clock_skew_tolerance_s =
-          verge::dds::CheckClockSkewTolerance(*flags.clock_skew_tolerance, "--clock-skew-tolerance");
-    }
-    options.dds = verge::dds::ResolveDds(options.dds, flags.dds);
+    verge::dds::ApplySkewAndDdsFlags(options, flags);
     sched::AnytimeTaskProcess process(std::move(options));
-    process_ptr = &process;
-    if (signals::StopRequested()) return kExitOk;
-    process.Run();
-    process_ptr = nullptr;
-    return kExitOk;
+    return stop_on_signal.Run(process);
   });
 }

@@ -47,12 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--qos-profile", qos_profile,
                  "QoS profile of every process (default: $VERGE_QOS_PROFILE, else the launch file's qos.profile)");
   verge::AddLogLevelFlag(app, log_level);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? verge::kExitOk : verge::kExitBadInput;
-  }
-  try {
+  return verge::RunMain("verge_launch", app, argc, argv, [&] {
     verge::log::Init("launch", log_level);
     verge::launch::LoadContext context;
     context.bin_dir = ExecutableDir(argv[0]);
@@ -81,11 +76,5 @@ int main(int argc, char** argv) {
     options.color = ::isatty(1) && ::isatty(2);
     verge::launch::Supervisor supervisor(std::move(config), options);
     return supervisor.Run();
-  } catch (const verge::InputError& e) {
-    std::cerr << "verge_launch: error: " << e.what() << "\n";
-    return verge::kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "verge_launch: failed: " << e.what() << "\n";
-    return verge::kExitFailure;
-  }
+  }, verge::kToolErrorWords);
 }

@@ -18,18 +18,16 @@
 
 int main(int argc, char** argv) {
   using namespace verge;
-  std::atomic<sched::SchedulerProcess*> process_ptr{nullptr};
   signals::Install();  // before any thread: see common/signals.h
-  SignalThread signal_thread([&](int signo) {
-    if (signo == SIGUSR1) return;
-    if (auto* p = process_ptr.load()) p->Stop();
-  });
+  StopOnSignal<sched::SchedulerProcess> stop_on_signal;
 
   CLI::App app{"scheduler: allocates perception-action cycles among competing anytime tasks over DDS"};
   std::string config, csv, policy;
   int frames = -1;
   verge::dds::ProcessFlags flags;
   double duration = -1;
+  // Alike the flags of components/anytime_task/main.cpp on purpose: the shared ones are
+  // AddProcessFlags', the rest each process's own.
   app.add_option("--config", config, "scheduler YAML (default: built-in defaults; see deploy/config/scheduler.yaml)");
   verge::dds::AddProcessFlags(
       app, flags,
@@ -55,16 +53,8 @@ int main(int argc, char** argv) {
       options.scheduler.policy = policy;
     }
     if (!csv.empty()) options.csv_path = csv;
-    if (flags.clock_skew_tolerance) {
-      options.clock_skew_tolerance_s =
-          verge::dds::CheckClockSkewTolerance(*flags.clock_skew_tolerance, "--clock-skew-tolerance");
-    }
-    options.dds = verge::dds::ResolveDds(options.dds, flags.dds);
+    verge::dds::ApplySkewAndDdsFlags(options, flags);
     sched::SchedulerProcess process(std::move(options));
-    process_ptr = &process;
-    if (signals::StopRequested()) return kExitOk;
-    process.Run();
-    process_ptr = nullptr;
-    return kExitOk;
+    return stop_on_signal.Run(process);
   });
 }

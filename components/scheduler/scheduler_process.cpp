@@ -477,6 +477,8 @@ struct SchedulerProcess::Impl {
                 },
             .on_liveliness = liveliness,
             .on_rejected = on_rejected});
+    // Alike the outcomes reader below on purpose: one reader per topic, each
+    // with its own stamp field and handler.
     requests = std::make_unique<dds::Reader<dds::msg::CycleRequest>>(
         *participant, dds::Reader<dds::msg::CycleRequest>::Options{
                           .on_sample =
@@ -517,6 +519,7 @@ SchedulerProcess::SchedulerProcess(SchedulerProcessOptions options) : impl_(std:
 
 SchedulerProcess::~SchedulerProcess() {
   // Endpoints first (their callbacks post to the loop), then the rest.
+  // Alike ~AnytimeTaskProcess on purpose: other endpoints, in an order of their own.
   impl_->outcomes.reset();
   impl_->requests.reset();
   impl_->profiles.reset();

@@ -96,6 +96,8 @@ struct SchedulerRunSummary {
   std::vector<std::string> calibration_flagged;
 };
 
+// Alike AnytimeTaskProcess (components/anytime_task) on purpose: the two
+// processes share the shape Run / thread-safe Stop / pimpl, not their code.
 class SchedulerProcess {
  public:
   // Throws InputError on bad options, std::runtime_error when DDS fails.

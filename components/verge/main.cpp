@@ -16,16 +16,6 @@ int main(int argc, char** argv) {
   verge::AddLogLevelFlag(app, log_level);
   app.parse_complete_callback([&] { verge::log::Init("verge", log_level); });
   verge::cli::RegisterAll(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? verge::kExitOk : verge::kExitBadInput;
-  } catch (const verge::InputError& e) {
-    std::cerr << "verge: error: " << e.what() << "\n";
-    return verge::kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "verge: failed: " << e.what() << "\n";
-    return verge::kExitFailure;
-  }
-  return verge::kExitOk;
+  // The subcommand runs in app.parse (its callback), inside RunMain's catch.
+  return verge::RunMain("verge", app, argc, argv, [] { return verge::kExitOk; }, verge::kToolErrorWords);
 }

@@ -6,8 +6,8 @@
 //   verge::dds::ProcessFlags flags;
 //   verge::dds::AddProcessFlags(app, flags, {.time_scale_help = "..."});
 //   ...
-//   c.dds = verge::dds::ResolveDds(c.dds, flags.dds);
 //   if (flags.time_scale) c.time_scale = verge::dds::CheckTimeScale(*flags.time_scale, "--time-scale");
+//   verge::dds::ApplySkewAndDdsFlags(c, flags);   // or c.dds = verge::dds::ResolveDds(c.dds, flags.dds);
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -57,6 +57,18 @@ inline void AddProcessFlags(CLI::App& app, ProcessFlags& flags, const ProcessFla
 inline double CheckTimeScale(double time_scale, const std::string& where) {
   if (!(time_scale > 0 && time_scale <= 1000)) throw InputError(where, "must be in (0, 1000]");
   return time_scale;
+}
+
+// Over the configuration's values in `options`: --clock-skew-tolerance when
+// given (checked) into options.clock_skew_tolerance_s, and --domain /
+// --qos-profile by ResolveDds into options.dds. (--time-scale's default and
+// range differ by process: each applies its own.)
+template <class Options>
+void ApplySkewAndDdsFlags(Options& options, const ProcessFlags& flags) {
+  if (flags.clock_skew_tolerance) {
+    options.clock_skew_tolerance_s = CheckClockSkewTolerance(*flags.clock_skew_tolerance, "--clock-skew-tolerance");
+  }
+  options.dds = ResolveDds(options.dds, flags.dds);
 }
 
 }  // namespace verge::dds
