@@ -37,6 +37,7 @@ msg::PerformanceProfile ToMsg(const PerformanceProfile& profile) {
                        fmt::format("{} bins, more than {}", b.accuracy_hist.size(), msg::kMaxHistBins));
     }
     msg::BudgetStats m;
+    // Field by field, alike FromMsg's copy below on purpose: one line per IDL field.
     m.k(static_cast<uint16_t>(b.k));
     m.success_rate(b.success_rate);
     m.success_ci_low(b.success_ci_low);
@@ -67,6 +68,7 @@ PerformanceProfile FromMsg(const msg::PerformanceProfile& in) {
   out.budgets.reserve(in.budgets().size());
   for (const auto& m : in.budgets()) {
     BudgetStats b;
+    // Field by field, alike ToMsg's copy above on purpose: one line per IDL field.
     b.k = m.k();
     b.success_rate = m.success_rate();
     b.success_ci_low = m.success_ci_low();

@@ -153,6 +153,30 @@ fdds::TypeSupport MakeTypeSupport() {
   return fdds::TypeSupport(new SafeType<typename TopicTraits<T>::PubSubType>());
 }
 
+// The number of matched peers of a writer or reader, which Fast DDS's
+// listener thread sets and other threads read or wait for.
+class MatchedCount {
+ public:
+  int get() const { return count_.load(); }
+  void Set(int count) {
+    {
+      std::lock_guard lock(mutex_);
+      count_ = count;
+    }
+    cv_.notify_all();
+  }
+  // Waits until the count is `count` at least; false on timeout.
+  bool WaitFor(int count, double timeout_s) {
+    std::unique_lock lock(mutex_);
+    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return count_.load() >= count; });
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::atomic<int> count_{0};
+};
+
 }  // namespace detail
 
 // How many payloads of `T` this process could not decode (all readers).
@@ -175,6 +199,8 @@ class Writer : private fdds::DataWriterListener {
     std::function<void(const MatchEvent&)> on_matched{};
   };
 
+  // Alike Reader's constructor and destructor on purpose: Fast DDS creates and
+  // deletes writers and readers by calls of their own (publisher, subscriber).
   explicit Writer(Participant& participant, Options options = {})
       : core_(participant.core()), options_(std::move(options)) {
     topic_ = core_->GetTopic(options_.topic, detail::MakeTypeSupport<T>());
@@ -241,13 +267,9 @@ class Writer : private fdds::DataWriterListener {
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   }
 
-  int matched_readers() const { return matched_.load(); }
+  int matched_readers() const { return matched_.get(); }
   // Waits until at least `count` readers matched; false on timeout.
-  bool WaitForReaders(int count, double timeout_s) {
-    std::unique_lock lock(mutex_);
-    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                        [&] { return matched_.load() >= count; });
-  }
+  bool WaitForReaders(int count, double timeout_s) { return matched_.WaitFor(count, timeout_s); }
   // Waits until every matched reliable reader acknowledged all samples.
   bool WaitForAcknowledgments(double timeout_s) {
     auto sec = static_cast<int32_t>(timeout_s);
@@ -261,11 +283,7 @@ class Writer : private fdds::DataWriterListener {
 
  private:
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) override {
-    {
-      std::lock_guard lock(mutex_);
-      matched_ = status.current_count;
-    }
-    cv_.notify_all();
+    matched_.Set(status.current_count);
     if (options_.on_matched) {
       options_.on_matched({detail::HandleToString(status.last_subscription_handle),
                            detail::ParticipantOfHandle(status.last_subscription_handle),
@@ -277,9 +295,7 @@ class Writer : private fdds::DataWriterListener {
   Options options_;
   fdds::Topic* topic_ = nullptr;
   fdds::DataWriter* writer_ = nullptr;
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::atomic<int> matched_{0};
+  detail::MatchedCount matched_;
   std::atomic<uint64_t> written_{0};
   std::atomic<uint64_t> failed_{0};
   std::mutex scratch_mutex_;
@@ -301,6 +317,7 @@ class Reader : private fdds::DataReaderListener {
     std::string profile = std::string(TopicTraits<T>::kRole) + ".reader";
   };
 
+  // Alike Writer's constructor and destructor on purpose (see there).
   explicit Reader(Participant& participant, Options options = {})
       : core_(participant.core()), options_(std::move(options)) {
     if (!options_.validate) {
@@ -325,12 +342,8 @@ class Reader : private fdds::DataReaderListener {
     std::lock_guard lock(stats_mutex_);
     return stats_;
   }
-  int matched_writers() const { return matched_.load(); }
-  bool WaitForWriters(int count, double timeout_s) {
-    std::unique_lock lock(mutex_);
-    return cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
-                        [&] { return matched_.load() >= count; });
-  }
+  int matched_writers() const { return matched_.get(); }
+  bool WaitForWriters(int count, double timeout_s) { return matched_.WaitFor(count, timeout_s); }
   fdds::DataReader* raw() { return reader_; }
 
  private:
@@ -440,11 +453,7 @@ class Reader : private fdds::DataReaderListener {
   }
 
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& status) override {
-    {
-      std::lock_guard lock(mutex_);
-      matched_ = status.current_count;
-    }
-    cv_.notify_all();
+    matched_.Set(status.current_count);
     std::lock_guard callback_lock(callback_mutex_);
     const std::string writer = detail::HandleToString(status.last_publication_handle);
     if (options_.on_matched) {
@@ -477,9 +486,7 @@ class Reader : private fdds::DataReaderListener {
   Options options_;
   fdds::Topic* topic_ = nullptr;
   fdds::DataReader* reader_ = nullptr;
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::atomic<int> matched_{0};
+  detail::MatchedCount matched_;
   mutable std::mutex stats_mutex_;
   ReaderStats stats_;
   std::mutex callback_mutex_;  // one user callback at a time; guards instances_

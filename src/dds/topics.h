@@ -19,6 +19,8 @@ namespace msg = ::verge::msg;
 template <class T>
 struct TopicTraits;  // defined for the six project types only
 
+// The six specialisations are alike on purpose: six distinct topics, each
+// spelled out (names greppable, no macro).
 template <>
 struct TopicTraits<msg::PerformanceProfile> {
   using PubSubType = msg::PerformanceProfilePubSubType;
