@@ -37,6 +37,8 @@ class EqualSharePolicy final : public AllocationPolicy {
     const size_t n = p.tasks.size();
     std::vector<int> k(n);
     int left = p.horizon_slots;
+    // Alike RequirementFirstPolicy's start on purpose, but not the same: here a
+    // task's min_k only as far as slots are left, there every min_k.
     for (size_t i = 0; i < n; ++i) {
       k[i] = std::min(p.tasks[i].min_k, std::max(left, 0));
       left -= k[i];
@@ -68,6 +70,7 @@ class RequirementFirstPolicy final : public AllocationPolicy {
     const size_t n = p.tasks.size();
     std::vector<int> k(n);
     int left = p.horizon_slots;
+    // Every min_k, whatever is left (EqualSharePolicy's start is clamped).
     for (size_t i = 0; i < n; ++i) {
       k[i] = p.tasks[i].min_k;
       left -= k[i];

@@ -41,19 +41,14 @@ class ExpressionParser {
     return false;
   }
   void Emit(Op::Code c, double v = 0.0) { out_.push_back(Op{c, v}); }
-  void Expr() {
-    Term();
+  void Expr() { LeftAssociative(&ExpressionParser::Term, '+', Op::kAdd, '-', Op::kSub); }
+  void Term() { LeftAssociative(&ExpressionParser::Unary, '*', Op::kMul, '/', Op::kDiv); }
+  // operand ((a | b) operand)*, each operator emitted after its right operand.
+  void LeftAssociative(void (ExpressionParser::*operand)(), char a, Op::Code op_a, char b, Op::Code op_b) {
+    (this->*operand)();
     while (true) {
-      if (Eat('+')) { Term(); Emit(Op::kAdd); }
-      else if (Eat('-')) { Term(); Emit(Op::kSub); }
-      else return;
-    }
-  }
-  void Term() {
-    Unary();
-    while (true) {
-      if (Eat('*')) { Unary(); Emit(Op::kMul); }
-      else if (Eat('/')) { Unary(); Emit(Op::kDiv); }
+      if (Eat(a)) { (this->*operand)(); Emit(op_a); }
+      else if (Eat(b)) { (this->*operand)(); Emit(op_b); }
       else return;
     }
   }
