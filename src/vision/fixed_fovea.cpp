@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "common/error.h"
 #include "vision/filters.h"
@@ -111,22 +112,22 @@ std::shared_ptr<const FixedFoveaLayout> FixedFoveaLayout::Create(const FoveaConf
     Plan p;
     p.radius = radius;
     const double f = 1 << l;
-    for (int j = 0; j < b; ++j) {
-      const double u = (lay->centre_.x + (j - b / 2.0 + 0.5) * w * f + 0.5) / f - 0.5;
-      const int q = static_cast<int>(std::floor(u + 0.5));
-      p.qx.push_back(q);
-      std::array<std::vector<float>, 4> k;
-      for (int o = 0; o < 4; ++o) k[o] = GaussianDerivativeKernel(o, sigma, radius, u - q);
-      p.kh.push_back(std::move(k));
-    }
-    for (int i = 0; i < b; ++i) {
-      const double v = (lay->centre_.y + (i - b / 2.0 + 0.5) * h * f + 0.5) / f - 0.5;
-      const int q = static_cast<int>(std::floor(v + 0.5));
-      p.qy.push_back(q);
-      std::array<std::vector<float>, 3> k;
-      for (int o = 0; o < 3; ++o) k[o] = GaussianDerivativeKernel(o, sigma, radius, v - q);
-      p.kv.push_back(std::move(k));
-    }
+    // One axis: the B cells of `cell_px` around `centre`, their nearest level
+    // pixels `qs` and per cell the kernels of orders 0 .. ks' array size - 1.
+    auto plan_axis = [&](double centre, double cell_px, std::vector<int>& qs, auto& ks) {
+      for (int j = 0; j < b; ++j) {
+        const double u = (centre + (j - b / 2.0 + 0.5) * cell_px * f + 0.5) / f - 0.5;
+        const int q = static_cast<int>(std::floor(u + 0.5));
+        qs.push_back(q);
+        typename std::decay_t<decltype(ks)>::value_type k;
+        for (size_t o = 0; o < k.size(); ++o) {
+          k[o] = GaussianDerivativeKernel(static_cast<int>(o), sigma, radius, u - q);
+        }
+        ks.push_back(std::move(k));
+      }
+    };
+    plan_axis(lay->centre_.x, w, p.qx, p.kh);  // columns: orders 0..3
+    plan_axis(lay->centre_.y, h, p.qy, p.kv);  // rows: orders 0..2
     p.region = cv::Rect(p.qx.front() - radius, p.qy.front() - radius, p.qx.back() - p.qx.front() + 2 * radius + 1,
                         p.qy.back() - p.qy.front() + 2 * radius + 1);
     lay->plans_.push_back(std::move(p));

@@ -57,6 +57,9 @@ namespace verge {
 struct MatchResult;
 struct MatchTrace;
 
+// FixedCell and FixedFoveaLayout are alike FovealCell and FoveaLayout (fovea.h)
+// on purpose: the two representations offer the same accessors, each over
+// a geometry of its own.
 // One cell of the fixed representation.
 struct FixedCell {
   int level = 0;

@@ -121,6 +121,8 @@ inline constexpr int kFeaturesPerCell = 6;
 // "G1_0", "G1_90", "G2_0", "G2_60", "G2_120", "G3_0".
 const char* FeatureName(int feature);
 
+// FovealCell and FoveaLayout are alike FixedCell and FixedFoveaLayout
+// (fixed_fovea.h) on purpose: the same accessors, another geometry.
 // A cell of the foveal block, in full-resolution pixel coordinates of the image.
 struct FovealCell {
   int level = 0;
