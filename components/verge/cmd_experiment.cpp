@@ -9,11 +9,7 @@
 // leaves; lost_s: SIGKILL, the task dies), and the table built from the
 // scheduler's frame log. With --attach the tasks are already running on
 // --domain (e.g. launched by verge_launch) and only the scheduler is started.
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -21,7 +17,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -30,17 +25,17 @@
 #include <thread>
 
 #include "cli.h"
+#include "common/child_process.h"
 #include "common/error.h"
 #include "common/yaml_util.h"
 #include "dds/process_flags.h"
 #include "scheduler/experiment.h"
 #include "scheduler/frame_log.h"
 
-extern char** environ;
-
 namespace {
 
 namespace fs = std::filesystem;
+using verge::ChildProcess;
 using verge::InputError;
 using namespace verge::sched;
 
@@ -50,60 +45,6 @@ struct LiveOptions {
   double time_scale = 10.0;
   std::string bin_dir;
   double first_frame_s = 1.0;  // scheduler clock; set to one wall second for discovery
-};
-
-// A child process with its output in a file; SIGKILLed if still running when destroyed.
-class Child {
- public:
-  Child(const std::vector<std::string>& argv, const std::string& log, const std::vector<std::string>& extra_env) {
-    std::vector<char*> args;
-    std::vector<std::string> a = argv;
-    for (auto& s : a) args.push_back(s.data());
-    args.push_back(nullptr);
-    std::vector<std::string> env;
-    for (char** e = environ; *e; ++e) env.emplace_back(*e);
-    env.insert(env.end(), extra_env.begin(), extra_env.end());
-    std::vector<char*> envp;
-    for (auto& s : env) envp.push_back(s.data());
-    envp.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    const int rc = posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), envp.data());
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", argv[0], std::strerror(rc)));
-  }
-  ~Child() {
-    Signal(SIGKILL);
-    Wait(5.0);
-  }
-  void Signal(int s) {
-    if (pid_ > 0) ::kill(pid_, s);
-  }
-  bool running() {
-    Reap(false);
-    return pid_ > 0;
-  }
-  // True when it ended within `timeout_s`.
-  bool Wait(double timeout_s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (running() && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    return !running();
-  }
-  int status() const { return status_; }
-
- private:
-  void Reap(bool block) {
-    if (pid_ <= 0) return;
-    int st = 0;
-    if (::waitpid(pid_, &st, block ? 0 : WNOHANG) == pid_) {
-      status_ = st;
-      pid_ = -1;
-    }
-  }
-  pid_t pid_ = -1;
-  int status_ = 0;
 };
 
 std::string SelfBinDir() {
@@ -149,7 +90,7 @@ std::vector<FrameRecord> RunLiveOnce(const ExperimentSpec& spec, const YAML::Nod
   const std::string domain = std::to_string(opt.domain), scale = fmt::format("{}", opt.time_scale);
   const std::string safety = fmt::format("{:.0f}", 2 * wall_s + 30);
   const std::vector<std::string> env{"SKIP_DEFAULT_XML_FILE=1"};
-  Child scheduler({opt.bin_dir + "/scheduler", "--config", (dir / "scheduler.yaml").string(), "--domain", domain,
+  ChildProcess scheduler({opt.bin_dir + "/scheduler", "--config", (dir / "scheduler.yaml").string(), "--domain", domain,
                    "--time-scale", scale, "--frames", std::to_string(spec.frames), "--csv", (dir / "frames.csv").string(),
                    "--duration", safety, "--log-level", "info"},
                   (dir / "scheduler.log").string(), env);
@@ -186,7 +127,7 @@ std::vector<FrameRecord> RunLiveOnce(const ExperimentSpec& spec, const YAML::Nod
     }
   }
   std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.at_s < b.at_s; });
-  std::vector<std::unique_ptr<Child>> tasks(spec.tasks.size());
+  std::vector<std::unique_ptr<ChildProcess>> tasks(spec.tasks.size());
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   size_t next = 0;
@@ -194,7 +135,7 @@ std::vector<FrameRecord> RunLiveOnce(const ExperimentSpec& spec, const YAML::Nod
     while (next < events.size() && events[next].at_s <= elapsed()) {
       const Event& e = events[next++];
       if (e.what == 0) {
-        tasks[e.task] = std::make_unique<Child>(
+        tasks[e.task] = std::make_unique<ChildProcess>(
             std::vector<std::string>{opt.bin_dir + "/anytime_task", "--config", configs[e.task].string(), "--domain",
                                      domain, "--time-scale", scale, "--duration", safety},
             (dir / fmt::format("task_{}.log", e.task)).string(), env);

@@ -192,10 +192,7 @@ void RunRecord(const RecordOptions& o) {
   fs::create_directories(o.out, ec);
   if (ec) throw verge::InputError(o.out, "cannot be created: " + ec.message());
 
-  ParticipantOptions options;
-  const DdsChoice choice = ResolveDds({}, o.dds);
-  options = ParticipantOptionsFor(choice, options.name);
-  options.name = "verge-record";
+  const ParticipantOptions options = ParticipantOptionsFor(ResolveDds({}, o.dds), "verge-record");
 
   verge::signals::Install({SIGINT, SIGTERM});
 
@@ -229,6 +226,8 @@ void RunRecord(const RecordOptions& o) {
   std::fprintf(stderr, "verge record: %s -> %s\n", rec.Summary().c_str(), o.out.c_str());
 }
 
+// Alike the other subcommands' flag declarations (cmd_replay.cpp) on purpose:
+// CLI11's idiom, each subcommand with flags of its own.
 verge::cli::Registrar reg("record", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("record", "Record a run from DDS: grants, outcomes, telemetry, profiles (CSV), frames");
   auto o = std::make_shared<RecordOptions>();

@@ -62,10 +62,7 @@ void RunReplay(const ReplayOptions& o) {
                                                       kRecordBytes));
   const size_t count = size / kRecordBytes;
 
-  ParticipantOptions options;
-  const DdsChoice choice = ResolveDds({}, o.dds);
-  options = ParticipantOptionsFor(choice, options.name);
-  options.name = "verge-replay";
+  const ParticipantOptions options = ParticipantOptionsFor(ResolveDds({}, o.dds), "verge-replay");
 
   verge::signals::Install({SIGINT, SIGTERM});
 
@@ -125,6 +122,8 @@ void RunReplay(const ReplayOptions& o) {
   if (published == 0) throw std::runtime_error("verge replay: nothing was published");
 }
 
+// Alike the other subcommands' flag declarations (cmd_record.cpp) on purpose:
+// CLI11's idiom, each subcommand with flags of its own.
 verge::cli::Registrar reg("replay", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("replay", "Publish a recording's StereoFrames again, with their recorded timing");
   auto o = std::make_shared<ReplayOptions>();

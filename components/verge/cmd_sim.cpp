@@ -155,6 +155,8 @@ verge::cli::Registrar reg("sim", [](CLI::App& app) {
   auto* sim = app.add_subcommand("sim", "The simulated stereo head: render scenes, cycle timing");
   sim->require_subcommand(1);
 
+  // The render and timing flag declarations are alike on purpose: CLI11's
+  // idiom, each subcommand with flags of its own.
   auto ra = std::make_shared<RenderArgs>();
   auto* render = sim->add_subcommand("render", "Render the left and right images and a red/cyan anaglyph");
   render->add_option("--scene", ra->scene_file, "Scene file (deploy/scenes/*.yaml); default: a built-in scene");

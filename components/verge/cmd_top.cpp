@@ -151,10 +151,7 @@ struct TopOptions {
 };
 
 void RunTop(const TopOptions& o) {
-  ParticipantOptions options;
-  const DdsChoice choice = ResolveDds({}, o.dds);
-  options = ParticipantOptionsFor(choice, options.name);
-  options.name = "verge-top";
+  const ParticipantOptions options = ParticipantOptionsFor(ResolveDds({}, o.dds), "verge-top");
 
   GraphView view;
   Participant participant(options);

@@ -161,6 +161,8 @@ LearnerState LoadLearnerState(const std::string& path) {
   return st;
 }
 
+// Alike RequireCalibrationMatcher (rig/calibrator.cpp) on purpose: each file
+// kind words its mismatch and its remedy (train / calibrate) its own way.
 void RequireMatcher(const LearnerState& state, MatcherKind wanted, const std::string& path) {
   if (state.matcher == wanted) return;
   throw InputError(path, fmt::format("was learned with matcher '{}', refusing to use it with matcher '{}' (train a table "

@@ -142,6 +142,8 @@ Calibration LoadCalibration(const std::string& path) {
   return cal;
 }
 
+// Alike RequireMatcher (learning/qtable_file.cpp) on purpose: its own words
+// and remedy (verge calibrate).
 void RequireCalibrationMatcher(const Calibration& cal, MatcherKind wanted, const std::string& path) {
   if (cal.matcher == wanted) return;
   throw InputError(path, fmt::format("was calibrated with matcher '{}', but matcher '{}' is selected (run verge calibrate "
