@@ -32,6 +32,30 @@ def save(fig, out_dir, name):
     print(path)
 
 
+def specialised(trials, flag):
+    """The trials of the specialised policies whose `flag` column is "1"."""
+    return [r for r in trials or [] if r["policy"] == "specialised" and r[flag] == "1"]
+
+
+def label_and_save(fig, ax, xlabel, ylabel, title, out_dir, name):
+    """One-axes figures: labels, title and legend, then save()."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    save(fig, out_dir, name)
+
+
+def label_panels_and_save(fig, axes, ylabel, suptitle, out_dir, name, legend=False):
+    """Figures of panels side by side: the first panel's y label (and legend),
+    the figure's title, then save()."""
+    axes[0].set_ylabel(ylabel)
+    if legend:
+        axes[0].legend(fontsize=8)
+    fig.suptitle(suptitle)
+    save(fig, out_dir, name)
+
+
 def fig6_cycle_durations(cycles, out_dir):
     if not cycles:
         return
@@ -48,11 +72,8 @@ def fig6_cycle_durations(cycles, out_dir):
     ax.hist([by_action[a] for a in actions], bins=bins, stacked=True,
             label=[f"{a:g} deg" for a in actions])
     ax.axvline(0.7, color="k", ls="--", lw=1, label="0.7 s schedule")
-    ax.set_xlabel("cycle duration (s)")
-    ax.set_ylabel("cycles")
-    ax.set_title("Fig. 6: perception-action cycle durations by adjustment")
-    ax.legend(fontsize=8)
-    save(fig, out_dir, "fig6_cycle_durations.png")
+    label_and_save(fig, ax, "cycle duration (s)", "cycles", "Fig. 6: perception-action cycle durations by adjustment",
+                   out_dir, "fig6_cycle_durations.png")
 
 
 def fig7_learning_curves(curve, out_dir):
@@ -66,17 +87,12 @@ def fig7_learning_curves(curve, out_dir):
         y = [float(r["mean_reward_100"]) for r in rows]
         style = "-" if L in (1, max(lengths)) else ":"
         ax.plot(x, y, style, lw=1.2, label=f"length {L}")
-    ax.set_xlabel("training trial")
-    ax.set_ylabel("mean reward -|p| (px), last 100 of that length")
-    ax.set_title("Fig. 7: learning curves")
-    ax.legend(fontsize=8)
-    save(fig, out_dir, "fig7_learning_curves.png")
+    label_and_save(fig, ax, "training trial", "mean reward -|p| (px), last 100 of that length", "Fig. 7: learning curves",
+                   out_dir, "fig7_learning_curves.png")
 
 
 def fig8_p_by_neighbour(trials, out_dir):
-    if not trials:
-        return
-    rows = [r for r in trials if r["policy"] == "specialised" and r["final_valid"] == "1"]
+    rows = specialised(trials, "final_valid")
     if not rows:
         return
     nb = [int(r["final_p_col"]) for r in rows if r["success"] == "1"]
@@ -88,15 +104,12 @@ def fig8_p_by_neighbour(trials, out_dir):
         ax.hist(np.clip(data, -lim, lim), bins=bins, color="tab:blue" if ax is axes[0] else "tab:red")
         ax.set_title(f"{title} (n={len(data)})")
         ax.set_xlabel("final best column p")
-    axes[0].set_ylabel("trials")
-    fig.suptitle("Fig. 8: final p by neighbour bit (specialised policies)")
-    save(fig, out_dir, "fig8_p_by_neighbour.png")
+    label_panels_and_save(fig, axes, "trials", "Fig. 8: final p by neighbour bit (specialised policies)", out_dir,
+                          "fig8_p_by_neighbour.png")
 
 
 def fig9_accuracy(trials, out_dir):
-    if not trials:
-        return
-    rows = [r for r in trials if r["policy"] == "specialised" and r["success"] == "1"]
+    rows = specialised(trials, "success")
     if not rows:
         return
     ks = sorted({int(r["budget"]) for r in rows})
@@ -108,9 +121,8 @@ def fig9_accuracy(trials, out_dir):
         ax.hist(np.clip(p, -6, 6), bins=bins, density=True)
         ax.set_title(f"k = {k}")
         ax.set_xlabel("final p (px)")
-    axes[0].set_ylabel("density")
-    fig.suptitle("Fig. 9: accuracy given success, specialised length-k policies")
-    save(fig, out_dir, "fig9_accuracy.png")
+    label_panels_and_save(fig, axes, "density", "Fig. 9: accuracy given success, specialised length-k policies", out_dir,
+                          "fig9_accuracy.png")
 
 
 def fig10_performance(summary, out_dir):
@@ -156,10 +168,8 @@ def fig11_policy(policy, out_dir):
         ax.set_title("p, p' neighbours" if nb == "1" else "not neighbours")
         ax.set_xlabel("|p| (px, bin centre)")
         ax.set_yscale("log")
-    axes[0].set_ylabel("greedy adjustment (deg)")
-    axes[0].legend(fontsize=8)
-    fig.suptitle("Fig. 11: learned policy surfaces Theta_f(p, p', s_r)")
-    save(fig, out_dir, "fig11_policy.png")
+    label_panels_and_save(fig, axes, "greedy adjustment (deg)", "Fig. 11: learned policy surfaces Theta_f(p, p', s_r)",
+                          out_dir, "fig11_policy.png", legend=True)
 
 
 def main():
