@@ -22,6 +22,16 @@ std::string Obj(uint16_t index, uint8_t sub) {
   return b;
 }
 
+// Whether `f` has the 8 data bytes of every SDO frame; if not it is counted
+// malformed and logged as an ignored `what` ("request", "response").
+bool HasEightBytes(const CanFrame& f, uint8_t node_id, const char* what, SdoCounters& counters) {
+  if (f.dlc == 8) return true;
+  ++counters.malformed;
+  log::Get("sdo")->log(co::WarnWorthy(counters.malformed) ? spdlog::level::warn : spdlog::level::debug,
+                       "node {}: SDO {} with DLC {} (expected 8) ignored", node_id, what, f.dlc);
+  return false;
+}
+
 // Sends the 8 data bytes `b` on COB-ID `cob_id`.
 void SendSdoFrame(const SendFn& send, uint32_t cob_id, const uint8_t (&b)[8]) {
   CanFrame f;
@@ -187,12 +197,7 @@ void SdoClient::SendSegment() {
 
 bool SdoClient::HandleFrame(const CanFrame& f) {
   if (f.extended || f.rtr || f.id != kSdoTx + node_id_) return false;
-  if (f.dlc != 8) {
-    ++counters_.malformed;
-    log::Get("sdo")->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug,
-                         "node {}: SDO response with DLC {} (expected 8) ignored", node_id_, f.dlc);
-    return true;
-  }
+  if (!HasEightBytes(f, node_id_, "response", counters_)) return true;
   if (!active_) {
     ++counters_.unexpected;
     log::Get("sdo")->debug("node {}: SDO response with no transfer under way ignored", node_id_);
@@ -340,12 +345,7 @@ void SdoServer::ArmTimer() {
 
 bool SdoServer::HandleFrame(const CanFrame& f) {
   if (f.extended || f.rtr || f.id != kSdoRx + node_id_) return false;
-  if (f.dlc != 8) {
-    ++counters_.malformed;
-    log::Get("sdo")->log(co::WarnWorthy(counters_.malformed) ? spdlog::level::warn : spdlog::level::debug,
-                         "node {}: SDO request with DLC {} (expected 8) ignored", node_id_, f.dlc);
-    return true;
-  }
+  if (!HasEightBytes(f, node_id_, "request", counters_)) return true;
   const uint8_t* d = f.data.data();
   switch (const uint8_t cs = d[0] >> 5) {
     case kCsAbort:
