@@ -46,6 +46,7 @@
 #include "dds/grant_tracker.h"
 #include "support/child_process.h"
 #include "support/components.h"
+#include "support/deployment.h"
 #include "support/paths.h"
 #include "support/ports.h"
 #include "support/test_domain.h"
@@ -53,6 +54,8 @@
 
 namespace verge::faults {
 
+// Alike scheduler_process/test_scheduler_process.cpp and test_full_deployment.cpp on purpose: each file
+// names what it uses, and its time scale and horizon are those its header states.
 namespace fs = std::filesystem;
 using testing::Bin;
 using testing::ChildProcess;
@@ -310,14 +313,10 @@ struct Rig {
     head_port = ports[0];
     component_port = ports[1];
     sfx = std::to_string(::getpid());
-    dir = fs::temp_directory_path() / ("verge_faults_" + test + "_" + sfx);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = testing::FreshTestDir("verge_faults_" + test + "_" + sfx);
     vergence = "vergence-" + sfx;
     anytime = "concave-" + sfx;
-    std::ofstream(dir / "scheduler.yaml") << "scheduler: {horizon_slots: " << kHorizon
-                                          << ", period_s: 0.7, policy: exact, max_k: 16}\n"
-                                             "first_frame_s: 1.0\nrequest_grace_s: 1.0\n";
+    testing::WriteSchedulerConfig(dir / "scheduler.yaml", kHorizon);
     for (const char* name : {"pan", "tilt", "vergence"}) {
       const can::AxisConfig a = can::LoadAxisConfig(Deploy(std::string("axes/") + name + ".yaml"));
       axes.push_back({a.name, a.node_id, a.counts_per_degree});

@@ -16,6 +16,7 @@
 
 #include "scheduler/frame_log.h"
 #include "support/child_process.h"
+#include "support/deployment.h"
 #include "support/components.h"
 #include "support/paths.h"
 #include "support/ports.h"
@@ -24,6 +25,8 @@
 namespace verge::sched {
 namespace {
 
+// Alike test_scheduler_process.cpp and reliability/faults_harness.h on purpose: each file
+// names what it uses, and its time scale and horizon are those its header states.
 namespace fs = std::filesystem;
 using testing::Bin;
 using testing::ChildProcess;
@@ -61,15 +64,11 @@ struct FullDeployment {
     domain = testing::TestDomain();
     ports = testing::FreeUdpPorts(2);
     sfx = std::to_string(::getpid());
-    dir = fs::temp_directory_path() / ("verge_fulldep_" + sfx);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = testing::FreshTestDir("verge_fulldep_" + sfx);
     vergence = "vergence-" + sfx;
     task_a = "concave-" + sfx;
     task_b = "table-" + sfx;
-    std::ofstream(dir / "scheduler.yaml") << "scheduler: {horizon_slots: " << kHorizon
-                                          << ", period_s: 0.7, policy: exact, max_k: 16}\n"
-                                             "first_frame_s: 1.0\nrequest_grace_s: 1.0\n";
+    testing::WriteSchedulerConfig(dir / "scheduler.yaml", kHorizon);
   }
   ~FullDeployment() {
     for (auto* c : {scheduler.get(), a.get(), b.get(), component.get(), head.get()})
@@ -170,23 +169,10 @@ TEST(FullDeployment, EveryTaskIsServedAndAKilledTasksCyclesGoToTheOthers) {
   }
 
   // SIGKILL task B: noticed within the liveliness lease (1.5 s + announcement).
-  const auto killed_at = std::chrono::steady_clock::now();
-  dep.b->Kill();
-  const std::string lost = "msg=\"liveliness lost\" task=" + dep.task_b;
-  ASSERT_TRUE(WaitUntil([&] { return dep.scheduler->Log().find(lost) != std::string::npos; }, 5.0))
-      << dep.Diagnostics();
-  const double noticed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
-  EXPECT_LT(noticed_s, 3.0);
-  std::cout << "killed task noticed after " << noticed_s << " s (wall)\n";
-
-  // The frame planned last before the loss was noticed: N. In frame N + 1 the
-  // vergence task and task A hold all the slots, B none.
-  const std::string log = dep.scheduler->Log();
-  const std::string upto = log.substr(0, log.find(lost));
-  const std::regex plan_re("plan frame=(\\d+)");
-  uint64_t n = 0;
-  for (auto it = std::sregex_iterator(upto.begin(), upto.end(), plan_re); it != std::sregex_iterator(); ++it)
-    n = std::max<uint64_t>(n, std::stoull((*it)[1]));
+  uint64_t n = 0;  // the frame planned last before the loss was noticed
+  ASSERT_NO_FATAL_FAILURE(testing::KillAndExpectLossNoticed(*dep.b, *dep.scheduler, dep.task_b,
+                                                            [&] { return dep.Diagnostics(); }, &n));
+  // In frame N + 1 the vergence task and task A hold all the slots, B none.
   auto frame = [&](uint64_t k) -> std::optional<FrameRecord> {
     for (const auto& f : dep.Frames())
       if (f.frame == k) return f;

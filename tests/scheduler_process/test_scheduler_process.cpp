@@ -17,6 +17,7 @@
 #include "dds/endpoint.h"
 #include "scheduler/frame_log.h"
 #include "support/child_process.h"
+#include "support/deployment.h"
 #include "support/paths.h"
 #include "support/test_domain.h"
 #include "support/wait.h"
@@ -24,6 +25,8 @@
 namespace verge::sched {
 namespace {
 
+// Alike test_full_deployment.cpp and reliability/faults_harness.h on purpose: each file
+// names what it uses, and its time scale and horizon are those its header states.
 namespace fs = std::filesystem;
 using testing::Bin;
 using testing::ChildProcess;
@@ -44,14 +47,10 @@ struct Deployment {
   explicit Deployment(const std::string& test) {
     domain = testing::TestDomain();
     pid_suffix = std::to_string(::getpid());
-    dir = fs::temp_directory_path() / ("verge_schedp_" + test + "_" + pid_suffix);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = testing::FreshTestDir("verge_schedp_" + test + "_" + pid_suffix);
     task_a = "concave-" + pid_suffix;
     task_b = "table-" + pid_suffix;
-    std::ofstream(dir / "scheduler.yaml") << "scheduler: {horizon_slots: " << kHorizon
-                                          << ", period_s: 0.7, policy: exact, max_k: 16}\n"
-                                             "first_frame_s: 1.0\nrequest_grace_s: 1.0\n";
+    testing::WriteSchedulerConfig(dir / "scheduler.yaml", kHorizon);
   }
   ~Deployment() {
     // Kill everything first, then tidy up (logs stay when a test failed).
@@ -131,23 +130,10 @@ TEST(SchedulerProcess, ServesTwoTasksAndGivesAKilledTasksCyclesToTheOther) {
   ASSERT_LT(a_before, kHorizon) << "task B must hold some of the cycles before it is killed";
 
   // SIGKILL task B: noticed within the liveliness lease (1.5 s + announcement).
-  const auto killed_at = std::chrono::steady_clock::now();
-  dep.b->Kill();
-  const std::string lost = "msg=\"liveliness lost\" task=" + dep.task_b;
-  ASSERT_TRUE(WaitUntil([&] { return dep.scheduler->Log().find(lost) != std::string::npos; }, 5.0))
-      << dep.Diagnostics();
-  const double noticed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
-  EXPECT_LT(noticed_s, 3.0);
-  std::cout << "killed task noticed after " << noticed_s << " s (wall)\n";
-
-  // The frame planned last before the loss was noticed: N. Frame N + 1 gives
-  // B's cycles to A.
-  const std::string log = dep.scheduler->Log();
-  const std::string upto = log.substr(0, log.find(lost));
-  const std::regex plan_re("plan frame=(\\d+)");
-  uint64_t n = 0;
-  for (auto it = std::sregex_iterator(upto.begin(), upto.end(), plan_re); it != std::sregex_iterator(); ++it)
-    n = std::max<uint64_t>(n, std::stoull((*it)[1]));
+  uint64_t n = 0;  // the frame planned last before the loss was noticed
+  ASSERT_NO_FATAL_FAILURE(testing::KillAndExpectLossNoticed(*dep.b, *dep.scheduler, dep.task_b,
+                                                            [&] { return dep.Diagnostics(); }, &n));
+  // Frame N + 1 gives B's cycles to A.
   ASSERT_TRUE(WaitUntil([&] {
     for (const auto& f : dep.Frames())
       if (f.frame == n + 1) return true;

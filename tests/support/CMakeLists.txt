@@ -4,6 +4,7 @@
 #   ports.h           FreeUdpPort(s): CAN-over-UDP ports taken from the kernel
 #   free_ports.py     the same for the shell tests
 #   child_process.h   ChildProcess, the one child-process class
+#   deployment.h      the multi-process tests' fresh directory, scheduler config and killed-task check
 #   paths.h           Bin: the project's executables in the build tree
 #   components.h      the real components' learned files, configuration and a scheduler-role peer (verge_dds)
 #   photo_pose_set.h  rendered stereo pairs of the matcher measurements
