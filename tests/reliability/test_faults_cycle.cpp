@@ -271,6 +271,18 @@ struct Rig {
     return axis.Boot() == AxisResult::kOk && axis.Enable(2.0) == AxisResult::kOk &&
            drive.state() == can::cia402::State::kOperationEnabled;
   }
+  // `fault` strikes 50 ms into move `move` (a move started OK); `*t_fault`
+  // becomes the clock time it struck.
+  void FaultDuringMove(size_t move, double* t_fault, std::function<void()> fault) {
+    counted.after_move = [this, move, t_fault, fault](size_t n, AxisResult res) {
+      if (n == move && res == AxisResult::kOk) {
+        loop->CallAfter(0.05, [this, t_fault, fault] {
+          *t_fault = loop->Now();
+          fault();
+        });
+      }
+    };
+  }
   BudgetOutcome Run(int budget, StepPolicy& policy) {
     observed.clear();
     const double now = loop->Now();
@@ -338,14 +350,7 @@ TEST(FaultsCycleCan, BusOffDuringAMoveEndsTheBudgetAtOnce) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.counted.after_move = [&](size_t n, AxisResult res) {
-    if (n == 0 && res == AxisResult::kOk) {
-      r.loop->CallAfter(0.05, [&] {
-        t_fault = r.loop->Now();
-        r.master_bus.InjectState(BusState::kBusOff);
-      });
-    }
-  };
+  r.FaultDuringMove(0, &t_fault, [&] { r.master_bus.InjectState(BusState::kBusOff); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
@@ -402,14 +407,8 @@ TEST_P(FaultsCycleEmcy, EmcyDuringAMoveEndsTheBudget) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.counted.after_move = [&](size_t n, AxisResult res) {
-    if (static_cast<int>(n) == faulty_move && res == AxisResult::kOk) {
-      r.loop->CallAfter(0.05, [&] {
-        t_fault = r.loop->Now();
-        r.drive.InjectFault(can::co::kEmcyOverCurrent);
-      });
-    }
-  };
+  r.FaultDuringMove(static_cast<size_t>(faulty_move), &t_fault,
+                    [&] { r.drive.InjectFault(can::co::kEmcyOverCurrent); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
@@ -470,14 +469,7 @@ TEST(FaultsCycleCan, SilentDriveDuringAMoveEndsTheBudgetByHeartbeat) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.counted.after_move = [&](size_t n, AxisResult res) {
-    if (n == 0 && res == AxisResult::kOk) {
-      r.loop->CallAfter(0.05, [&] {
-        t_fault = r.loop->Now();
-        r.drive.PowerOff();
-      });
-    }
-  };
+  r.FaultDuringMove(0, &t_fault, [&] { r.drive.PowerOff(); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
