@@ -283,6 +283,16 @@ struct Rig {
       }
     };
   }
+  // `fault` strikes when the camera has delivered frame `frame` (while the
+  // cycle perceives, before its set-point); `*t_fault` becomes that time.
+  void FaultAtFrame(size_t frame, double* t_fault, std::function<void()> fault) {
+    camera.on_delivered = [this, frame, t_fault, fault](size_t n) {
+      if (n == frame) {
+        *t_fault = loop->Now();
+        fault();
+      }
+    };
+  }
   BudgetOutcome Run(int budget, StepPolicy& policy) {
     observed.clear();
     const double now = loop->Now();
@@ -377,12 +387,7 @@ TEST(FaultsCycleCan, BusOffBeforeTheSetPointRefusesIt) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.camera.on_delivered = [&](size_t n) {
-    if (n == 1) {
-      t_fault = r.loop->Now();
-      r.master_bus.InjectState(BusState::kBusOff);
-    }
-  };
+  r.FaultAtFrame(1, &t_fault, [&] { r.master_bus.InjectState(BusState::kBusOff); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
@@ -443,12 +448,7 @@ TEST(FaultsCycleCan, EmcyBeforeTheSetPointRefusesIt) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.camera.on_delivered = [&](size_t n) {
-    if (n == 1) {
-      t_fault = r.loop->Now();
-      r.drive.InjectFault(can::co::kEmcyOverCurrent);
-    }
-  };
+  r.FaultAtFrame(1, &t_fault, [&] { r.drive.InjectFault(can::co::kEmcyOverCurrent); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
@@ -495,12 +495,7 @@ TEST(FaultsCycleCan, SilentDriveAtTheSetPointTimesOut) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.camera.on_delivered = [&](size_t n) {
-    if (n == 1) {
-      t_fault = r.loop->Now();
-      r.drive.PowerOff();
-    }
-  };
+  r.FaultAtFrame(1, &t_fault, [&] { r.drive.PowerOff(); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
