@@ -24,6 +24,20 @@ namespace {
 using verge::testing::FreeConsecutiveUdpPorts;
 using verge::testing::FreeUdpPorts;
 
+// One axis of deploy/axes/ (`name`) end to end: a master on `master_bus` and
+// the emulated drive on `drive_bus`.
+struct AxisOnBuses {
+  EmulatedAxis emulated;
+  CanOpenMaster master;
+  DriveEmulator drive;
+  Cia402Axis axis;
+  AxisOnBuses(EventLoop& loop, CanBus& master_bus, CanBus& drive_bus, const std::string& name, MasterConfig mc = {})
+      : emulated(LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/" + name + ".yaml")),
+        master(loop, master_bus, mc),
+        drive(loop, drive_bus, emulated),
+        axis(master, emulated.axis) {}
+};
+
 // "udp:127.0.0.1:<local>[:<remote>][,monitor=<port>]" (0: left out).
 std::string UdpSpec(uint16_t local, uint16_t remote = 0, uint16_t monitor = 0) {
   std::string spec = "udp:127.0.0.1:" + std::to_string(local);
@@ -148,11 +162,8 @@ TEST(Udp, TwoProcessesWorthOfSocketsRunTheAxis) {
   const uint16_t p = FreeConsecutiveUdpPorts(2);
   auto client_side = MakeBus(*loop, UdpSpec(p));  // the remote port is the next one
   auto drive_side = MakeBus(*loop, UdpSpec(static_cast<uint16_t>(p + 1), p));
-  const EmulatedAxis emulated = LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml");
-  AxisConfig cfg = emulated.axis;
-  CanOpenMaster master(*loop, *client_side);
-  DriveEmulator drive(*loop, *drive_side, emulated);
-  Cia402Axis axis(master, cfg);
+  AxisOnBuses rig(*loop, *client_side, *drive_side, "vergence");
+  Cia402Axis& axis = rig.axis;
   ASSERT_EQ(axis.Enable(3.0), AxisResult::kOk) << (axis.fault() ? axis.fault()->message : "");
   ASSERT_EQ(axis.MoveTo(12.0, false, 0.5), AxisResult::kOk);
   ASSERT_EQ(axis.WaitTargetReached(3.0), AxisResult::kOk);
@@ -173,11 +184,8 @@ TEST(Udp, MonitorPortSeesBothDirectionsOnce) {
   auto drive_side = MakeBus(*loop, UdpSpec(p[1], p[0], p[2]));
   std::vector<CanFrame> seen;
   monitor->OnFrame([&](const CanFrame& f) { seen.push_back(f); });
-  const EmulatedAxis emulated = LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/vergence.yaml");
-  AxisConfig cfg = emulated.axis;
-  CanOpenMaster master(*loop, *client_side);
-  DriveEmulator drive(*loop, *drive_side, emulated);
-  Cia402Axis axis(master, cfg);
+  AxisOnBuses rig(*loop, *client_side, *drive_side, "vergence");
+  Cia402Axis& axis = rig.axis;
   ASSERT_EQ(axis.Enable(3.0), AxisResult::kOk) << (axis.fault() ? axis.fault()->message : "");
   ASSERT_EQ(axis.MoveTo(5.0, false, 0.5), AxisResult::kOk);
   ASSERT_EQ(axis.WaitTargetReached(3.0), AxisResult::kOk);
@@ -245,15 +253,12 @@ TEST(FaultBus, ErrorPassiveBusOffAndRestartEndToEnd) {
   MemoryBusHub hub(*loop);
   FaultInjectingBus fbus(*loop, hub.Connect());
   auto drive_bus = hub.Connect();
-  const EmulatedAxis emulated = LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
-  AxisConfig cfg = emulated.axis;
   MasterConfig mc;
   mc.restart_delay_s = 0.05;
-  CanOpenMaster master(*loop, fbus, mc);
-  DriveEmulator drive(*loop, *drive_bus, emulated);
-  Cia402Axis axis(master, cfg);
+  AxisOnBuses rig(*loop, fbus, *drive_bus, "pan", mc);
+  Cia402Axis& axis = rig.axis;
   std::vector<BusState> states;
-  master.OnBusState([&](BusState s) { states.push_back(s); });
+  rig.master.OnBusState([&](BusState s) { states.push_back(s); });
   ASSERT_EQ(axis.Enable(3.0), AxisResult::kOk);
 
   // Error-passive: a warning state, the axis keeps working.
@@ -274,7 +279,7 @@ TEST(FaultBus, ErrorPassiveBusOffAndRestartEndToEnd) {
   EXPECT_FALSE(axis.fault());
   ASSERT_EQ(axis.MoveTo(20.0, false, 0.5), AxisResult::kOk);
   ASSERT_EQ(axis.WaitTargetReached(2.0), AxisResult::kOk);
-  EXPECT_NEAR(drive.position_deg(), 20.0, 0.01);
+  EXPECT_NEAR(rig.drive.position_deg(), 20.0, 0.01);
   const std::vector<BusState> want = {BusState::kErrorPassive, BusState::kErrorActive, BusState::kBusOff,
                                       BusState::kErrorActive};
   EXPECT_EQ(states, want);
@@ -287,20 +292,17 @@ TEST(FaultBus, LongBusOffStopsTheDriveByHeartbeat) {
   MemoryBusHub hub(*loop);
   FaultInjectingBus fbus(*loop, hub.Connect());
   auto drive_bus = hub.Connect();
-  const EmulatedAxis emulated = LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
-  AxisConfig cfg = emulated.axis;
   MasterConfig mc;
   mc.restart_delay_s = 0;  // nobody restarts: the controller stays off the bus
-  CanOpenMaster master(*loop, fbus, mc);
-  DriveEmulator drive(*loop, *drive_bus, emulated);
-  Cia402Axis axis(master, cfg);
+  AxisOnBuses rig(*loop, fbus, *drive_bus, "pan", mc);
+  Cia402Axis& axis = rig.axis;
   ASSERT_EQ(axis.Enable(3.0), AxisResult::kOk);
   ASSERT_EQ(axis.MoveTo(-80.0, false, 0.5), AxisResult::kOk);
   loop->RunFor(0.2);
   fbus.InjectState(BusState::kBusOff);
   loop->RunFor(1.0);
-  EXPECT_EQ(drive.velocity_deg_s(), 0.0);
-  EXPECT_EQ(drive.state(), cia402::State::kSwitchOnDisabled);
+  EXPECT_EQ(rig.drive.velocity_deg_s(), 0.0);
+  EXPECT_EQ(rig.drive.state(), cia402::State::kSwitchOnDisabled);
   EXPECT_EQ(axis.WaitTargetReached(0.1), AxisResult::kBusError);
 }
 
@@ -309,11 +311,8 @@ TEST(FaultBus, LossyBusStillBootsWithinTimeouts) {
   MemoryBusHub hub(*loop);
   FaultInjectingBus fbus(*loop, hub.Connect(), 5);
   auto drive_bus = hub.Connect();
-  const EmulatedAxis emulated = LoadEmulatedAxis(std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml");
-  AxisConfig cfg = emulated.axis;
-  CanOpenMaster master(*loop, fbus);
-  DriveEmulator drive(*loop, *drive_bus, emulated);
-  Cia402Axis axis(master, cfg);
+  AxisOnBuses rig(*loop, fbus, *drive_bus, "pan");
+  Cia402Axis& axis = rig.axis;
   fbus.set_rx_drop_probability(1.0);  // deaf: the boot fails by timeout, naming the node
   EXPECT_EQ(axis.Boot(), AxisResult::kTimeout);
   EXPECT_NE(axis.fault()->message.find("node 17"), std::string::npos);
