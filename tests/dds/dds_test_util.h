@@ -110,6 +110,27 @@ class RandomBytesType : public fdds::TopicDataType {
   }
 };
 
+// Budget k of MakeProfile's profiles: success 1 - 1/(k+1) (+-0.05), sigma_c 2/k.
+inline msg::BudgetStats MakeBudget(int k) {
+  msg::BudgetStats b;
+  b.k(static_cast<uint16_t>(k));
+  b.success_rate(1.0 - 1.0 / (k + 1));
+  b.success_ci_low(b.success_rate() - 0.05);
+  b.success_ci_high(std::min(1.0, b.success_rate() + 0.05));
+  b.sigma_c(2.0 / k);
+  b.sigma_c_ci_low(1.5 / k);
+  b.sigma_c_ci_high(2.5 / k);
+  b.accuracy_hist_min_col(-2);
+  b.accuracy_hist({1, 5, 20, 5, 1});
+  b.cycle_mean_s(0.9);
+  b.cycle_p50_s(0.85);
+  b.cycle_p90_s(1.3);
+  b.cycle_max_s(1.74);
+  b.dropped_fraction(0.1);
+  b.trials(100);
+  return b;
+}
+
 inline msg::PerformanceProfile MakeProfile(const std::string& task, const std::string& policy,
                                            const std::string& condition, int k_max) {
   msg::PerformanceProfile p;
@@ -118,25 +139,7 @@ inline msg::PerformanceProfile MakeProfile(const std::string& task, const std::s
   p.condition(condition);
   p.serving(policy == "specialised");
   p.computed_at_unix_s(UnixTimeNow());
-  for (int k = 1; k <= k_max; ++k) {
-    msg::BudgetStats b;
-    b.k(static_cast<uint16_t>(k));
-    b.success_rate(1.0 - 1.0 / (k + 1));
-    b.success_ci_low(b.success_rate() - 0.05);
-    b.success_ci_high(std::min(1.0, b.success_rate() + 0.05));
-    b.sigma_c(2.0 / k);
-    b.sigma_c_ci_low(1.5 / k);
-    b.sigma_c_ci_high(2.5 / k);
-    b.accuracy_hist_min_col(-2);
-    b.accuracy_hist({1, 5, 20, 5, 1});
-    b.cycle_mean_s(0.9);
-    b.cycle_p50_s(0.85);
-    b.cycle_p90_s(1.3);
-    b.cycle_max_s(1.74);
-    b.dropped_fraction(0.1);
-    b.trials(100);
-    p.budgets().push_back(b);
-  }
+  for (int k = 1; k <= k_max; ++k) p.budgets().push_back(MakeBudget(k));
   return p;
 }
 
@@ -155,6 +158,7 @@ inline msg::CycleGrant MakeGrant(const std::string& task, uint64_t seq, uint32_t
   return g;
 }
 
+// Alike MakeGrant and MakeOutcome on purpose: one setter a field of each message.
 inline msg::CycleRequest MakeRequest(const std::string& task) {
   msg::CycleRequest r;
   r.task(task);

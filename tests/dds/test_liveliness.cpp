@@ -17,6 +17,7 @@
 namespace verge::dds {
 namespace {
 
+// Alike interop/test_cyclone_interop.cpp on purpose: each file names the helpers it uses.
 using Clock = std::chrono::steady_clock;
 using testing::TestDomain;
 using testing::TestTask;

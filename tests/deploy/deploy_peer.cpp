@@ -65,6 +65,8 @@ std::string EnvOr(const char* name, const std::string& fallback) {
   return v && *v ? v : fallback;
 }
 
+// Alike dds/dds_test_util.h's MakeBudget on purpose: this stand-in is a program
+// of its own (verge_dds only, no test headers) with a profile of its own values.
 msg::PerformanceProfile MakeProfile(const std::string& task) {
   msg::PerformanceProfile p;
   p.task(task);

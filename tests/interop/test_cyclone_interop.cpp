@@ -34,6 +34,7 @@
 namespace verge::dds {
 namespace {
 
+// Alike dds/test_liveliness.cpp on purpose: each file names the helpers it uses.
 using Clock = std::chrono::steady_clock;
 using testing::TestDomain;
 using testing::TestTask;
@@ -43,25 +44,14 @@ using verge::testing::ExitCode;
 constexpr double kComputedAt = 1700000000.25;  // cyclone_peer.c: COMPUTED_AT
 constexpr const char* kConditional = "pbin=2,nb=1";
 
-// Budget k of a profile as cyclone_peer.c's ExpectedBudget() expects it.
+// Budget k of a profile as cyclone_peer.c's ExpectedBudget() expects it:
+// MakeBudget's but for the histogram and the trials.
 msg::BudgetStats InteropBudget(int k) {
-  msg::BudgetStats b;
-  b.k(static_cast<uint16_t>(k));
-  b.success_rate(1.0 - 1.0 / (k + 1));
-  b.success_ci_low(b.success_rate() - 0.05);
-  b.success_ci_high(std::fmin(1.0, b.success_rate() + 0.05));
-  b.sigma_c(2.0 / k);
-  b.sigma_c_ci_low(1.5 / k);
-  b.sigma_c_ci_high(2.5 / k);
+  msg::BudgetStats b = testing::MakeBudget(k);
   b.accuracy_hist_min_col(-2 - k);
   std::vector<uint32_t> hist;
   for (int c = 0; c < k + 2; ++c) hist.push_back(c + 1 == k + 2 ? 10u * static_cast<uint32_t>(k) : c + 1u);
   b.accuracy_hist(hist);
-  b.cycle_mean_s(0.9);
-  b.cycle_p50_s(0.85);
-  b.cycle_p90_s(1.3);
-  b.cycle_max_s(1.74);
-  b.dropped_fraction(0.1);
   b.trials(100u + static_cast<uint32_t>(k));
   return b;
 }

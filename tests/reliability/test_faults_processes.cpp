@@ -365,6 +365,8 @@ dds::msg::CycleGrant Grant(const std::string& task, uint64_t epoch, uint64_t seq
   return g;
 }
 
+// Alike dds/dds_test_util.h's MakeBudget on purpose: a flat profile (success
+// 0.5 at every k) that the garbage cases then spoil field by field.
 dds::msg::PerformanceProfile Profile(const std::string& task, int k_max) {
   dds::msg::PerformanceProfile p;
   p.task(task);
@@ -391,6 +393,8 @@ dds::msg::PerformanceProfile Profile(const std::string& task, int k_max) {
   return p;
 }
 
+// Alike dds/dds_test_util.h's MakeRequest on purpose: no required success rate
+// (Profile() promises 0.5 at every k), and the garbage cases spoil its fields.
 dds::msg::CycleRequest Request(const std::string& task) {
   dds::msg::CycleRequest r;
   r.task(task);
