@@ -7,6 +7,8 @@
 namespace verge::dds {
 namespace {
 
+// Alike profiles/test_profile_file.cpp's Sample() on purpose: every field set (the
+// round trip checks them all), its values this file's own.
 PerformanceProfile Plain() {
   PerformanceProfile p;
   p.task = "vergence";

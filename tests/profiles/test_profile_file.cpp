@@ -10,6 +10,8 @@
 namespace verge {
 namespace {
 
+// Alike dds/test_convert.cpp's Plain() on purpose: the values RoundTrip asserts
+// (success 0.74 at k = 3, this histogram), and only the fields a file keeps.
 PerformanceProfile Sample() {
   PerformanceProfile p;
   p.task = "vergence";
