@@ -12,7 +12,7 @@ namespace verge::sched {
 namespace {
 
 TEST(FrameLog, RoundTripsFramesWithConditionsHoldingSeparators) {
-  // Alike dds/test_convert.cpp's field-by-field profile on purpose: a record with every column set.
+  // Alike dds/test_convert.cpp's field-by-field profile on purpose: the record's columns set one by one.
   FrameRecord f;
   f.frame = 7;
   f.start_s = 50.5;
