@@ -16,19 +16,30 @@ else()
   set(VERGE_TEST_TIME_FACTOR 1)
 endif()
 
-# verge_add_test(NAME SOURCES... LIBS ... [LABELS ...] [TIMEOUT s])
+# verge_add_test(NAME SOURCES... LIBS ... [LABELS ...] [TIMEOUT s] [DEFINITIONS ...]
+#                [DEPENDS ...] [FIXTURES ...]): DEFINITIONS besides VERGE_SOURCE_DIR and
+# VERGE_BINARY_DIR, DEPENDS the programs a multi-process test starts, FIXTURES
+# the ctest fixtures its cases require (components_learned).
 function(verge_add_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;DEFINITIONS;DEPENDS;FIXTURES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} verge_test_support GTest::gtest_main GTest::gmock Threads::Threads)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+                                             VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}" ${T_DEFINITIONS})
+  if(T_DEPENDS)
+    add_dependencies(${name} ${T_DEPENDS})
+  endif()
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
   set(_props TIMEOUT ${T_TIMEOUT}
              ENVIRONMENT SKIP_DEFAULT_XML_FILE=1)
+  # Before LABELS: gtest_discover_tests splits a list of labels into
+  # properties of their own, which would shift the ones after them.
+  if(T_FIXTURES)
+    list(APPEND _props FIXTURES_REQUIRED "${T_FIXTURES}")
+  endif()
   if(T_LABELS)
     list(APPEND _props LABELS "${T_LABELS}")
   endif()

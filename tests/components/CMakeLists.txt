@@ -27,18 +27,14 @@ gtest_discover_tests(test_components DISCOVERY_TIMEOUT 60
                                 FIXTURES_REQUIRED components_learned)
 
 # Forged samples from a second participant (tests/components/test_rogue_writers.cpp).
-add_executable(test_rogue_writers test_rogue_writers.cpp)
-target_link_libraries(test_rogue_writers PRIVATE verge_dds verge_common verge_test_support GTest::gtest_main
-                                                 Threads::Threads)
-target_include_directories(test_rogue_writers PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(test_rogue_writers PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                      VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
-                                                      COMPONENTS_LEARNED_DIR="${_learned}"
-                                                      VERGE_TEST_TIME_FACTOR=${VERGE_TEST_TIME_FACTOR})
-add_dependencies(test_rogue_writers sim_head vergence_component)
-gtest_discover_tests(test_rogue_writers DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 300 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 LABELS components
-                                FIXTURES_REQUIRED components_learned)
+verge_add_test(test_rogue_writers
+  SOURCES test_rogue_writers.cpp
+  LIBS verge_dds verge_common
+  DEFINITIONS COMPONENTS_LEARNED_DIR="${_learned}" VERGE_TEST_TIME_FACTOR=${VERGE_TEST_TIME_FACTOR}
+  DEPENDS sim_head vergence_component
+  LABELS components
+  TIMEOUT 300
+  FIXTURES components_learned)
 
 # The real-camera path with files (no DDS, no child processes).
 verge_add_test(test_video_camera

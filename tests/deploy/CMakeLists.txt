@@ -27,18 +27,15 @@ if(VERGE_WITH_DDS)
   # The real processes on the field profile across network namespaces (one
   # case per variant: discovery server, initial peers), serving the Q-table of
   # the fixture components_learn (tests/components).
-  add_executable(test_deploy_multihost test_multihost.cpp)
-  target_link_libraries(test_deploy_multihost PRIVATE verge_scheduler verge_common verge_test_support GTest::gtest_main
-                                                      Threads::Threads)
-  target_include_directories(test_deploy_multihost PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(test_deploy_multihost PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                           VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
-                                                           VERGE_LAUNCH_BIN="$<TARGET_FILE:verge_launch>")
-  add_dependencies(test_deploy_multihost verge_launch sim_head vergence_component scheduler anytime_task)
   math(EXPR _multihost_timeout "150 * ${VERGE_TEST_TIME_FACTOR}")
-  gtest_discover_tests(test_deploy_multihost DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT ${_multihost_timeout} ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 LABELS "deploy;dds;netns"
-                                  FIXTURES_REQUIRED components_learned)
+  verge_add_test(test_deploy_multihost
+    SOURCES test_multihost.cpp
+    LIBS verge_scheduler verge_common
+    DEFINITIONS VERGE_LAUNCH_BIN="$<TARGET_FILE:verge_launch>"
+    DEPENDS verge_launch sim_head vergence_component scheduler anytime_task
+    LABELS deploy dds netns
+    TIMEOUT ${_multihost_timeout}
+    FIXTURES components_learned)
 endif()
 
 if(VERGE_WITH_DDS)

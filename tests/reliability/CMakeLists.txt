@@ -20,15 +20,12 @@ verge_add_test(test_faults_cycle SOURCES test_faults_cycle.cpp LIBS verge_vergen
 # garbage by raw DDS participants. Serves the Q-table of the ctest fixture
 # components_learn (tests/components); run alone it trains one if missing.
 if(VERGE_WITH_DDS AND TARGET vergence_component AND TARGET scheduler AND TARGET sim_head AND TARGET anytime_task)
-  add_executable(test_faults_processes test_faults_processes.cpp)
-  target_link_libraries(test_faults_processes PRIVATE verge_scheduler verge_dds verge_can verge_common
-                                                      verge_test_support GTest::gtest_main Threads::Threads)
-  target_include_directories(test_faults_processes PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(test_faults_processes PRIVATE VERGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                           VERGE_BINARY_DIR="${PROJECT_BINARY_DIR}"
-                                                           COMPONENTS_LEARNED_DIR="${PROJECT_BINARY_DIR}/components_learned")
-  add_dependencies(test_faults_processes scheduler anytime_task sim_head vergence_component)
-  gtest_discover_tests(test_faults_processes DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 180 ENVIRONMENT SKIP_DEFAULT_XML_FILE=1 LABELS "reliability;multiprocess"
-                                  FIXTURES_REQUIRED components_learned)
+  verge_add_test(test_faults_processes
+    SOURCES test_faults_processes.cpp
+    LIBS verge_scheduler verge_dds verge_can verge_common
+    DEFINITIONS COMPONENTS_LEARNED_DIR="${PROJECT_BINARY_DIR}/components_learned"
+    DEPENDS scheduler anytime_task sim_head vergence_component
+    LABELS reliability multiprocess
+    TIMEOUT 180
+    FIXTURES components_learned)
 endif()
