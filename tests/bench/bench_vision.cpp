@@ -25,6 +25,7 @@ const Pair& TestPair() {
   return pair;
 }
 
+// Alike BM_Vision_FoveateBothAndMatchFixed on purpose: a benchmark's timed loop stays in sight.
 void BM_Vision_FoveateBothAndMatch(benchmark::State& state) {
   const Pair& p = TestPair();
   verge::FovealMatcher matcher;
@@ -38,6 +39,7 @@ BENCHMARK(BM_Vision_FoveateBothAndMatch)->Unit(benchmark::kMicrosecond);
 
 // The paper's fixed matcher (matcher: fixed, default layout and filters):
 // one representation per image, 31 column pairs.
+// Alike BM_Vision_FoveateBothAndMatch on purpose: a benchmark's timed loop stays in sight.
 void BM_Vision_FoveateBothAndMatchFixed(benchmark::State& state) {
   const Pair& p = TestPair();
   verge::FoveaConfig config;

@@ -72,6 +72,7 @@ TEST(ClockSkew, PeerBehindNeedsMinSamples) {
   EXPECT_TRUE(m.Estimate("scheduler", "verge/cycle_grant", "issued_at_unix_s")->within);
 }
 
+// Alike WindowForgetsOldSamples on purpose: each case spells out the options it tests.
 TEST(ClockSkew, WithinToleranceBothWays) {
   ClockSkewOptions o;
   o.tolerance_s = 0.005;
@@ -133,6 +134,7 @@ TEST(ClockSkew, WarningsAreRateLimitedPerStreamAndCounted) {
   EXPECT_EQ(m.warnings(), 6u);
 }
 
+// Alike WithinToleranceBothWays on purpose: each case spells out the options it tests.
 TEST(ClockSkew, WindowForgetsOldSamples) {
   ClockSkewOptions o;
   o.window_s = 30.0;

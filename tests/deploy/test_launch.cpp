@@ -44,6 +44,7 @@ processes:
   EXPECT_EQ(r.out.find("oops"), std::string::npos) << "stderr stays on stderr";
 }
 
+// Alike OnFailureDoesNotRestartACleanExitAndAlwaysDoes on purpose: each case's launch file in full.
 TEST(Launch, RestartsAFailingProcessABoundedNumberOfTimes) {
   ScratchDir dir("restart");
   dir.Write("fail.sh", "#!/bin/sh\necho run\nexit 3\n", true);
@@ -59,6 +60,7 @@ processes:
   EXPECT_LT(r.elapsed_s, 5.0);
 }
 
+// Alike RestartsAFailingProcessABoundedNumberOfTimes on purpose: each case's launch file in full.
 TEST(Launch, OnFailureDoesNotRestartACleanExitAndAlwaysDoes) {
   ScratchDir dir("always");
   dir.Write("ok.sh", "#!/bin/sh\necho run\nexit 0\n", true);

@@ -796,6 +796,7 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
 // served. A restarted sim_head (drives booting afresh, pre-operational) is
 // brought back by the component: it boots the vergence drive again and moves
 // the head in a later grant.
+// Alike ComponentStoppedAndContinued... (6) on purpose: two scenarios, each spelled out step by step.
 TEST(FaultsProcesses, SimHeadKilledMidGrantFailsItsGrantsByNameAndARestartedHeadIsServed) {
   Rig rig("head");
   ASSERT_NO_FATAL_FAILURE(rig.StartServed());
@@ -870,6 +871,7 @@ TEST(FaultsProcesses, SimHeadKilledMidGrantFailsItsGrantsByNameAndARestartedHead
 // quick-stop on the lost controller heartbeat. Continued, the component
 // answers the grant it was running, is taken back by the scheduler and moves
 // the head again (booting the drive again first).
+// Alike SimHeadKilledMidGrant... (5) on purpose: two scenarios, each spelled out step by step.
 TEST(FaultsProcesses, ComponentStoppedAndContinuedIsTakenBackAndMovesTheHeadAgain) {
   Rig rig("stop");
   ASSERT_NO_FATAL_FAILURE(rig.StartServed());

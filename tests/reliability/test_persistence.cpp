@@ -163,6 +163,7 @@ TEST(Persistence, CorruptProfilesFileIsRefusedAndNeverOverwritten) {
   TempDir dir;
   const std::string q = MakeQTable(dir.path);
   const std::string p = dir.path + "/profiles.yaml";
+  // Alike scheduler/test_experiment.cpp's profile on purpose: a valid file is all this case needs.
   PerformanceProfile prof;
   prof.task = "vergence";
   prof.policy = "specialised";

@@ -126,6 +126,7 @@ TEST(Experiment, BadFileNamesFileAndKey) {
 TEST(Experiment, TaskProfileFromAProfilesFile) {
   const std::string dir = ::testing::TempDir() + "/sched_exp_file";
   std::filesystem::create_directories(dir);
+  // Alike reliability/test_persistence.cpp's profile on purpose: the success rates this case reads back.
   PerformanceProfile p;
   p.task = "vergence";
   p.policy = "specialised";
