@@ -105,6 +105,7 @@ void BM_DdsStereoFrameLatency(benchmark::State& state) {
   std::condition_variable cv;
   uint64_t received = 0;
   SteadyClock::time_point received_at;
+  // Alike the outcome round trip above on purpose: each benchmark's timed exchange in full.
   Reader<msg::StereoFrame> reader(component, {.on_sample = [&](const msg::StereoFrame& f, const SampleMeta&) {
     std::lock_guard lock(mutex);
     received = f.sequence_number();

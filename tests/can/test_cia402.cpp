@@ -142,6 +142,7 @@ TEST(Cia402, EveryStateTransition) {
   r.Cw(0x06);
   r.Cw(0x0F);  // 3 + 4 at once
   EXPECT_EQ(r.drive.state(), State::kOperationEnabled);
+  // Alike line by line on purpose: one CiA 402 transition (numbered) after another, as the standard's table.
   EXPECT_EQ(r.Cw(0x06), State::kReadyToSwitchOn);   // 8
   r.Cw(0x0F);
   EXPECT_EQ(r.Cw(0x00), State::kSwitchOnDisabled);  // 9

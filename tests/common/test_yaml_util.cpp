@@ -19,6 +19,7 @@ TEST(YamlUtil, MissingKeyAndWrongTypeNameTheInput) {
   EXPECT_THROW(YamlGet<int>(node, "c", "cfg.yaml"), InputError);
 }
 
+// Alike scheduler/test_policies.cpp's registry case on purpose: the thrown InputError's message, read in the catch.
 TEST(YamlUtil, SyntaxErrorGivesTheLine) {
   try {
     ParseYaml("a: [1, 2\nb: 3\n", "bad.yaml");

@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 
 // A QoS folder of its own (profiles a.xml and b.xml exist), and no
 // VERGE_DDS_DOMAIN / VERGE_QOS_PROFILE from the caller's environment.
+// Alike vision/test_image_io.cpp's fixture on purpose: a folder of its own per test process.
 class DdsChoiceTest : public ::testing::Test {
  protected:
   void SetUp() override {

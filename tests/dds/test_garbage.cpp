@@ -54,6 +54,7 @@ class Garbage {
   std::mt19937 rng_;
 };
 
+// Alike GarbageOutcome and the other Garbage* on purpose: one random value a field of each message.
 msg::CycleGrant GarbageGrant(Garbage& g) {
   msg::CycleGrant s;
   s.id().epoch(g.Integer<uint64_t>());

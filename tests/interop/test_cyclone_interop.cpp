@@ -84,6 +84,7 @@ msg::PerformanceProfile ExpectedPeerProfile(const std::string& task) {
   return p;
 }
 
+// Alike InteropProfile and the peer's other samples on purpose: one setter a field, as cyclone_peer.c writes them.
 msg::TaskOutcome ExpectedPeerOutcome(const std::string& task) {
   msg::TaskOutcome o;
   o.grant_id().epoch(0xFEDCBA9876ULL);

@@ -186,6 +186,7 @@ TEST_F(QTableFile, MismatchedConfigurationIsRefused) {
   EXPECT_THROW(RequireCompatible(LearningConfig{}, other, path_), InputError);
   EXPECT_NO_THROW(RequireCompatible(LearningConfig{}, LearningConfig{}, path_));
   // The file's action set against the one asked for: the message names the file and both sets.
+  // Alike rig/test_rig.cpp's matcher check on purpose: each refusal's message, named part by part.
   const LearningConfig gain = LearningConfigForActions("gain", 620, "test");
   try {
     RequireCompatible(gain, LearningConfigForActions("paper", 620, "test"), path_);

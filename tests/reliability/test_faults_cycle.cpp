@@ -383,6 +383,7 @@ TEST(FaultsCycleCan, BusOffDuringAMoveEndsTheBudgetAtOnce) {
 
 // Bus-off while the cycle perceives: the set-point is refused, nothing
 // reaches the wire.
+// Alike BusOffDuringAMoveEndsTheBudgetAtOnce on purpose: parallel scenarios, each set up in full.
 TEST(FaultsCycleCan, BusOffBeforeTheSetPointRefusesIt) {
   Rig r;
   ASSERT_TRUE(r.Up());

@@ -523,6 +523,7 @@ TEST(Calibration, TheFileRecordsItsMatcherAndAMismatchIsRefused) {
   EXPECT_NE(ReadFile(path).find("matcher: fixed\n"), std::string::npos);
   EXPECT_EQ(LoadCalibration(path).matcher, MatcherKind::kFixed);
   EXPECT_EQ(LoadCalibrationFor(path, "", MatcherKind::kFixed, "--calibration").baselines.theta_m, cal.baselines.theta_m);
+  // Alike learning/test_qtable_file.cpp's action-set check on purpose: each refusal's message, named part by part.
   try {
     LoadCalibrationFor(path, "", MatcherKind::kDense, "--calibration");
     ADD_FAILURE() << "a fixed-matcher calibration was accepted for the dense matcher";

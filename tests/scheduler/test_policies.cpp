@@ -316,6 +316,7 @@ TEST(OrderGrants, EveryPolicyKeepsItsCyclesAndUtilityAndMissesNoMoreDeadlines) {
   });
 }
 
+// Alike common/test_yaml_util.cpp's cases on purpose: the thrown InputError's message, read in the catch.
 TEST(PolicyRegistry, UnknownNameIsAnInputErrorListingTheKnownOnes) {
   try {
     MakePolicy("fastest", "exp.yaml: policies[2]");

@@ -310,6 +310,7 @@ TEST(SchedulerProcess, ASecondParticipantCannotTakeOverAServedTask) {
 // A task that takes its grants and never answers: each grant's outcome is
 // missing after its end plus outcome_grace_s, a miss in the frame log's
 // deadline_misses (and logged).
+// Alike ASecondParticipantCannotTakeOverAServedTask on purpose: each case starts and ends its deployment in sight.
 TEST(SchedulerProcess, MissingOutcomesAreDeadlineMisses) {
   Deployment dep("mute");
   dep.Start(/*frames=*/30);

@@ -65,6 +65,7 @@ TEST(Scene, NegativeDistanceIsRejectedNamingTheKey) {
   EXPECT_NE(e.find("positive"), std::string::npos) << e;
 }
 
+// Alike NegativeDistanceIsRejectedNamingTheKey on purpose: one rejected key a case.
 TEST(Scene, ZeroFocalLengthIsRejectedNamingTheKey) {
   const std::string e = ErrorOf(Replace(kGood, "focal_px: 620", "focal_px: 0"));
   EXPECT_NE(e.find("scene.yaml"), std::string::npos) << e;

@@ -145,6 +145,7 @@ TEST(Executor, RunsKCyclesAtTicksAndEndsWithAFinalMatch) {
   }
 }
 
+// Alike RunsKCyclesAtTicksAndEndsWithAFinalMatch on purpose: each case's world and budget in full.
 TEST(Executor, ACycleWhoseMoveIsLateIsDroppedAndUsesATick) {
   auto loop = EventLoop::MakeVirtual();
   FakeWorld w(*loop);

@@ -14,6 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Alike dds/test_dds_choice.cpp's fixture on purpose: a folder of its own per test process.
 class ImageIo : public ::testing::Test {
  protected:
   void SetUp() override {
