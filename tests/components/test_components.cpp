@@ -11,6 +11,7 @@
 #include <set>
 #include <vector>
 
+#include "support/component_fixture.h"
 #include "support/components.h"
 #include "support/ports.h"
 #include "support/test_domain.h"
@@ -23,17 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class Components : public ::testing::Test {
+class Components : public ComponentFixture {
  protected:
   void SetUp() override {
-    domain_ = TestDomain();
-    const std::vector<uint16_t> ports = FreeUdpPorts(2);  // sim_head's, the component's
-    dir_ = fs::temp_directory_path() / ("verge_components_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    task_ = "vergence_" + std::to_string(::getpid());
-    sim_bus_ = "udp:127.0.0.1:" + std::to_string(ports[0]) + ":" + std::to_string(ports[1]);
-    comp_bus_ = "udp:127.0.0.1:" + std::to_string(ports[1]) + ":" + std::to_string(ports[0]);
-    ::setenv("VERGE_DDS_DOMAIN", std::to_string(domain_).c_str(), 1);
+    SetUpProcesses("verge_components");
     learned_ = served_ = COMPONENTS_LEARNED_DIR;
     ASSERT_TRUE(EnsureLearnedFiles(learned_.string(), (dir_ / "train.log").string())) << "training did not finish";
   }
@@ -126,10 +120,8 @@ class Components : public ::testing::Test {
     AwaitOutcome(peer, seq, 30.0);
   }
 
-  int domain_ = 0;
-  fs::path dir_, learned_;
+  fs::path learned_;
   fs::path served_;  // the folder whose qtable.yaml and profiles.yaml Start() serves (default learned_)
-  std::string task_, sim_bus_, comp_bus_;
   std::unique_ptr<ChildProcess> head_, component_;
 };
 

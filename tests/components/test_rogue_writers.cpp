@@ -12,6 +12,7 @@
 #include <fstream>
 #include <memory>
 
+#include "support/component_fixture.h"
 #include "support/components.h"
 #include "support/ports.h"
 #include "support/test_domain.h"
@@ -21,17 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class RogueWriters : public ::testing::Test {
+class RogueWriters : public ComponentFixture {
  protected:
   void SetUp() override {
-    domain_ = TestDomain();
-    const std::vector<uint16_t> ports = FreeUdpPorts(2);  // sim_head's, the component's
-    dir_ = fs::temp_directory_path() / ("verge_rogue_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    task_ = "vergence_" + std::to_string(::getpid());
-    sim_bus_ = "udp:127.0.0.1:" + std::to_string(ports[0]) + ":" + std::to_string(ports[1]);
-    comp_bus_ = "udp:127.0.0.1:" + std::to_string(ports[1]) + ":" + std::to_string(ports[0]);
-    ::setenv("VERGE_DDS_DOMAIN", std::to_string(domain_).c_str(), 1);
+    SetUpProcesses("verge_rogue");
     ASSERT_TRUE(EnsureLearnedFiles(COMPONENTS_LEARNED_DIR, (dir_ / "train.log").string())) << "training did not finish";
   }
   void TearDown() override {
@@ -96,9 +90,6 @@ class RogueWriters : public ::testing::Test {
     return at == std::string::npos ? -1 : std::atoi(text.c_str() + at + 10);
   }
 
-  int domain_ = 0;
-  fs::path dir_;
-  std::string task_, sim_bus_, comp_bus_;
   std::unique_ptr<ChildProcess> head_, component_;
 };
 
