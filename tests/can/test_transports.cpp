@@ -287,6 +287,7 @@ TEST(FaultBus, ErrorPassiveBusOffAndRestartEndToEnd) {
   EXPECT_EQ(fbus.stats().restarts, 1u);
 }
 
+// Alike ErrorPassiveBusOffAndRestartEndToEnd on purpose: each case's bus and master options in sight.
 TEST(FaultBus, LongBusOffStopsTheDriveByHeartbeat) {
   auto loop = EventLoop::MakeVirtual();
   MemoryBusHub hub(*loop);
