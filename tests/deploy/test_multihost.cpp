@@ -34,6 +34,7 @@
 #include "launch_test_util.h"
 #include "support/test_domain.h"
 #include "scheduler/frame_log.h"
+#include "support/frame_plans.h"
 
 namespace verge::deploy_testing {
 namespace {
@@ -162,12 +163,6 @@ GrantTimings ParseGrantTimings(const std::string& output) {
     (std::stod(m[2]) > 0 ? t.awaited_us : t.at_hand_us).push_back(std::stod(m[1]));
   }
   return t;
-}
-
-const sched::TaskPlan* PlanOf(const sched::FrameRecord& f, const std::string& task) {
-  for (const auto& tp : f.tasks)
-    if (tp.task == task) return &tp;
-  return nullptr;
 }
 
 // The frame log so far (the scheduler writes it row by row); the frames in

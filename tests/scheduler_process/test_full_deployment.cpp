@@ -17,6 +17,7 @@
 #include "scheduler/frame_log.h"
 #include "support/child_process.h"
 #include "support/deployment.h"
+#include "support/frame_plans.h"
 #include "support/components.h"
 #include "support/paths.h"
 #include "support/ports.h"
@@ -38,15 +39,6 @@ constexpr int kDurationS = 55;  // every child's own limit (wall seconds)
 
 std::string Config(const std::string& name) { return std::string(VERGE_SOURCE_DIR) + "/deploy/config/" + name; }
 
-const TaskPlan* PlanOf(const FrameRecord& f, const std::string& task) {
-  for (const auto& tp : f.tasks)
-    if (tp.task == task) return &tp;
-  return nullptr;
-}
-int CyclesOf(const FrameRecord& f, const std::string& task) {
-  const TaskPlan* tp = PlanOf(f, task);
-  return tp ? tp->cycles : 0;
-}
 // A frame in which `task` had cycles and its outcome came back.
 bool Served(const FrameRecord& f, const std::string& task) {
   const TaskPlan* tp = PlanOf(f, task);

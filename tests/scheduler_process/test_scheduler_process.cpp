@@ -18,6 +18,7 @@
 #include "scheduler/frame_log.h"
 #include "support/child_process.h"
 #include "support/deployment.h"
+#include "support/frame_plans.h"
 #include "support/paths.h"
 #include "support/test_domain.h"
 #include "support/wait.h"
@@ -90,15 +91,6 @@ struct Deployment {
   }
 };
 
-const TaskPlan* PlanOf(const FrameRecord& f, const std::string& task) {
-  for (const auto& tp : f.tasks)
-    if (tp.task == task) return &tp;
-  return nullptr;
-}
-int CyclesOf(const FrameRecord& f, const std::string& task) {
-  const TaskPlan* tp = PlanOf(f, task);
-  return tp ? tp->cycles : 0;
-}
 
 // Frames in which both tasks had cycles and every outcome came back.
 int FramesServingBoth(const std::vector<FrameRecord>& frames, const std::string& a, const std::string& b,

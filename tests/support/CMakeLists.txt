@@ -6,6 +6,7 @@
 #   child_process.h   ChildProcess, the one child-process class
 #   deployment.h      the multi-process tests' fresh directory, scheduler config and killed-task check
 #   component_fixture.h  ComponentFixture: domain, folder, task and buses of a sim_head + component test
+#   frame_plans.h     PlanOf, CyclesOf: a task's plan in a frame of the scheduler's log (verge_scheduler)
 #   paths.h           Bin: the project's executables in the build tree
 #   components.h      the real components' learned files, configuration and a scheduler-role peer (verge_dds)
 #   photo_pose_set.h  rendered stereo pairs of the matcher measurements
