@@ -161,6 +161,7 @@ struct Received {
 };
 
 /* Takes what arrived on the profile reader; checks the profiles of `task`. */
+/* Alike TakeGrants on purpose: one dds_take loop a topic, typed by its sample. */
 static void TakeProfiles(dds_entity_t reader, const char* task, struct Received* r) {
   void* samples[8] = {NULL};
   dds_sample_info_t infos[8];
