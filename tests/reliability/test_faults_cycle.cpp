@@ -271,6 +271,28 @@ struct Rig {
     return axis.Boot() == AxisResult::kOk && axis.Enable(2.0) == AxisResult::kOk &&
            drive.state() == can::cia402::State::kOperationEnabled;
   }
+  // `fault` strikes 50 ms into move `move` (a move started OK); `*t_fault`
+  // becomes the clock time it struck.
+  void FaultDuringMove(size_t move, double* t_fault, std::function<void()> fault) {
+    counted.after_move = [this, move, t_fault, fault](size_t n, AxisResult res) {
+      if (n == move && res == AxisResult::kOk) {
+        loop->CallAfter(0.05, [this, t_fault, fault] {
+          *t_fault = loop->Now();
+          fault();
+        });
+      }
+    };
+  }
+  // `fault` strikes when the camera has delivered frame `frame` (while the
+  // cycle perceives, before its set-point); `*t_fault` becomes that time.
+  void FaultAtFrame(size_t frame, double* t_fault, std::function<void()> fault) {
+    camera.on_delivered = [this, frame, t_fault, fault](size_t n) {
+      if (n == frame) {
+        *t_fault = loop->Now();
+        fault();
+      }
+    };
+  }
   BudgetOutcome Run(int budget, StepPolicy& policy) {
     observed.clear();
     const double now = loop->Now();
@@ -338,14 +360,7 @@ TEST(FaultsCycleCan, BusOffDuringAMoveEndsTheBudgetAtOnce) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.counted.after_move = [&](size_t n, AxisResult res) {
-    if (n == 0 && res == AxisResult::kOk) {
-      r.loop->CallAfter(0.05, [&] {
-        t_fault = r.loop->Now();
-        r.master_bus.InjectState(BusState::kBusOff);
-      });
-    }
-  };
+  r.FaultDuringMove(0, &t_fault, [&] { r.master_bus.InjectState(BusState::kBusOff); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
@@ -368,16 +383,12 @@ TEST(FaultsCycleCan, BusOffDuringAMoveEndsTheBudgetAtOnce) {
 
 // Bus-off while the cycle perceives: the set-point is refused, nothing
 // reaches the wire.
+// Alike BusOffDuringAMoveEndsTheBudgetAtOnce on purpose: parallel scenarios, each set up in full.
 TEST(FaultsCycleCan, BusOffBeforeTheSetPointRefusesIt) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.camera.on_delivered = [&](size_t n) {
-    if (n == 1) {
-      t_fault = r.loop->Now();
-      r.master_bus.InjectState(BusState::kBusOff);
-    }
-  };
+  r.FaultAtFrame(1, &t_fault, [&] { r.master_bus.InjectState(BusState::kBusOff); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
@@ -402,14 +413,8 @@ TEST_P(FaultsCycleEmcy, EmcyDuringAMoveEndsTheBudget) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.counted.after_move = [&](size_t n, AxisResult res) {
-    if (static_cast<int>(n) == faulty_move && res == AxisResult::kOk) {
-      r.loop->CallAfter(0.05, [&] {
-        t_fault = r.loop->Now();
-        r.drive.InjectFault(can::co::kEmcyOverCurrent);
-      });
-    }
-  };
+  r.FaultDuringMove(static_cast<size_t>(faulty_move), &t_fault,
+                    [&] { r.drive.InjectFault(can::co::kEmcyOverCurrent); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
@@ -444,12 +449,7 @@ TEST(FaultsCycleCan, EmcyBeforeTheSetPointRefusesIt) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.camera.on_delivered = [&](size_t n) {
-    if (n == 1) {
-      t_fault = r.loop->Now();
-      r.drive.InjectFault(can::co::kEmcyOverCurrent);
-    }
-  };
+  r.FaultAtFrame(1, &t_fault, [&] { r.drive.InjectFault(can::co::kEmcyOverCurrent); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
@@ -470,14 +470,7 @@ TEST(FaultsCycleCan, SilentDriveDuringAMoveEndsTheBudgetByHeartbeat) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.counted.after_move = [&](size_t n, AxisResult res) {
-    if (n == 0 && res == AxisResult::kOk) {
-      r.loop->CallAfter(0.05, [&] {
-        t_fault = r.loop->Now();
-        r.drive.PowerOff();
-      });
-    }
-  };
+  r.FaultDuringMove(0, &t_fault, [&] { r.drive.PowerOff(); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);
@@ -503,12 +496,7 @@ TEST(FaultsCycleCan, SilentDriveAtTheSetPointTimesOut) {
   Rig r;
   ASSERT_TRUE(r.Up());
   double t_fault = -1;
-  r.camera.on_delivered = [&](size_t n) {
-    if (n == 1) {
-      t_fault = r.loop->Now();
-      r.drive.PowerOff();
-    }
-  };
+  r.FaultAtFrame(1, &t_fault, [&] { r.drive.PowerOff(); });
   StepPolicy pol(3.0);
   const BudgetOutcome out = r.Run(3, pol);
   ASSERT_GT(t_fault, 0);

@@ -365,6 +365,8 @@ dds::msg::CycleGrant Grant(const std::string& task, uint64_t epoch, uint64_t seq
   return g;
 }
 
+// Alike dds/dds_test_util.h's MakeBudget on purpose: a flat profile (success
+// 0.5 at every k) that the garbage cases then spoil field by field.
 dds::msg::PerformanceProfile Profile(const std::string& task, int k_max) {
   dds::msg::PerformanceProfile p;
   p.task(task);
@@ -391,6 +393,8 @@ dds::msg::PerformanceProfile Profile(const std::string& task, int k_max) {
   return p;
 }
 
+// Alike dds/dds_test_util.h's MakeRequest on purpose: no required success rate
+// (Profile() promises 0.5 at every k), and the garbage cases spoil its fields.
 dds::msg::CycleRequest Request(const std::string& task) {
   dds::msg::CycleRequest r;
   r.task(task);
@@ -792,6 +796,7 @@ TEST(FaultsProcesses, GarbageOnTheTopicsCrashesNothingIsRejectedAndRealGrantsAre
 // served. A restarted sim_head (drives booting afresh, pre-operational) is
 // brought back by the component: it boots the vergence drive again and moves
 // the head in a later grant.
+// Alike ComponentStoppedAndContinued... (6) on purpose: two scenarios, each spelled out step by step.
 TEST(FaultsProcesses, SimHeadKilledMidGrantFailsItsGrantsByNameAndARestartedHeadIsServed) {
   Rig rig("head");
   ASSERT_NO_FATAL_FAILURE(rig.StartServed());
@@ -866,6 +871,7 @@ TEST(FaultsProcesses, SimHeadKilledMidGrantFailsItsGrantsByNameAndARestartedHead
 // quick-stop on the lost controller heartbeat. Continued, the component
 // answers the grant it was running, is taken back by the scheduler and moves
 // the head again (booting the drive again first).
+// Alike SimHeadKilledMidGrant... (5) on purpose: two scenarios, each spelled out step by step.
 TEST(FaultsProcesses, ComponentStoppedAndContinuedIsTakenBackAndMovesTheHeadAgain) {
   Rig rig("stop");
   ASSERT_NO_FATAL_FAILURE(rig.StartServed());
