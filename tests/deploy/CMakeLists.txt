@@ -31,7 +31,7 @@ if(VERGE_WITH_DDS)
   verge_add_test(test_deploy_multihost
     SOURCES test_multihost.cpp
     LIBS verge_scheduler verge_common
-    DEFINITIONS VERGE_LAUNCH_BIN="$<TARGET_FILE:verge_launch>"
+    DEFINITIONS VERGE_LAUNCH_BIN="$<TARGET_FILE:verge_launch>" VERGE_TEST_TIME_FACTOR=${VERGE_TEST_TIME_FACTOR}
     DEPENDS verge_launch sim_head vergence_component scheduler anytime_task
     LABELS deploy dds netns
     TIMEOUT ${_multihost_timeout}

@@ -117,6 +117,12 @@ mkdir -p "$(dirname "$prefix")"
 mv "$stage" "$prefix"
 cp "$0" "$work/inside.sh"
 cp "$src/tests/support/free_ports.py" "$work/free_ports.py"
+# A sanitizer run (tools/sanitize.sh) names its leak suppressions by a path in
+# the source tree, which is hidden below: the run inside takes a copy.
+if [[ "${LSAN_OPTIONS:-}" =~ suppressions=([^:]+) ]] && [ -f "${BASH_REMATCH[1]}" ]; then
+  cp "${BASH_REMATCH[1]}" "$work/lsan.supp"
+  export LSAN_OPTIONS=${LSAN_OPTIONS/suppressions=${BASH_REMATCH[1]}/suppressions=$work/lsan.supp}
+fi
 if ! has_sys_admin; then skip "this root lacks CAP_SYS_ADMIN (a container's default capabilities): no mount namespace to hide $src"; fi
 if ! unshare -m true 2>/dev/null; then skip "unshare -m is refused here (no mount namespace): cannot hide $src"; fi
 if ! unshare -m sh -c "mount -t tmpfs tmpfs '$src'" 2>/dev/null; then skip "mount in a private namespace is refused: cannot hide $src"; fi
