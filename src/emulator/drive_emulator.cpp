@@ -397,6 +397,8 @@ void DriveEmulator::ProcessControlword() {
   const bool disable_voltage = (cw & 0x82) == 0x00, quick_stop = (cw & 0x86) == 0x02;
   const bool fault_reset_edge = (cw & cia402::kCwFaultReset) && !(prev & cia402::kCwFaultReset);
   const double qs_decel = Decel(cia402::kQuickStopDeceleration);
+  // One case per state of CiA 402's power state machine, its transitions
+  // numbered as in the standard's figure: the cases are alike on purpose.
   switch (state_) {
     case State::kFault:
       if (fault_reset_edge) {
