@@ -54,13 +54,12 @@ void RunTrain(const TrainArgs& a) {
   } else if (a.action_map == "geometric" && !a.calibration.empty()) {
     throw InputError("--calibration", "is used only with --action-map theta_m");
   }
-  LearningConfig cfg;  // as made for the rig below (for the summary line)
   TrainingRun run;
   run.scenario = scenario;
   run.seed = a.seed;
   run.trials = a.trials;
   run.learning = [&](const SimRig& rig) {
-    cfg = LearningConfigForActions(a.actions, rig.head().camera().focal_px, "--actions");
+    LearningConfig cfg = LearningConfigForActions(a.actions, rig.head().camera().focal_px, "--actions");
     if (a.action_map != "geometric") cfg.actions = WithActionMap(cfg.actions, a.action_map, theta_m, "--action-map");
     cfg.max_cycles = a.max_cycles;
     cfg.exploration = a.exploration == "softmax" ? LearningConfig::Exploration::kSoftmax
@@ -86,7 +85,7 @@ void RunTrain(const TrainArgs& a) {
   WriteLearningCurveCsv(a.out + "/learning_curve.csv", curve);
   WritePolicyCsv(a.out + "/policy.csv", state.table);
   std::cout << "trained " << curve.size() << " trials in " << progress.elapsed_s() << " s (scenario " << scenario.name
-            << ", " << scenario.hard_share() * 100 << " % hard, " << cfg.actions.Describe() << "); Q-table: " << qpath
+            << ", " << scenario.hard_share() * 100 << " % hard, " << state.table.config().actions.Describe() << "); Q-table: " << qpath
             << "\n";
 }
 

@@ -29,11 +29,10 @@
 
 namespace verge {
 
-// --log-level, the same in every executable (common/log.h: log::Init).
-inline void AddLogLevelFlag(CLI::App& app, std::string& level) {
-  app.add_option("--log-level", level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
-}
-inline void AddLogLevelFlag(CLI::App& app, std::optional<std::string>& level) {
+// --log-level, the same in every executable (common/log.h: log::Init);
+// `level` is a std::string or a std::optional<std::string>.
+template <typename Level>
+void AddLogLevelFlag(CLI::App& app, Level& level) {
   app.add_option("--log-level", level, "trace, debug, info, warn (default), error, off; or $VERGE_LOG");
 }
 

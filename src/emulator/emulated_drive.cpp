@@ -32,13 +32,6 @@ EmulatedDrive DriveOf(const YAML::Node& root, const std::string& where) {
 
 }  // namespace
 
-EmulatedAxis ParseEmulatedAxis(const std::string& yaml_text, const std::string& where) {
-  EmulatedAxis out;
-  out.axis = ParseAxisConfig(yaml_text, where);
-  out.drive = DriveOf(ParseYaml(yaml_text, where), where);
-  return out;
-}
-
 EmulatedAxis LoadEmulatedAxis(const std::string& path) {
   EmulatedAxis out;
   out.axis = LoadAxisConfig(path);

@@ -28,7 +28,6 @@ struct EmulatedAxis {
 // The axis file at `path` with its `drive:` section (defaults when absent);
 // errors name the file and the key.
 EmulatedAxis LoadEmulatedAxis(const std::string& path);
-EmulatedAxis ParseEmulatedAxis(const std::string& yaml_text, const std::string& where);
 // Every *.yaml of `dir`, sorted by node id (as LoadAxisConfigs).
 std::vector<EmulatedAxis> LoadEmulatedAxes(const std::string& dir);
 

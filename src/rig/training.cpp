@@ -19,7 +19,7 @@ TrainingResult TrainOnRig(const TrainingRun& run, const Trainer::Progress& progr
   LearningConfig cfg = run.learning(rig);
   cfg.training_trials = static_cast<int>(run.trials);
   cfg.Validate("training");
-  TrainingResult result{LearnerState{QTable(cfg)}, {}, false, 0};
+  TrainingResult result{LearnerState{QTable(cfg)}, {}};
   const std::string& path = run.checkpoint_path;
   if (!path.empty() && std::filesystem::exists(path)) {
     LearnerState loaded = LoadLearnerState(path);  // refuses corrupt files; they are never overwritten
@@ -27,8 +27,6 @@ TrainingResult TrainOnRig(const TrainingRun& run, const Trainer::Progress& progr
       RequireCompatible(loaded.table.config(), cfg, path);
       RequireMatcher(loaded, run.scenario.matcher, path);
       result.state = std::move(loaded);
-      result.resumed = true;
-      result.resumed_at = result.state.trials_done;
       if (run.on_resume) run.on_resume(result.state);
     }
   }

@@ -37,8 +37,6 @@ struct TrainingRun {
 struct TrainingResult {
   LearnerState state;
   std::vector<CurvePoint> curve;  // the trials run by this call
-  bool resumed = false;           // from checkpoint_path, at trials_done before the call
-  int64_t resumed_at = 0;
 };
 
 // Trains on a SimRig of run.scenario with DefaultRigAxis().
