@@ -4,6 +4,8 @@
 // and malformed traffic.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "can/axis_config.h"
@@ -451,6 +453,43 @@ TEST(Cia402, ThreeAxesShareOneBus) {
   for (auto& a : axes) ASSERT_EQ(a->WaitTargetReached(2.0), AxisResult::kOk);
   for (auto& d : drives) EXPECT_NEAR(d->position_deg(), 10.0, 0.01);
   EXPECT_NEAR(axes[2]->actual_position_deg(), 10.0, 0.001);  // vergence: 2000 counts/deg
+}
+
+}  // namespace
+}  // namespace verge::can
+
+namespace verge::can {
+namespace {
+
+// The `drive:` section is the emulator's: bad keys or values in it are
+// InputErrors naming the file and the key when the emulator loads the axis,
+// while the real client (LoadAxisConfig) reads the same file without it.
+TEST(EmulatedAxisFile, BadDriveSectionIsNamedAndTheClientIgnoresIt) {
+  const std::string dir = ::testing::TempDir();
+  const std::string pan = std::string(VERGE_SOURCE_DIR) + "/deploy/axes/pan.yaml";
+  std::ifstream in(pan);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string base = text.substr(0, text.find("\ndrive:") + 1);
+  ASSERT_NE(base.size(), text.size() + 1) << "pan.yaml has no drive: section";
+  auto write = [&](const std::string& name, const std::string& drive) {
+    const std::string path = dir + "/" + name;
+    std::ofstream(path) << base << drive;
+    return path;
+  };
+  const std::string typo = write("typo.yaml", "drive:\n  max_velocty_deg_s: 90\n");
+  const std::string range = write("range.yaml", "drive:\n  max_velocity_deg_s: -1\n");
+  for (const auto& [path, key] : {std::pair{typo, std::string("max_velocty_deg_s")},
+                                  std::pair{range, std::string("max_velocity_deg_s")}}) {
+    try {
+      LoadEmulatedAxis(path);
+      ADD_FAILURE() << path << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(LoadAxisConfig(path).name, "pan");  // the client does not read drive:
+  }
+  EXPECT_NEAR(LoadEmulatedAxis(pan).drive.limits.max_velocity, 120.0, 1e-9);
 }
 
 }  // namespace
