@@ -29,6 +29,16 @@ void ValidateSimHeadConfig(const SimHeadConfig& c, const std::string& where) {
   if (c.axes.empty()) throw InputError(where, "'axes' lists no axis file");
 }
 
+// `vergence_dynamics`: "simulator" (the emulated vergence drive moves as the
+// simulator's model, WithSimulatorVergenceDynamics) or "file" (the axis
+// file's drive: section). True for "simulator".
+static bool ParseVergenceDynamics(const std::string& value, const std::string& where) {
+  if (value != "simulator" && value != "file") {
+    throw InputError(where, "vergence_dynamics must be 'simulator' or 'file', not '" + value + "'");
+  }
+  return value == "simulator";
+}
+
 SimHeadConfig LoadSimHeadConfig(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   const std::string dir = fs::path(path).parent_path().string();
@@ -40,7 +50,7 @@ SimHeadConfig LoadSimHeadConfig(const std::string& path) {
   c.time_scale = YamlGet<double>(root, "time_scale", path, 1.0);
   dds::ReadDdsKeys(root, path, c.dds);
   c.axes = YamlPathList(root, "axes", path, dir);
-  c.vergence_simulator_dynamics = can::ParseVergenceDynamics(YamlGet<std::string>(root, "vergence_dynamics", path, std::string("simulator")), path);
+  c.vergence_simulator_dynamics = ParseVergenceDynamics(YamlGet<std::string>(root, "vergence_dynamics", path, std::string("simulator")), path);
   c.scene = ResolvePath(dir, YamlGet<std::string>(root, "scene", path, std::string()));
   c.scenario = ResolvePath(dir, YamlGet<std::string>(root, "scenario", path, std::string()));
   c.change_scene_every_s = YamlGet<double>(root, "change_scene_every_s", path, 0.0);

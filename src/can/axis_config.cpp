@@ -140,13 +140,6 @@ std::vector<AxisConfig> LoadAxisConfigs(const std::string& dir) {
   return out;
 }
 
-bool ParseVergenceDynamics(const std::string& value, const std::string& where) {
-  if (value != "simulator" && value != "file") {
-    throw InputError(where, "vergence_dynamics must be 'simulator' or 'file', not '" + value + "'");
-  }
-  return value == "simulator";
-}
-
 AxisConfig ScaleHeartbeats(AxisConfig axis, double time_scale) {
   if (time_scale > 1.0) {
     auto scale = [&](uint16_t ms) { return static_cast<uint16_t>(std::min(65000.0, ms * time_scale)); };

@@ -60,11 +60,4 @@ std::vector<AxisConfig> LoadAxisConfigs(const std::string& dir);
 // emulator) apply it.
 AxisConfig ScaleHeartbeats(AxisConfig axis, double time_scale);
 
-// The `vergence_dynamics` key of a head process' configuration (sim_head and
-// the vergence component read it alike): "simulator" (the drive emulator's
-// vergence axis follows the simulated head, and the client profiles at its
-// limits) or "file" (the axis file's own dynamics). Returns true for
-// "simulator"; anything else is an InputError naming `where`.
-bool ParseVergenceDynamics(const std::string& value, const std::string& where);
-
 }  // namespace verge::can
