@@ -130,7 +130,7 @@ class SecureDeployment : public ::testing::Test {
                        learned_ + "/profiles.yaml", "--log-level", "info", "--qos-profile", "secure_vergence"}, "");
     Start("scheduler", {Bin("scheduler"), "--config", logs_.path() + "/scheduler.yaml", "--time-scale", scale,
                         "--frames", "200", "--csv", logs_.path() + "/frames.csv", "--duration", "70",
-                        "--log-level", "info", "--qos-profile", "secure_scheduler"}, "");
+                        "--log-level", "debug", "--qos-profile", "secure_scheduler"}, "");
     for (const auto& [task, config] : {std::pair{"task_a", "anytime_concave.yaml"}, {"task_b", "anytime_table.yaml"}}) {
       Start(task, {Bin("anytime_task"), "--config", Config(config), "--task", task, "--time-scale", scale,
                    "--duration", "70", "--qos-profile", std::string("secure_") + task}, "");
@@ -186,16 +186,21 @@ class SecureDeployment : public ::testing::Test {
     ASSERT_EQ(stopped.size(), 1u) << vergence;
     const int started = std::stoi(Field(stopped[0], "grants"));
     EXPECT_GE(std::stoi(Field(stopped[0], "outcomes")), started - 1) << stopped[0];
-    std::set<std::string> recorded_vergence;
+    // What the scheduler issued, from its own log (each new grant at debug
+    // level). Not from the recorder: grants are volatile and the recorder's
+    // secure handshake with the scheduler may finish after the first grant.
+    std::set<std::string> issued_vergence;
+    for (const auto& line : LinesWith(Out("scheduler"), "msg=grant task=vergence ")) {
+      if (Field(line, "revision") == "0") issued_vergence.insert(Field(line, "id"));
+    }
     const auto grants = CsvRows(logs_.path() + "/record/grants.csv");
     for (const auto& g : grants) {
       ASSERT_GE(g.size(), 5u);
       EXPECT_EQ(g[1], epoch) << "recorded a grant not of the scheduler: task " << g[4];
-      if (g[4] == "vergence") recorded_vergence.insert(g[2]);
     }
     EXPECT_GE(started, 2);
-    EXPECT_LE(static_cast<size_t>(started), recorded_vergence.size()) << "the component started more grants than "
-                                                                         "the scheduler issued to it";
+    EXPECT_LE(static_cast<size_t>(started), issued_vergence.size()) << "the component started more grants than "
+                                                                       "the scheduler issued to it";
     const auto telemetry = CsvRows(logs_.path() + "/record/telemetry.csv");
     EXPECT_FALSE(telemetry.empty());
     for (const auto& t : telemetry) {
@@ -203,7 +208,7 @@ class SecureDeployment : public ::testing::Test {
       EXPECT_EQ(t[1], "vergence");
       EXPECT_EQ(t[2], epoch) << "telemetry of a grant not of the scheduler";
     }
-    std::cout << "vergence started " << started << " grants (scheduler issued " << recorded_vergence.size()
+    std::cout << "vergence started " << started << " grants (scheduler issued " << issued_vergence.size()
               << " distinct), recorder: " << grants.size() << " grants, " << telemetry.size() << " telemetry\n";
     for (const std::string task : {"task_a", "task_b"}) {
       const auto stop = LinesWith(Out(task), "msg=stop task=" + task);
