@@ -32,6 +32,7 @@ struct TrainArgs {
   std::string action_map = "geometric";
   std::string calibration;  // --calibration ("" = out/calibrate/calibration.yaml)
   std::string exploration = "softmax";
+  std::string reward = "measured";
   double min_alpha = 0.0;
   bool with_executed = false;
   int max_cycles = 5;
@@ -65,6 +66,7 @@ void RunTrain(const TrainArgs& a) {
     cfg.exploration = a.exploration == "softmax" ? LearningConfig::Exploration::kSoftmax
                                                   : LearningConfig::Exploration::kEpsilonGreedy;
     cfg.min_alpha = a.min_alpha;
+    cfg.reward = ParseReward(a.reward, "--reward");
     cfg.state_has_executed = a.with_executed;
     cfg.training_trials = static_cast<int>(a.trials);
     cfg.Validate("command line");
@@ -107,6 +109,10 @@ Registrar reg("train", [](CLI::App& app) {
                   "calibration.yaml of verge calibrate holding Theta_m, for --action-map theta_m (default "
                   "out/calibrate/calibration.yaml)");
   cmd->add_option("--exploration", a->exploration, "softmax (tau = 1000 * 0.99^k_s) or epsilon (10 % random)")->capture_default_str();
+  cmd->add_option("--reward", a->reward,
+                  "terminal reward: measured (-|p_px| of the final match, the paper's) or truth (-|true offset| of "
+                  "the final frame: the simulator's ground truth)")
+      ->capture_default_str();
   cmd->add_option("--min-alpha", a->min_alpha, "fixed minimum step size (0: alpha = 1/k)")->capture_default_str();
   cmd->add_flag("--with-executed", a->with_executed, "state also holds the cycles already executed (paper 5.2)");
   cmd->add_option("--max-cycles", a->max_cycles, "K: longest budget with its own policy")->capture_default_str();

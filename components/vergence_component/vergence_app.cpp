@@ -40,6 +40,7 @@ dds::msg::DriveState DriveStateOf(const HeadAxis& axis) {
 QTable WithMinAlpha(const QTable& table, double min_alpha) {
   LearningConfig cfg = table.config();
   cfg.min_alpha = min_alpha;
+  cfg.reward = LearningConfig::Reward::kMeasured;  // from now on the updates reward the measured match
   QTable out(cfg);
   out.raw_q() = table.raw_q();
   out.raw_visits_sa() = table.raw_visits_sa();
@@ -153,6 +154,10 @@ void VergenceApp::LoadOrTrain() {
       Log()->warn("online learning resumes from {} at trial {} (the Q-table file {} is at trial {})",
                   config_.online.checkpoint, resumed.trials_done, config_.qtable, learner_->trials_done);
       *learner_ = std::move(resumed);
+    }
+    if (learner_->table.config().reward == LearningConfig::Reward::kTruth) {
+      // A head has no ground truth: online updates reward the measured match.
+      Log()->info("online learning rewards -|p_px| of the measured match (the table was trained on the simulator's truth)");
     }
     learner_->table = WithMinAlpha(learner_->table, config_.online.min_alpha);
     explorer_ = std::make_unique<Explorer>(learner_->table, learner_->seed ^ 0x9e3779b97f4a7c15ULL);

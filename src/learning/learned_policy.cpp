@@ -32,8 +32,10 @@ double LearningPolicy::Adjustment(const Observation& obs) {
 }
 
 void LearningPolicy::EndTrial(const Observation& final_obs, bool final_valid) {
-  last_reward_ = final_valid ? -std::abs(final_obs.p_px) : std::nan("");
-  if (pending_ && final_valid) table_.Update(pending_->s, pending_->a, last_reward_, std::nullopt);
+  std::optional<double> final_px;
+  if (final_valid) final_px = truth_ ? truth_() : std::optional<double>(final_obs.p_px);
+  last_reward_ = final_px ? -std::abs(*final_px) : std::nan("");
+  if (pending_ && final_px) table_.Update(pending_->s, pending_->a, last_reward_, std::nullopt);
   pending_.reset();
 }
 

@@ -1,6 +1,7 @@
 // Policies backed by a Q-table (paper sections 4 and 5.2).
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -35,10 +36,16 @@ class GreedyQPolicy : public VergencePolicy {
 // every cycle it completes the previous cycle's update with the observed
 // state s' (target max_a' Q(s', a')), counts the visit of s' and selects an
 // action by the configured exploration rule; at the end of a trial it applies
-// the terminal update with reward -|p_px| of the final match.
+// the terminal update with reward -|p_px| of the final match (or -|true
+// offset| with RewardTruth).
 class LearningPolicy : public VergencePolicy {
  public:
+  // The true final offset (px, p_px's convention), nullopt when unknown.
+  using TruthSource = std::function<std::optional<double>()>;
   LearningPolicy(QTable& table, Explorer& explorer);
+  // Reward -|true offset| instead of -|p_px| (the table's `reward: truth`,
+  // in simulation only): `truth` is asked once, at the end of each trial.
+  void RewardTruth(TruthSource truth) { truth_ = std::move(truth); }
   std::string name() const override { return "learning"; }
   void BeginTrial(int budget) override { pending_.reset(); }
   double Adjustment(const Observation& obs) override;
@@ -54,6 +61,7 @@ class LearningPolicy : public VergencePolicy {
   QTable& table_;
   Explorer& explorer_;
   std::optional<Pending> pending_;
+  TruthSource truth_;
   double last_reward_ = 0.0;
 };
 

@@ -91,6 +91,14 @@ std::string PQuantizer::Label(int bin) const {
   return fmt::format("[{:g},inf)", edges_px[bin]);
 }
 
+std::string ToString(LearningConfig::Reward r) { return r == LearningConfig::Reward::kTruth ? "truth" : "measured"; }
+
+LearningConfig::Reward ParseReward(const std::string& word, const std::string& where) {
+  if (word == "measured") return LearningConfig::Reward::kMeasured;
+  if (word == "truth") return LearningConfig::Reward::kTruth;
+  throw InputError(where, "reward must be 'measured' or 'truth', got '" + word + "'");
+}
+
 void LearningConfig::Validate(const std::string& where) const {
   if (max_cycles < 1 || max_cycles > 64) throw InputError(where, fmt::format("max_cycles must be 1..64, got {}", max_cycles));
   const auto& av = actions.values;

@@ -98,6 +98,11 @@ struct LearningConfig {
   double tau_decay = 0.99;
   double epsilon = 0.1;        // the paper's 10 % random actions (section 4.1)
   double min_alpha = 0.0;      // > 0: alpha = max(1/k, min_alpha), for adaptation (section 6)
+  // The terminal reward: the paper's -|p_px| of the system's own final match
+  // (`measured`), or, in simulation only, -|true offset px| of the final
+  // frame (`truth`: the simulator's ground truth, never available on a head;
+  // online learning on a head always rewards the measured match).
+  enum class Reward { kMeasured, kTruth } reward = Reward::kMeasured;
   int shaping_trials_per_length = 1000;  // 1000 trials of each length 1..K first (section 4.2)
   int training_trials = 9667;            // the paper's training run
 
@@ -108,6 +113,10 @@ struct LearningConfig {
 // The default learning configuration with the action set called `name`
 // ("paper": the paper's steps and bins; "gain": ActionSet::Gains(focal_px)
 // with PQuantizer::FineCentre()). Throws InputError naming `where`.
+// "measured" / "truth", and back (InputError naming `where` on another word).
+std::string ToString(LearningConfig::Reward r);
+LearningConfig::Reward ParseReward(const std::string& word, const std::string& where);
+
 LearningConfig LearningConfigForActions(const std::string& name, double focal_px, const std::string& where);
 
 struct QState {

@@ -29,6 +29,12 @@ std::vector<CurvePoint> Trainer::Run(const Progress& progress) {
   if (!state_.explorer_rng.empty()) explorer.LoadRng(state_.explorer_rng);
   state_.seed = options_.seed;
   LearningPolicy policy(table, explorer);
+  if (cfg.reward == LearningConfig::Reward::kTruth) {
+    policy.RewardTruth([this]() -> std::optional<double> {
+      const auto t = rig_.last_truth();
+      return t ? std::optional<double>(t->offset_px) : std::nullopt;
+    });
+  }
   ShapingSchedule schedule(cfg.max_cycles, cfg.shaping_trials_per_length);
   std::vector<CurvePoint> curve;
   auto checkpoint = [&] {

@@ -1,7 +1,8 @@
 // Training on the rig (paper section 4.2): the shaping schedule (1000 trials
 // of each length 1..K, then random lengths), softmax (or 10 %-random)
 // exploration, 1/k step sizes, updates at the end of every cycle, reward
-// -|p_px| from the final stereo match. Training uses the same executor as
+// -|p_px| from the final stereo match (or, with the table's `reward: truth`,
+// -|true offset| of the final frame from the simulator). Training uses the same executor as
 // evaluation, so it also experiences dropped cycles (s_r counts ticks).
 //
 // Checkpoints: the whole learner state (learning/qtable_file.h) is written
@@ -29,7 +30,7 @@ struct TrainOptions {
 struct CurvePoint {
   int64_t trial = 0;
   int length = 0;
-  double reward = 0.0;  // -|p_px| of the final match (NaN: invalid final frame)
+  double reward = 0.0;  // the terminal reward, -|p_px| or -|true offset| (NaN: invalid final frame)
   bool success = false;
 };
 

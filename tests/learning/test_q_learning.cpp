@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "common/error.h"
+#include "learning/learned_policy.h"
 #include "learning/q_learning.h"
 #include "vergence/baseline_policies.h"
 #include "vergence/policy.h"
@@ -22,6 +23,44 @@ TEST(QLearning, AlphaOneOverKMakesQTheMeanOfRewards) {
   EXPECT_NEAR(t.q(s, 2), mean, 1e-12);
   EXPECT_EQ(t.visits(s, 2), rewards.size());
   EXPECT_EQ(t.q(s, 1), 0.0);
+}
+
+// The terminal reward is -|p_px| of the final match, or with RewardTruth
+// -|true offset|; an invalid final frame, or a truth the simulator does not
+// know, updates nothing.
+TEST(LearningPolicy, TerminalRewardIsTheMeasuredMatchOrTheTruth) {
+  QTable t{LearningConfig{}};
+  Explorer e(t, 3);
+  LearningPolicy policy(t, e);
+  Observation first;
+  first.p_px = 12.0;
+  first.reliable = true;
+  first.budget = 1;
+  Observation final_obs = first;
+  final_obs.p_px = -2.5;
+  const QState s = t.MakeState(first.p_px, true, 0, 0);
+  auto run = [&](bool valid) {
+    policy.BeginTrial(1);
+    policy.Adjustment(first);
+    policy.EndTrial(final_obs, valid);
+  };
+  run(true);
+  EXPECT_DOUBLE_EQ(policy.last_reward(), -2.5);
+  std::optional<double> truth = 0.75;
+  policy.RewardTruth([&] { return truth; });
+  run(true);
+  EXPECT_DOUBLE_EQ(policy.last_reward(), -0.75);
+  uint32_t visits = 0;
+  for (int a = 0; a < t.num_actions(); ++a) visits += t.visits(s, a);
+  EXPECT_EQ(visits, 2u);
+  run(false);
+  EXPECT_TRUE(std::isnan(policy.last_reward()));
+  truth.reset();
+  run(true);
+  EXPECT_TRUE(std::isnan(policy.last_reward()));
+  visits = 0;
+  for (int a = 0; a < t.num_actions(); ++a) visits += t.visits(s, a);
+  EXPECT_EQ(visits, 2u) << "an unknown final offset updated the table";
 }
 
 TEST(QLearning, MinimumAlphaWeightsRecentRewards) {

@@ -202,6 +202,37 @@ TEST_F(QTableFile, MismatchedConfigurationIsRefused) {
   EXPECT_NO_THROW(RequireCompatible(gain, LearningConfigForActions("gain", 620, "test"), path_));
 }
 
+// The file records the reward the table was learned with; a file without
+// the key (written before the truth reward) reads as measured; another word
+// is refused naming the key; a checkpoint of another reward is not resumed.
+TEST_F(QTableFile, RewardIsRecordedAndAMismatchIsNotResumed) {
+  LearningConfig truth = LearningConfigForActions("gain", 620, "test");
+  truth.reward = LearningConfig::Reward::kTruth;
+  SaveLearnerState(path_, MakeState(truth));
+  EXPECT_EQ(LoadLearnerState(path_).table.config().reward, LearningConfig::Reward::kTruth);
+  std::string body = ReadFile(path_);
+  body = body.substr(0, body.rfind("crc32:"));
+  body = body.substr(body.find('\n') + 1);  // WriteChecksummedYaml writes the header again
+  body = body.substr(body.find('\n') + 1);
+  auto reseal = [&](const std::string& from, const std::string& to) {
+    std::string b = body;
+    b.replace(b.find(from), from.size(), to);
+    WriteChecksummedYaml(path_, "verge-qtable", kQTableFileVersion, b);
+  };
+  reseal("reward: truth\n", "");
+  EXPECT_EQ(LoadLearnerState(path_).table.config().reward, LearningConfig::Reward::kMeasured);
+  reseal("reward: truth", "reward: oracle");
+  ExpectLoadRefused(path_, "reward must be 'measured' or 'truth', got 'oracle'");
+  LearningConfig measured = truth;
+  measured.reward = LearningConfig::Reward::kMeasured;
+  try {
+    RequireCompatible(truth, measured, path_);
+    ADD_FAILURE() << "a truth-reward checkpoint was accepted for measured training";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("reward (truth vs measured)"), std::string::npos) << e.what();
+  }
+}
+
 // The file records the matcher the table was learned with; a table is
 // refused for another matcher (the message names the file and both); a file
 // without the key (written before there was a choice) reads as dense.
