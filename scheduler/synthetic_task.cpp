@@ -42,7 +42,7 @@ void FillAccuracy(BudgetStats& b, double sigma, int trials) {
   b.sigma_c_ci_low = b.sigma_c_ci_high = sigma;
   const int successes = static_cast<int>(std::lround(b.success_rate * trials));
   const int half = std::clamp(static_cast<int>(std::ceil(3 * sigma)), 1, 100);
-  b.accuracy_hist_min_col = -half;
+  b.accuracy_hist_min_bin = -half;
   b.accuracy_hist.assign(static_cast<size_t>(2 * half + 1), 0);
   double total = 0;
   std::vector<double> w(b.accuracy_hist.size());
@@ -154,8 +154,13 @@ PerformanceProfile MixProfiles(const std::string& task, const std::vector<Synthe
       b.sigma_c += s.probability * sb.sigma_c * sb.sigma_c;
       b.trials += sb.trials;
       if (sb.accuracy_hist.empty()) continue;
-      lo = any ? std::min(lo, sb.accuracy_hist_min_col) : sb.accuracy_hist_min_col;
-      hi = std::max(any ? hi : sb.accuracy_hist_min_col, sb.accuracy_hist_min_col + int(sb.accuracy_hist.size()) - 1);
+      if (any && sb.accuracy_bin_cols != b.accuracy_bin_cols) {
+        throw InputError(s.profile.policy, fmt::format("the states' accuracy histograms have bins of {} and {} columns",
+                                                       b.accuracy_bin_cols, sb.accuracy_bin_cols));
+      }
+      b.accuracy_bin_cols = sb.accuracy_bin_cols;
+      lo = any ? std::min(lo, sb.accuracy_hist_min_bin) : sb.accuracy_hist_min_bin;
+      hi = std::max(any ? hi : sb.accuracy_hist_min_bin, sb.accuracy_hist_min_bin + int(sb.accuracy_hist.size()) - 1);
       any = true;
     }
     b.success_rate = std::clamp(b.success_rate, 0.0, 1.0);
@@ -169,9 +174,9 @@ PerformanceProfile MixProfiles(const std::string& task, const std::vector<Synthe
       const double total = std::accumulate(sb.accuracy_hist.begin(), sb.accuracy_hist.end(), 0.0);
       if (total <= 0) continue;
       for (size_t i = 0; i < sb.accuracy_hist.size(); ++i)
-        mass[size_t(sb.accuracy_hist_min_col - lo) + i] += s.probability * sb.success_rate * sb.accuracy_hist[i] / total;
+        mass[size_t(sb.accuracy_hist_min_bin - lo) + i] += s.probability * sb.success_rate * sb.accuracy_hist[i] / total;
     }
-    b.accuracy_hist_min_col = lo;
+    b.accuracy_hist_min_bin = lo;
     for (double m : mass) b.accuracy_hist.push_back(static_cast<uint32_t>(std::lround(m * 10000)));
   }
   return out;
@@ -245,7 +250,7 @@ SyntheticOutcome SyntheticTask::Execute(int cycles, std::mt19937_64& rng) const 
     const double total = std::accumulate(b.accuracy_hist.begin(), b.accuracy_hist.end(), 0.0);
     if (total > 0) {
       std::discrete_distribution<int> d(b.accuracy_hist.begin(), b.accuracy_hist.end());
-      o.final_p_cols = b.accuracy_hist_min_col + d(rng);
+      o.final_p_cols = (b.accuracy_hist_min_bin + d(rng)) * b.accuracy_bin_cols;
     } else {
       o.final_p_cols = std::round(std::normal_distribution<double>(0, std::max(b.sigma_c, 1e-9))(rng));
     }

@@ -215,7 +215,7 @@ double OverAccuracy(const BudgetStats& b, G g) {
   for (size_t i = 0; i < b.accuracy_hist.size(); ++i) {
     const double n = b.accuracy_hist[i];
     total += n;
-    if (n > 0) sum += n * g(b.accuracy_hist_min_col + static_cast<int>(i));
+    if (n > 0) sum += n * g((b.accuracy_hist_min_bin + static_cast<int>(i)) * b.accuracy_bin_cols);
   }
   return total > 0 ? sum / total : g(b.sigma_c);
 }
@@ -236,7 +236,7 @@ std::vector<double> UtilityFunction::Curve(const PerformanceProfile& p, int max_
 }
 
 double UtilityFunction::Realised(bool success, double final_p_cols, int cycles) const {
-  return OfOutcome(success, std::round(final_p_cols), cycles);
+  return OfOutcome(success, final_p_cols, cycles);
 }
 
 }  // namespace verge::sched

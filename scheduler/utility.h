@@ -2,8 +2,9 @@
 // scheduler needs the success rate r and the accuracy distribution).
 //
 // One rule scores one outcome of a grant: s = 1 if it succeeded (p and p'
-// adjacent at the end) else 0, its final column p (whole columns, as the
-// profiles' accuracy histograms count them), k the cycles executed:
+// adjacent at the end) else 0, its final p in columns (the profiles'
+// accuracy histograms count it in bins of accuracy_bin_cols columns: one
+// pixel for the vergence evaluator's), k the cycles executed:
 //
 //   success    u = s
 //   accuracy   u = s * a(p),   a(p) = 1 / (1 + |p| / c)   (c = accuracy_scale_cols, 1)

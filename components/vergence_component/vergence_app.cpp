@@ -480,6 +480,7 @@ void VergenceApp::LearnOnline(int budget, const BudgetOutcome& out) {
   rec.final_valid = out.final_valid;
   rec.success = out.final_valid && out.final_match.reliable;
   rec.final_p_col = out.final_match.p_col;
+  rec.column_px = out.final_valid ? out.final_match.column_px : 0.0;
   rec.final_p_px = out.final_match.p_px;
   rec.true_error_deg = rec.true_offset_px = std::nan("");
   rec.scene_class = "online";

@@ -45,7 +45,8 @@ msg::PerformanceProfile ToMsg(const PerformanceProfile& profile) {
     m.sigma_c(b.sigma_c);
     m.sigma_c_ci_low(b.sigma_c_ci_low);
     m.sigma_c_ci_high(b.sigma_c_ci_high);
-    m.accuracy_hist_min_col(b.accuracy_hist_min_col);
+    m.accuracy_hist_min_bin(b.accuracy_hist_min_bin);
+    m.accuracy_bin_cols(b.accuracy_bin_cols);
     m.accuracy_hist(std::vector<uint32_t>(b.accuracy_hist.begin(), b.accuracy_hist.end()));
     m.cycle_mean_s(b.cycle_mean_s);
     m.cycle_p50_s(b.cycle_p50_s);
@@ -76,7 +77,8 @@ PerformanceProfile FromMsg(const msg::PerformanceProfile& in) {
     b.sigma_c = m.sigma_c();
     b.sigma_c_ci_low = m.sigma_c_ci_low();
     b.sigma_c_ci_high = m.sigma_c_ci_high();
-    b.accuracy_hist_min_col = m.accuracy_hist_min_col();
+    b.accuracy_hist_min_bin = m.accuracy_hist_min_bin();
+    b.accuracy_bin_cols = m.accuracy_bin_cols();
     b.accuracy_hist.assign(m.accuracy_hist().begin(), m.accuracy_hist().end());
     b.cycle_mean_s = m.cycle_mean_s();
     b.cycle_p50_s = m.cycle_p50_s();

@@ -124,8 +124,14 @@ std::string Validate(const msg::PerformanceProfile& profile, const ValidationCon
     if (c.ok() && b.sigma_c_ci_low() > b.sigma_c_ci_high() + kEps) {
       c.Fail(at + "sigma_c_ci_low", "above sigma_c_ci_high");
     }
-    c.Range(at + "accuracy_hist_min_col", b.accuracy_hist_min_col(), -kMaxAbsColumn, kMaxAbsColumn)
-        .Count(at + "accuracy_hist", static_cast<int>(b.accuracy_hist().size()), static_cast<int>(msg::kMaxHistBins));
+    // Bins of at least a thousandth of a column, starting within the columns' range.
+    c.Range(at + "accuracy_bin_cols", b.accuracy_bin_cols(), 1e-3, 1.0)
+        .Range(at + "accuracy_hist_min_bin", b.accuracy_hist_min_bin(), -kMaxAbsColumn * 1000, kMaxAbsColumn * 1000);
+    if (c.ok() && std::abs(b.accuracy_hist_min_bin() * b.accuracy_bin_cols()) > kMaxAbsColumn) {
+      c.Fail(at + "accuracy_hist_min_bin", fmt::format("{} bins of {} columns starts beyond {} columns",
+                                                       b.accuracy_hist_min_bin(), b.accuracy_bin_cols(), kMaxAbsColumn));
+    }
+    c.Count(at + "accuracy_hist", static_cast<int>(b.accuracy_hist().size()), static_cast<int>(msg::kMaxHistBins));
     if (c.ok()) {
       uint64_t total = 0;
       for (auto count : b.accuracy_hist()) total += count;

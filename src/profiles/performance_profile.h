@@ -19,9 +19,12 @@ struct BudgetStats {
   double sigma_c = 0.0;          // std. deviation of the final p_px given success (pixels)
   double sigma_c_ci_low = 0.0;   // 95 % bootstrap interval of sigma_c
   double sigma_c_ci_high = 0.0;
-  // Histogram of the final p (columns) given success: counts for columns
-  // accuracy_hist_min_col .. accuracy_hist_min_col + size - 1.
-  int accuracy_hist_min_col = 0;
+  // Histogram of the final p given success, in bins of accuracy_bin_cols
+  // columns (1: whole columns, the paper's resolution; the evaluator bins one
+  // pixel, 1 / column_px): bin i counts p = (accuracy_hist_min_bin + i) *
+  // accuracy_bin_cols columns.
+  int accuracy_hist_min_bin = 0;
+  double accuracy_bin_cols = 1.0;
   std::vector<uint32_t> accuracy_hist;
   double cycle_mean_s = 0.0;     // cycle-duration statistics of executed cycles
   double cycle_p50_s = 0.0;

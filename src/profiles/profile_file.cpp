@@ -30,7 +30,10 @@ std::string ValidateProfile(const PerformanceProfile& p, int max_budgets, int ma
       if (!(v >= 0) || !std::isfinite(v)) return fmt::format("k = {}: a deviation or duration is negative or not finite", b.k);
     }
     if (int(b.accuracy_hist.size()) > max_hist_bins) return fmt::format("k = {}: histogram too large", b.k);
-    if (std::abs(b.accuracy_hist_min_col) > 10000) return fmt::format("k = {}: histogram start out of range", b.k);
+    if (std::abs(b.accuracy_hist_min_bin) > 10000) return fmt::format("k = {}: histogram start out of range", b.k);
+    if (!(b.accuracy_bin_cols >= 1e-3 && b.accuracy_bin_cols <= 1)) {
+      return fmt::format("k = {}: hist_bin_cols {} is not in [0.001, 1]", b.k, b.accuracy_bin_cols);
+    }
   }
   return "";
 }
@@ -62,7 +65,8 @@ void SaveProfiles(const std::string& path, const std::vector<PerformanceProfile>
       num("cycle_max_s", b.cycle_max_s);
       num("dropped_fraction", b.dropped_fraction);
       e << YAML::Key << "trials" << YAML::Value << b.trials;
-      e << YAML::Key << "hist_min_col" << YAML::Value << b.accuracy_hist_min_col;
+      e << YAML::Key << "hist_min_bin" << YAML::Value << b.accuracy_hist_min_bin;
+      e << YAML::Key << "hist_bin_cols" << YAML::Value << b.accuracy_bin_cols;
       e << YAML::Key << "hist" << YAML::Value << YAML::Flow << b.accuracy_hist;
       e << YAML::EndMap;
     }
@@ -103,7 +107,11 @@ std::vector<PerformanceProfile> LoadProfiles(const std::string& path) {
       b.cycle_max_s = YamlGet<double>(bn, "cycle_max_s", where, 0.0);
       b.dropped_fraction = YamlGet<double>(bn, "dropped_fraction", where, 0.0);
       b.trials = YamlGet<uint32_t>(bn, "trials", where, 0u);
-      b.accuracy_hist_min_col = YamlGet<int>(bn, "hist_min_col", where, 0);
+      // Files before sub-column bins: `hist_min_col`, whole columns.
+      if (bn["hist_min_bin"] && bn["hist_min_col"]) throw InputError(where, "has both hist_min_bin and hist_min_col");
+      b.accuracy_hist_min_bin = bn["hist_min_col"] ? YamlGet<int>(bn, "hist_min_col", where)
+                                                   : YamlGet<int>(bn, "hist_min_bin", where, 0);
+      b.accuracy_bin_cols = bn["hist_min_col"] ? 1.0 : YamlGet<double>(bn, "hist_bin_cols", where, 1.0);
       if (bn["hist"]) {
         try {
           b.accuracy_hist = bn["hist"].as<std::vector<uint32_t>>();

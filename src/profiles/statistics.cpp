@@ -61,7 +61,19 @@ BudgetStats ComputeBudgetStats(const std::vector<const TrialRecord*>& trials, in
   b.trials = static_cast<uint32_t>(trials.size());
   int64_t successes = 0, scheduled = 0, dropped = 0;
   std::vector<double> final_p_success, durations;
-  int min_col = 0, max_col = 0;
+  // The accuracy histogram bins one pixel when the matches say their column
+  // width (a column, the paper's resolution, cannot tell 0.1 from 1 deg),
+  // within +-kHalfBins bins (the outermost bins take what lies beyond).
+  constexpr int kHalfBins = 127;
+  double column_px = 0;
+  for (const TrialRecord* t : trials) {
+    if (t->success && t->column_px > 0) column_px = t->column_px;
+  }
+  const auto bin_of = [&](const TrialRecord& t) {
+    const long bin = column_px > 0 ? std::lround(t.final_p_px) : t.final_p_col;
+    return static_cast<int>(std::clamp<long>(bin, -kHalfBins, kHalfBins));
+  };
+  int min_bin = 0, max_bin = 0;
   for (const TrialRecord* t : trials) {
     scheduled += t->executed + t->dropped;
     dropped += t->dropped;
@@ -69,8 +81,8 @@ BudgetStats ComputeBudgetStats(const std::vector<const TrialRecord*>& trials, in
     if (t->success) {
       ++successes;
       final_p_success.push_back(t->final_p_px);
-      min_col = std::min(min_col, t->final_p_col);
-      max_col = std::max(max_col, t->final_p_col);
+      min_bin = std::min(min_bin, bin_of(*t));
+      max_bin = std::max(max_bin, bin_of(*t));
     }
   }
   b.success_rate = trials.empty() ? 0.0 : double(successes) / trials.size();
@@ -81,10 +93,11 @@ BudgetStats ComputeBudgetStats(const std::vector<const TrialRecord*>& trials, in
   const Interval sci = BootstrapStdDevInterval(final_p_success, 400, seed);
   b.sigma_c_ci_low = sci.low;
   b.sigma_c_ci_high = sci.high;
-  b.accuracy_hist_min_col = min_col;
-  b.accuracy_hist.assign(static_cast<size_t>(max_col - min_col + 1), 0);
+  b.accuracy_hist_min_bin = min_bin;
+  b.accuracy_bin_cols = column_px > 0 ? 1.0 / column_px : 1.0;
+  b.accuracy_hist.assign(static_cast<size_t>(max_bin - min_bin + 1), 0);
   for (const TrialRecord* t : trials) {
-    if (t->success) b.accuracy_hist[static_cast<size_t>(t->final_p_col - min_col)]++;
+    if (t->success) b.accuracy_hist[static_cast<size_t>(bin_of(*t) - min_bin)]++;
   }
   if (!durations.empty()) {
     b.cycle_mean_s = std::accumulate(durations.begin(), durations.end(), 0.0) / durations.size();

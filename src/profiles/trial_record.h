@@ -17,6 +17,7 @@ struct TrialRecord {
   bool success = false;        // the paper's success: final p and p' adjacent
   int final_p_col = 0;         // final best column
   double final_p_px = 0.0;     // final refined p in pixels
+  double column_px = 0.0;      // the final match's column width (px; 0: no valid final match)
   double true_error_deg = 0.0; // ground truth: total vergence error at the end
   double true_offset_px = 0.0; // ground truth: per-image offset of the target at the end
   std::string scene_class;

@@ -72,6 +72,7 @@ TrialRecord RunTrial(SimRig& rig, VergencePolicy& policy, const std::string& pol
   r.final_valid = out.final_valid;
   r.success = out.final_valid && out.final_match.reliable;
   r.final_p_col = out.final_match.p_col;
+  r.column_px = out.final_valid ? out.final_match.column_px : 0.0;
   r.final_p_px = out.final_match.p_px;
   r.scene_class = setup.scene_class;
   if (const auto& t = rig.last_truth()) {

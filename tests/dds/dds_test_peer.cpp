@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   budget.success_rate(0.5);
   budget.success_ci_low(0.4);
   budget.success_ci_high(0.6);
+  budget.accuracy_bin_cols(1.0);
   profile.budgets().push_back(budget);
   if (!writer.Write(profile)) return 1;
   std::printf("ready\n");

@@ -120,7 +120,8 @@ inline msg::BudgetStats MakeBudget(int k) {
   b.sigma_c(2.0 / k);
   b.sigma_c_ci_low(1.5 / k);
   b.sigma_c_ci_high(2.5 / k);
-  b.accuracy_hist_min_col(-2);
+  b.accuracy_hist_min_bin(-2);
+  b.accuracy_bin_cols(1.0);
   b.accuracy_hist({1, 5, 20, 5, 1});
   b.cycle_mean_s(0.9);
   b.cycle_p50_s(0.85);

@@ -25,7 +25,8 @@ PerformanceProfile Plain() {
     b.sigma_c = 1.0 / k;
     b.sigma_c_ci_low = 0.5 / k;
     b.sigma_c_ci_high = 1.5 / k;
-    b.accuracy_hist_min_col = -1;
+    b.accuracy_hist_min_bin = -1;
+    b.accuracy_bin_cols = 0.0625;
     b.accuracy_hist = {2, 10, 3};
     b.cycle_mean_s = 0.8;
     b.cycle_p50_s = 0.7;
@@ -59,7 +60,8 @@ TEST(DdsConvert, ProfileRoundTripKeepsEveryField) {
     EXPECT_EQ(a.sigma_c, b.sigma_c);
     EXPECT_EQ(a.sigma_c_ci_low, b.sigma_c_ci_low);
     EXPECT_EQ(a.sigma_c_ci_high, b.sigma_c_ci_high);
-    EXPECT_EQ(a.accuracy_hist_min_col, b.accuracy_hist_min_col);
+    EXPECT_EQ(a.accuracy_hist_min_bin, b.accuracy_hist_min_bin);
+    EXPECT_EQ(a.accuracy_bin_cols, b.accuracy_bin_cols);
     EXPECT_EQ(a.accuracy_hist, b.accuracy_hist);
     EXPECT_EQ(a.cycle_mean_s, b.cycle_mean_s);
     EXPECT_EQ(a.cycle_p50_s, b.cycle_p50_s);

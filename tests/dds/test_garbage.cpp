@@ -84,7 +84,8 @@ msg::PerformanceProfile GarbageProfile(Garbage& g) {
     b.success_ci_low(g.Number());
     b.success_ci_high(g.Number());
     b.sigma_c(g.Number());
-    b.accuracy_hist_min_col(g.Integer<int32_t>());
+    b.accuracy_hist_min_bin(g.Integer<int32_t>());
+    b.accuracy_bin_cols(g.Number());
     b.accuracy_hist(std::vector<uint32_t>(g.rng()() % 20, g.Integer<uint32_t>()));
     b.cycle_mean_s(g.Number());
     b.dropped_fraction(g.Number());

@@ -82,6 +82,7 @@ msg::PerformanceProfile MakeProfile(const std::string& task) {
     b.sigma_c(1.0 / k);
     b.sigma_c_ci_low(0.5 / k);
     b.sigma_c_ci_high(1.5 / k);
+    b.accuracy_bin_cols(1.0);
     b.cycle_mean_s(0.9);
     b.cycle_p50_s(0.85);
     b.cycle_p90_s(1.3);

@@ -97,7 +97,8 @@ static verge_msg_BudgetStats ExpectedBudget(int k) {
   b.sigma_c = 2.0 / k;
   b.sigma_c_ci_low = 1.5 / k;
   b.sigma_c_ci_high = 2.5 / k;
-  b.accuracy_hist_min_col = -2 - k;
+  b.accuracy_hist_min_bin = -2 - k;
+  b.accuracy_bin_cols = 1.0 / (8 * k);
   b.cycle_mean_s = 0.9;
   b.cycle_p50_s = 0.85;
   b.cycle_p90_s = 1.3;
@@ -121,7 +122,8 @@ static void CheckBudget(const char* which, uint32_t i, const verge_msg_BudgetSta
   check_double(F("sigma_c"), got->sigma_c, want.sigma_c);
   check_double(F("sigma_c_ci_low"), got->sigma_c_ci_low, want.sigma_c_ci_low);
   check_double(F("sigma_c_ci_high"), got->sigma_c_ci_high, want.sigma_c_ci_high);
-  check_long(F("accuracy_hist_min_col"), got->accuracy_hist_min_col, want.accuracy_hist_min_col);
+  check_long(F("accuracy_hist_min_bin"), got->accuracy_hist_min_bin, want.accuracy_hist_min_bin);
+  check_double(F("accuracy_bin_cols"), got->accuracy_bin_cols, want.accuracy_bin_cols);
   check_double(F("cycle_mean_s"), got->cycle_mean_s, want.cycle_mean_s);
   check_double(F("cycle_p50_s"), got->cycle_p50_s, want.cycle_p50_s);
   check_double(F("cycle_p90_s"), got->cycle_p90_s, want.cycle_p90_s);

@@ -48,7 +48,8 @@ constexpr const char* kConditional = "pbin=2,nb=1";
 // MakeBudget's but for the histogram and the trials.
 msg::BudgetStats InteropBudget(int k) {
   msg::BudgetStats b = testing::MakeBudget(k);
-  b.accuracy_hist_min_col(-2 - k);
+  b.accuracy_hist_min_bin(-2 - k);
+  b.accuracy_bin_cols(1.0 / (8 * k));
   std::vector<uint32_t> hist;
   for (int c = 0; c < k + 2; ++c) hist.push_back(c + 1 == k + 2 ? 10u * static_cast<uint32_t>(k) : c + 1u);
   b.accuracy_hist(hist);

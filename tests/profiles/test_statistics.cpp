@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "profiles/statistics.h"
@@ -48,12 +49,44 @@ TEST(Statistics, BudgetStatsFromTrials) {
   const BudgetStats b = ComputeBudgetStats(ptrs, 3, 1);
   EXPECT_DOUBLE_EQ(b.success_rate, 0.8);
   EXPECT_EQ(b.trials, 10u);
-  EXPECT_EQ(b.accuracy_hist_min_col, -1);
+  EXPECT_EQ(b.accuracy_hist_min_bin, -1);
   ASSERT_EQ(b.accuracy_hist.size(), 3u);
   EXPECT_EQ(b.accuracy_hist[0] + b.accuracy_hist[1] + b.accuracy_hist[2], 8u);
   EXPECT_NEAR(b.dropped_fraction, 1.0 / 31, 1e-12);
   EXPECT_NEAR(b.cycle_max_s, 0.9, 1e-12);
   EXPECT_GT(b.sigma_c, 0.5);
+}
+
+// With the matches' column width known, the accuracy histogram bins one
+// pixel of the final p_px (a column of 8 px cannot tell 0.2 px from 3 px);
+// the outermost bins take what lies beyond +-127 px.
+TEST(Statistics, AccuracyHistogramBinsOnePixelOfTheFinalMatch) {
+  const std::vector<double> p_px{-0.2, 0.3, 0.4, 1.2, 2.6, 3.0, 400.0};
+  std::vector<TrialRecord> trials(p_px.size() + 1);
+  for (size_t i = 0; i < trials.size(); ++i) {
+    trials[i].budget = 2;
+    trials[i].success = i < p_px.size();
+    trials[i].final_p_px = i < p_px.size() ? p_px[i] : 50.0;
+    trials[i].final_p_col = static_cast<int>(std::lround(trials[i].final_p_px / 8));
+    trials[i].column_px = 8;
+  }
+  std::vector<const TrialRecord*> ptrs;
+  for (auto& t : trials) ptrs.push_back(&t);
+  const BudgetStats b = ComputeBudgetStats(ptrs, 2, 1);
+  EXPECT_EQ(b.accuracy_bin_cols, 0.125);
+  EXPECT_EQ(b.accuracy_hist_min_bin, 0);
+  ASSERT_EQ(b.accuracy_hist.size(), 128u);
+  EXPECT_EQ(b.accuracy_hist[0], 3u);  // -0.2, 0.3, 0.4
+  EXPECT_EQ(b.accuracy_hist[1], 1u);
+  EXPECT_EQ(b.accuracy_hist[3], 2u);  // 2.6, 3.0
+  EXPECT_EQ(b.accuracy_hist[127], 1u);  // 400 px, clamped
+  // Without a column width (records of old callers): whole columns, as before.
+  for (auto& t : trials) t.column_px = 0;
+  const BudgetStats cols = ComputeBudgetStats(ptrs, 2, 1);
+  EXPECT_EQ(cols.accuracy_bin_cols, 1.0);
+  EXPECT_EQ(cols.accuracy_hist_min_bin, 0);
+  EXPECT_EQ(cols.accuracy_hist.size(), 51u);
+  EXPECT_EQ(cols.accuracy_hist[0], 6u);
 }
 
 TEST(Statistics, SuccessPredictorSplitsByNeighbourBit) {

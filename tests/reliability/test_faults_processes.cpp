@@ -383,6 +383,7 @@ dds::msg::PerformanceProfile Profile(const std::string& task, int k_max) {
     b.sigma_c(1.0);
     b.sigma_c_ci_low(0.5);
     b.sigma_c_ci_high(1.5);
+    b.accuracy_bin_cols(1.0);
     b.cycle_mean_s(0.5);
     b.cycle_p50_s(0.5);
     b.cycle_p90_s(0.6);

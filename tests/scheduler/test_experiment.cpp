@@ -135,7 +135,7 @@ TEST(Experiment, TaskProfileFromAProfilesFile) {
     BudgetStats b;
     b.k = k;
     b.success_rate = b.success_ci_low = b.success_ci_high = 0.5 + 0.08 * k;
-    b.accuracy_hist_min_col = -2;
+    b.accuracy_hist_min_bin = -2;
     b.accuracy_hist = {1, 3, 10, 3, 1};
     p.budgets.push_back(b);
   }

@@ -280,7 +280,7 @@ TEST(Utility, ExpressionOfRateAndAccuracy) {
   EXPECT_THROW(UtilityFunction::Expression("(r", "t"), InputError);
   BudgetStats b;
   b.success_rate = 0.8;
-  b.accuracy_hist_min_col = -1;
+  b.accuracy_hist_min_bin = -1;
   b.accuracy_hist = {1, 2, 1};  // |p| = 1, 0, 1
   EXPECT_NEAR(UtilityFunction::Accuracy().Expected(b, 1), 0.8 * (0.25 * 0.5 + 0.5 * 1 + 0.25 * 0.5), 1e-12);
   EXPECT_THROW(UtilityFunction::Expression("log(k)", "t"), InputError);  // U(0) = log(0)
@@ -322,24 +322,30 @@ TEST(Utility, ThePlannedUtilityIsTheMeanRealisedUtilityOfTheProfilesOutcomes) {
   // The accuracy rule values what a cycle buys beyond success: the same r,
   // a sharper accuracy histogram, more utility.
   PerformanceProfile p = Profile("v", {0.9, 0.9});
-  p.budgets[0].accuracy_hist_min_col = -1;
+  p.budgets[0].accuracy_hist_min_bin = -1;
   p.budgets[0].accuracy_hist = {30, 40, 30};  // |p| = 1 in 60 %
-  p.budgets[1].accuracy_hist_min_col = 0;
+  p.budgets[1].accuracy_hist_min_bin = 0;
   p.budgets[1].accuracy_hist = {100};         // |p| = 0
   const std::vector<double> acc = UtilityFunction::Accuracy().Curve(p);
   EXPECT_NEAR(acc[1], 0.9 * (0.6 * 0.5 + 0.4), 1e-12);
   EXPECT_NEAR(acc[2], 0.9, 1e-12);
   EXPECT_EQ(UtilityFunction().Curve(p)[1], UtilityFunction().Curve(p)[2]);  // success alone sees no gain
+  // Bins of one pixel (1/8 column): the same counts now say |p| <= 1 px,
+  // which a whole-column histogram could not tell from |p| = 0.
+  p.budgets[0].accuracy_bin_cols = 0.125;
+  const double a1 = 1.0 / (1.0 + 0.125);
+  EXPECT_NEAR(UtilityFunction::Accuracy().Curve(p)[1], 0.9 * (0.6 * a1 + 0.4), 1e-12);
 }
 
 // A grant that executed no cycle achieves U(0), whatever it reports; the
-// realised utility scores the whole column the histograms count.
+// realised utility scores the final p as it is (no rounding to a column).
 TEST(Utility, AnOutcomeWithNoCycleExecutedAchievesUZero) {
   for (const UtilityFunction& u : {UtilityFunction(), UtilityFunction::Accuracy(),
                                    UtilityFunction::Expression("0.5 + 0.5*acc - 0.1*k", "t")}) {
     EXPECT_EQ(u.Realised(true, 0.0, 0), u.Eval(0, 0, 0)) << u.Describe();
-    EXPECT_EQ(u.Realised(true, 0.3, 2), u.Realised(true, 0.0, 2)) << u.Describe();
-    EXPECT_EQ(u.Realised(true, 0.7, 2), u.Realised(true, 1.0, 2)) << u.Describe();
+    for (const double p_cols : {0.0, 0.3, -0.7, 1.0}) {
+      EXPECT_DOUBLE_EQ(u.Realised(true, p_cols, 2), u.Eval(1.0, 1.0 / (1.0 + std::abs(p_cols)), 2)) << u.Describe();
+    }
   }
   SchedulerCore core(Config(10));
   std::vector<FrameRecord> frames;
