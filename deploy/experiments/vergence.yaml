@@ -1,6 +1,6 @@
 # The vergence task (specialised length-k policies, K = 5) among two synthetic
 # anytime tasks, with the REAL learned profile: deploy/profiles/vergence_default.yaml
-# is the profiles file `verge evaluate --trials 2500` wrote for the default
+# is the profiles file `verge evaluate` (the paper's 8715 trials per policy) wrote for the default
 # Q-table (docs/REPRODUCTION.md). To plan with your own, point `file:` at
 # out/evaluate/profiles.yaml (a path relative to this file; the serving policy
 # is taken unless `policy:` names another).
