@@ -114,6 +114,11 @@ const PerformanceProfile* SchedulerCore::PlanningProfile(const std::string& task
   return it == tasks_.end() ? nullptr : PlanningProfileOf(*it->second, now_s);
 }
 
+double SchedulerCore::ColumnsOf(const std::string& task, double p_px, double now_s) const {
+  const PerformanceProfile* p = PlanningProfile(task, now_s);
+  return p_px / (p ? p->column_px : PerformanceProfile{}.column_px);
+}
+
 Verdict SchedulerCore::OnProfile(const PerformanceProfile& p, double now_s) { return OnProfile(p, now_s, now_s); }
 
 Verdict SchedulerCore::OnProfile(const PerformanceProfile& p, double now_s, double published_s) {

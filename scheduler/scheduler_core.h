@@ -206,6 +206,9 @@ class SchedulerCore {
   const FrameRecord* current_frame() const;
   // The profile the task would be planned with now; nullptr if none.
   const PerformanceProfile* PlanningProfile(const std::string& task, double now_s) const;
+  // An outcome's final p (pixels, as TaskOutcome carries it) in the task's
+  // columns: p_px / the column_px of its profile (8 px without one).
+  double ColumnsOf(const std::string& task, double p_px, double now_s) const;
   std::vector<std::string> live_tasks() const;
 
  private:

@@ -26,8 +26,6 @@ namespace {
 
 std::shared_ptr<spdlog::logger> Log() { return log::Get("anytime"); }
 
-constexpr double kPxPerColumn = 8.0;  // as the scheduler: one column = one finest cell
-
 SyntheticTask DefaultTask(const std::string& name) {
   const YAML::Node n = YAML::Load("profile: {shape: concave, r_max: 0.9, rate: 0.4, max_k: 10}");
   return SyntheticTask::FromYaml(n, "built-in default profile", name, "");
@@ -153,7 +151,7 @@ struct AnytimeTaskProcess::Impl {
     m.cycles_dropped(static_cast<uint16_t>(done - o.cycles_executed));
     m.cycles_returned(static_cast<uint16_t>(std::max(0, e.granted - done)));
     m.success(o.success);
-    m.final_p_px(o.final_p_cols * kPxPerColumn);
+    m.final_p_px(o.final_p_cols * task.conditional_profile().column_px);  // in pixels, as the profile's columns
     m.utility(o.success ? 1.0 : 0.0);
     m.finished_at_unix_s(UnixTimeNow());
     outcomes->Write(m);

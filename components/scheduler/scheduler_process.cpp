@@ -45,10 +45,6 @@ std::shared_ptr<spdlog::logger> Log() { return log::Get("scheduler"); }
 constexpr double kRepeatWindowWallS = 3.0;
 constexpr double kRepeatDelaysWallS[] = {0.2, 0.6, 1.5, 3.0};
 
-// Final columns travel as pixels (TaskOutcome.final_p_px); the accuracy
-// histograms of profiles are in columns one finest cell (8 px) wide.
-constexpr double kPxPerColumn = 8.0;
-
 }  // namespace
 
 SchedulerProcessOptions SchedulerProcessOptions::FromYaml(const std::string& path) {
@@ -382,7 +378,7 @@ struct SchedulerProcess::Impl {
     o.grant = {static_cast<uint32_t>(m.grant_id().epoch()), m.grant_id().seq()};
     o.cycles_executed = m.cycles_executed();
     o.success = m.success();
-    o.final_p_cols = m.final_p_px() / kPxPerColumn;
+    o.final_p_cols = core.ColumnsOf(task, m.final_p_px(), loop->Now());  // in the task's own columns
     const Verdict v = core.OnOutcome(o, loop->Now());
     CountCoreVerdict(v);
     if (v.accepted) {

@@ -24,6 +24,7 @@ msg::PerformanceProfile ToMsg(const PerformanceProfile& profile) {
   out.condition(Name("condition", profile.condition));
   out.serving(profile.serving);
   out.computed_at_unix_s(profile.computed_at_unix_s);
+  out.column_px(profile.column_px);
   if (profile.budgets.size() > msg::kMaxBudgets) {
     throw InputError("PerformanceProfile.budgets",
                      fmt::format("{} budgets, more than {}", profile.budgets.size(), msg::kMaxBudgets));
@@ -66,6 +67,7 @@ PerformanceProfile FromMsg(const msg::PerformanceProfile& in) {
   out.condition = in.condition().to_string();
   out.serving = in.serving();
   out.computed_at_unix_s = in.computed_at_unix_s();
+  out.column_px = in.column_px();
   out.budgets.reserve(in.budgets().size());
   for (const auto& m : in.budgets()) {
     BudgetStats b;

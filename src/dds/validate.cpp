@@ -100,7 +100,8 @@ std::string Validate(const msg::PerformanceProfile& profile, const ValidationCon
       .KnownTask("task", profile.task().to_string())
       .Name("policy", profile.policy().to_string())
       .Name("condition", profile.condition().to_string(), /*allow_empty=*/true)
-      .Timestamp("computed_at_unix_s", profile.computed_at_unix_s());
+      .Timestamp("computed_at_unix_s", profile.computed_at_unix_s())
+      .Range("column_px", profile.column_px(), 1e-3, kMaxAbsPPx);
   const auto& budgets = profile.budgets();
   if (c.ok() && budgets.empty()) c.Fail("budgets", "empty (a profile needs k = 1..K)");
   c.Count("budgets", static_cast<int>(budgets.size()), context.max_k);

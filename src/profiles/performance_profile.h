@@ -40,6 +40,9 @@ struct PerformanceProfile {
   std::string condition;  // "" (overall) or a state bin such as "pbin=2,nb=1"
   bool serving = false;   // the profile this task serves grants with
   double computed_at_unix_s = 0.0;
+  // Width of one column in pixels (the matcher's; outcomes report final p in
+  // pixels, p in columns = p_px / column_px). Files without it: 8.
+  double column_px = 8.0;
   std::vector<BudgetStats> budgets;  // budgets[i].k == i + 1
 
   int max_k() const { return static_cast<int>(budgets.size()); }

@@ -17,6 +17,7 @@ std::string ValidateProfile(const PerformanceProfile& p, int max_budgets, int ma
   if (p.condition.size() > 64) return "condition must have at most 64 characters";
   if (p.budgets.empty() || p.max_k() > max_budgets) return fmt::format("needs 1..{} budgets, has {}", max_budgets, p.max_k());
   if (!std::isfinite(p.computed_at_unix_s)) return "computed_at is not finite";
+  if (!(p.column_px >= 1e-3 && p.column_px <= 1024)) return fmt::format("column_px {} is not in [0.001, 1024]", p.column_px);
   for (size_t i = 0; i < p.budgets.size(); ++i) {
     const BudgetStats& b = p.budgets[i];
     if (b.k != int(i) + 1) return fmt::format("budget {} has k = {}, expected {}", i, b.k, i + 1);
@@ -48,6 +49,7 @@ void SaveProfiles(const std::string& path, const std::vector<PerformanceProfile>
     e << YAML::Key << "condition" << YAML::Value << p.condition;
     e << YAML::Key << "serving" << YAML::Value << p.serving;
     e << YAML::Key << "computed_at_unix_s" << YAML::Value << fmt::format("{:.3f}", p.computed_at_unix_s);
+    e << YAML::Key << "column_px" << YAML::Value << p.column_px;
     e << YAML::Key << "budgets" << YAML::Value << YAML::BeginSeq;
     for (const auto& b : p.budgets) {
       e << YAML::Flow << YAML::BeginMap;
@@ -90,6 +92,7 @@ std::vector<PerformanceProfile> LoadProfiles(const std::string& path) {
     p.condition = YamlGet<std::string>(n, "condition", where, std::string());
     p.serving = YamlGet<bool>(n, "serving", where, false);
     p.computed_at_unix_s = YamlGet<double>(n, "computed_at_unix_s", where, 0.0);
+    p.column_px = YamlGet<double>(n, "column_px", where, 8.0);
     const YAML::Node budgets = n["budgets"];
     if (!budgets || !budgets.IsSequence()) throw InputError(where, "missing list 'budgets'");
     for (const auto& bn : budgets) {

@@ -141,11 +141,20 @@ std::vector<PerformanceProfile> ProfilesFromTrials(const std::vector<TrialRecord
     if (inserted) order.push_back(t.policy);
     if (t.budget >= 1 && t.budget <= max_cycles) it->second[static_cast<size_t>(t.budget - 1)].push_back(&t);
   }
+  // The matches' column width (every trial of a run has the same matcher).
+  double column_px = PerformanceProfile{}.column_px;
+  for (const auto& t : trials) {
+    if (t.column_px > 0) {
+      column_px = t.column_px;
+      break;
+    }
+  }
   std::vector<PerformanceProfile> out;
   for (const auto& name : order) {
     PerformanceProfile p;
     p.task = task;
     p.policy = name;
+    p.column_px = column_px;
     p.serving = name == "specialised";
     p.computed_at_unix_s = computed_at_unix_s;
     for (int k = 1; k <= max_cycles; ++k) {
@@ -173,6 +182,7 @@ std::vector<PerformanceProfile> ProfilesFromTrials(const std::vector<TrialRecord
     p.policy = "specialised";
     p.condition = label;
     p.serving = true;
+    p.column_px = column_px;
     p.computed_at_unix_s = computed_at_unix_s;
     for (int k = 1; k <= max_cycles; ++k) p.budgets.push_back(ComputeBudgetStats(by_k[static_cast<size_t>(k - 1)], k, 31 + k));
     out.push_back(std::move(p));

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   profile.policy("specialised");
   profile.serving(true);
   profile.computed_at_unix_s(verge::UnixTimeNow());
+  profile.column_px(8.0);
   msg::BudgetStats budget;
   budget.k(1);
   budget.success_rate(0.5);

@@ -140,6 +140,7 @@ inline msg::PerformanceProfile MakeProfile(const std::string& task, const std::s
   p.condition(condition);
   p.serving(policy == "specialised");
   p.computed_at_unix_s(UnixTimeNow());
+  p.column_px(8.0);
   for (int k = 1; k <= k_max; ++k) p.budgets().push_back(MakeBudget(k));
   return p;
 }

@@ -16,6 +16,7 @@ PerformanceProfile Plain() {
   p.condition = "pbin=1,nb=0";
   p.serving = true;
   p.computed_at_unix_s = 1.7e9;
+  p.column_px = 16;
   for (int k = 1; k <= 5; ++k) {
     BudgetStats b;
     b.k = k;
@@ -49,6 +50,7 @@ TEST(DdsConvert, ProfileRoundTripKeepsEveryField) {
   EXPECT_EQ(back.condition, plain.condition);
   EXPECT_EQ(back.serving, plain.serving);
   EXPECT_EQ(back.computed_at_unix_s, plain.computed_at_unix_s);
+  EXPECT_EQ(back.column_px, plain.column_px);
   ASSERT_EQ(back.budgets.size(), plain.budgets.size());
   for (size_t i = 0; i < plain.budgets.size(); ++i) {
     const auto& a = plain.budgets[i];

@@ -76,6 +76,7 @@ msg::PerformanceProfile GarbageProfile(Garbage& g) {
   p.condition(g.Text());
   p.serving(g.rng()() % 2);
   p.computed_at_unix_s(g.Number());
+  p.column_px(g.Number());
   const int budgets = static_cast<int>(g.rng()() % 70);
   for (int i = 0; i < budgets; ++i) {
     msg::BudgetStats b;

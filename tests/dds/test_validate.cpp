@@ -46,6 +46,8 @@ TEST(DdsValidate, PerformanceProfile) {
       {"control byte in policy", [](P& p) { p.policy("spe\x01"); }, "policy"},
       {"NaN computed_at", [](P& p) { p.computed_at_unix_s(kNaN); }, "computed_at_unix_s"},
       {"future computed_at", [](P& p) { p.computed_at_unix_s(UnixTimeNow() + 3600); }, "computed_at_unix_s"},
+      {"zero column width", [](P& p) { p.column_px(0.0); }, "column_px"},
+      {"NaN column width", [](P& p) { p.column_px(kNaN); }, "column_px"},
       {"no budgets", [](P& p) { p.budgets().clear(); }, "budgets"},
       {"too many budgets", [](P& p) { p.budgets().resize(65); }, "budgets"},
       {"k out of order", [](P& p) { p.budgets()[3].k(7); }, "budgets[3].k"},

@@ -73,6 +73,7 @@ msg::PerformanceProfile MakeProfile(const std::string& task) {
   p.policy("specialised");
   p.serving(true);
   p.computed_at_unix_s(verge::UnixTimeNow());
+  p.column_px(8.0);
   for (int k = 1; k <= 5; ++k) {
     msg::BudgetStats b;
     b.k(static_cast<uint16_t>(k));

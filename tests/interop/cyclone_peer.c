@@ -149,6 +149,8 @@ static void CheckProfile(const verge_msg_PerformanceProfile* p, const char* task
   check_long(f, p->serving, !conditional);
   snprintf(f, sizeof f, "%s computed_at_unix_s", which);
   check_double(f, p->computed_at_unix_s, COMPUTED_AT + (conditional ? 1.0 : 0.0));
+  snprintf(f, sizeof f, "%s column_px", which);
+  check_double(f, p->column_px, conditional ? 16.0 : 8.0);
   snprintf(f, sizeof f, "%s budgets length", which);
   check_long(f, p->budgets._length, conditional ? 3 : 5);
   for (uint32_t i = 0; i < p->budgets._length && i < 5; ++i) CheckBudget(which, i, &p->budgets._buffer[i]);
@@ -263,6 +265,7 @@ static void FillOwnProfile(verge_msg_PerformanceProfile* p, verge_msg_BudgetStat
   snprintf(p->policy, sizeof p->policy, "cyclone");
   p->serving = false;
   p->computed_at_unix_s = COMPUTED_AT + 2.0;
+  p->column_px = 12.5;
   for (int i = 0; i < 2; ++i) {
     budgets[i] = ExpectedBudget(i + 1);
     budgets[i].trials = r->conditional_trials_1 + 10u * (uint32_t)i;  /* 101, 111: echoed */

@@ -64,6 +64,7 @@ msg::PerformanceProfile InteropProfile(const std::string& task, bool conditional
   p.condition(conditional ? kConditional : "");
   p.serving(!conditional);
   p.computed_at_unix_s(kComputedAt + (conditional ? 1.0 : 0.0));
+  p.column_px(conditional ? 16.0 : 8.0);
   for (int k = 1; k <= (conditional ? 3 : 5); ++k) p.budgets().push_back(InteropBudget(k));
   return p;
 }
@@ -76,6 +77,7 @@ msg::PerformanceProfile ExpectedPeerProfile(const std::string& task) {
   p.condition("");
   p.serving(false);
   p.computed_at_unix_s(kComputedAt + 2.0);
+  p.column_px(12.5);
   for (int k = 1; k <= 2; ++k) {
     msg::BudgetStats b = InteropBudget(k);
     b.trials(101u + 10u * static_cast<uint32_t>(k - 1));
@@ -267,12 +269,14 @@ void ExpectProfileEq(const msg::PerformanceProfile& got, const msg::PerformanceP
   EXPECT_EQ(got.condition().to_string(), want.condition().to_string());
   EXPECT_EQ(got.serving(), want.serving());
   EXPECT_EQ(got.computed_at_unix_s(), want.computed_at_unix_s());
+  EXPECT_EQ(got.column_px(), want.column_px());
   ASSERT_EQ(got.budgets().size(), want.budgets().size());
   for (size_t i = 0; i < want.budgets().size(); ++i) {
     SCOPED_TRACE("budgets[" + std::to_string(i) + "]");
     // The generated operator== compares every member.
     EXPECT_TRUE(got.budgets()[i] == want.budgets()[i]);
     EXPECT_EQ(got.budgets()[i].accuracy_hist(), want.budgets()[i].accuracy_hist());
+    EXPECT_EQ(got.budgets()[i].accuracy_bin_cols(), want.budgets()[i].accuracy_bin_cols());
     EXPECT_EQ(got.budgets()[i].trials(), want.budgets()[i].trials());
   }
 }

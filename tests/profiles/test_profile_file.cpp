@@ -19,6 +19,7 @@ PerformanceProfile Sample() {
   p.policy = "specialised";
   p.serving = true;
   p.computed_at_unix_s = 1.8e9;
+  p.column_px = 16;
   for (int k = 1; k <= 5; ++k) {
     BudgetStats b;
     b.k = k;
@@ -47,6 +48,7 @@ TEST(ProfileFile, RoundTrip) {
   EXPECT_EQ(loaded[0].budgets[2].accuracy_hist, (std::vector<uint32_t>{1, 5, 20, 4, 1}));
   EXPECT_EQ(loaded[0].budgets[2].accuracy_hist_min_bin, -2);
   EXPECT_EQ(loaded[0].budgets[2].accuracy_bin_cols, 0.125);
+  EXPECT_EQ(loaded[0].column_px, 16);
   EXPECT_EQ(loaded[0].success_rate(0), 0.0);
   std::filesystem::remove(path);
 }
@@ -81,6 +83,7 @@ TEST(ProfileFile, WholeColumnFilesReadAndBadBinWidthsAreRefused) {
   ASSERT_EQ(old.size(), 1u);
   EXPECT_EQ(old[0].budgets[0].accuracy_hist_min_bin, -1);
   EXPECT_EQ(old[0].budgets[0].accuracy_bin_cols, 1.0);
+  EXPECT_EQ(old[0].column_px, 8.0);  // files without column_px: the dense matcher's
   for (const std::string bad : {"0", "2", "-0.5"}) {
     write("{k: 1, r: 0.9, trials: 10, hist_min_bin: -1, hist_bin_cols: " + bad + ", hist: [1, 7, 1]}");
     try {

@@ -374,6 +374,7 @@ dds::msg::PerformanceProfile Profile(const std::string& task, int k_max) {
   p.condition("");
   p.serving(true);
   p.computed_at_unix_s(UnixTimeNow());
+  p.column_px(8.0);
   for (int k = 1; k <= k_max; ++k) {
     dds::msg::BudgetStats b;
     b.k(static_cast<uint16_t>(k));

@@ -337,6 +337,20 @@ TEST(Utility, ThePlannedUtilityIsTheMeanRealisedUtilityOfTheProfilesOutcomes) {
   EXPECT_NEAR(UtilityFunction::Accuracy().Curve(p)[1], 0.9 * (0.6 * a1 + 0.4), 1e-12);
 }
 
+// Outcomes carry the final p in pixels; the core turns them into the task's
+// own columns by its profile's column_px (the fixed matcher's 16 px, the
+// dense one's 8), and 8 px for a task it has no profile of.
+TEST(SchedulerCore, OutcomePixelsBecomeTheTasksOwnColumns) {
+  SchedulerCore core(Config(10));
+  PerformanceProfile fixed = Profile("fixed_task", {0.5, 0.6});
+  fixed.column_px = 16;
+  ASSERT_TRUE(core.OnProfile(fixed, 0).accepted);
+  ASSERT_TRUE(core.OnProfile(Profile("dense_task", {0.5, 0.6}), 0).accepted);
+  EXPECT_DOUBLE_EQ(core.ColumnsOf("fixed_task", 24.0, 0), 1.5);
+  EXPECT_DOUBLE_EQ(core.ColumnsOf("dense_task", 24.0, 0), 3.0);
+  EXPECT_DOUBLE_EQ(core.ColumnsOf("unknown", -4.0, 0), -0.5);
+}
+
 // A grant that executed no cycle achieves U(0), whatever it reports; the
 // realised utility scores the final p as it is (no rounding to a column).
 TEST(Utility, AnOutcomeWithNoCycleExecutedAchievesUZero) {
