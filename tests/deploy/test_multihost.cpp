@@ -382,11 +382,13 @@ TEST_P(Multihost, ServeBothTasksNoticeALinkCutAndRediscoverTheTask) {
   EXPECT_GE(complete, static_cast<int>(frames.size()) * 3 / 4) << complete << " of " << frames.size()
                                                               << " frames got every outcome";
   const double p50 = Quantile(t.at_hand_us, 0.5), p99 = Quantile(t.at_hand_us, 0.99);
-  // The component's own work is ~0.2-0.3 ms (docs/BENCHMARKS.md); a median
-  // above 10 ms (in a Release tree; times VERGE_TEST_TIME_FACTOR in a
-  // sanitizer tree, whose code runs several times slower) means grants wait
-  // for something else.
-  EXPECT_LT(p50, 10000.0 * VERGE_TEST_TIME_FACTOR);
+  // Functional bound, not a benchmark (the figures are printed below and
+  // written in docs/BENCHMARKS.md, "Field profile across namespaces"): the
+  // set-point must leave within half a cycle period, or the move and the
+  // next frame miss the next tick (times VERGE_TEST_TIME_FACTOR in a
+  // sanitizer tree, whose code runs several times slower).
+  const double half_period_us = 0.5 * 0.7 / TimeScale() * 1e6;
+  EXPECT_LT(p50, half_period_us * VERGE_TEST_TIME_FACTOR);
   std::printf("multihost[%s]: both tasks served after %.1f s; link cut noticed after %.2f s (lease %.1f s); "
               "rediscovered %.2f s, served again %.2f s (-1: not) after the link came back; %zu frames, "
               "%d with every outcome\n"
