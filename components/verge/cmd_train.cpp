@@ -1,6 +1,8 @@
 // `verge train`: learns the vergence strategies Theta(p, p', s_r) on the
 // simulated rig with the paper's protocol (9667 trials, shaping) and writes the
 // Q-table, the learning curve and the policy surface.
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <iostream>
 
@@ -30,6 +32,7 @@ struct TrainArgs {
   uint64_t seed = 1;
   std::string actions = "paper";
   std::string action_map = "geometric";
+  std::vector<double> gains;  // --gains ("" = ActionSet::Gains' six)
   std::string calibration;  // --calibration ("" = out/calibrate/calibration.yaml)
   std::string exploration = "softmax";
   std::string reward = "measured";
@@ -43,6 +46,14 @@ struct TrainArgs {
 void RunTrain(const TrainArgs& a) {
   if (a.trials < 1 || a.trials > 10'000'000) throw InputError("--trials", "must be in 1..10000000");
   if (a.exploration != "softmax" && a.exploration != "epsilon") throw InputError("--exploration", "must be softmax or epsilon");
+  if (!a.gains.empty()) {
+    if (a.actions != "gain") throw InputError("--gains", "is used only with --actions gain");
+    if (a.gains.size() > 32) throw InputError("--gains", "holds more than 32 gains");
+    for (size_t i = 0; i < a.gains.size(); ++i) {
+      if (!(a.gains[i] >= 0 && a.gains[i] <= 4)) throw InputError("--gains", fmt::format("gain {:g} is not in [0, 4]", a.gains[i]));
+      if (i > 0 && !(a.gains[i] > a.gains[i - 1])) throw InputError("--gains", "must be strictly increasing");
+    }
+  }
   const std::string scenario_path = a.scenario.empty() ? DefaultScenarioPath() : a.scenario;
   Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());
   scenario.matcher = cli::MatcherFlag(a.matcher, scenario.matcher);
@@ -62,6 +73,7 @@ void RunTrain(const TrainArgs& a) {
   run.learning = [&](const SimRig& rig) {
     LearningConfig cfg = LearningConfigForActions(a.actions, rig.head().camera().focal_px, "--actions");
     if (a.action_map != "geometric") cfg.actions = WithActionMap(cfg.actions, a.action_map, theta_m, "--action-map");
+    if (!a.gains.empty()) cfg.actions.values = a.gains;
     cfg.max_cycles = a.max_cycles;
     cfg.exploration = a.exploration == "softmax" ? LearningConfig::Exploration::kSoftmax
                                                   : LearningConfig::Exploration::kEpsilonGreedy;
@@ -105,6 +117,8 @@ Registrar reg("train", [](CLI::App& app) {
   cmd->add_option("--action-map", a->action_map,
                   "inverse map of the gain actions: geometric (2 atan(|p|/f)) or theta_m (the calibrated table Theta_m)")
       ->capture_default_str();
+  cmd->add_option("--gains", a->gains, "with --actions gain: the gains, comma-separated and increasing (default 0,0.25,0.5,0.75,1,1.25)")
+      ->delimiter(',');
   cmd->add_option("--calibration", a->calibration,
                   "calibration.yaml of verge calibrate holding Theta_m, for --action-map theta_m (default "
                   "out/calibrate/calibration.yaml)");
