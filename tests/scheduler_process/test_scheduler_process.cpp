@@ -113,11 +113,14 @@ TEST(SchedulerProcess, ServesTwoTasksAndGivesAKilledTasksCyclesToTheOther) {
   ASSERT_TRUE(WaitUntil([&] { return FramesServingBoth(dep.Frames(), dep.task_a, dep.task_b) >= 2; }, 20.0))
       << dep.Diagnostics();
   const auto before = dep.Frames();
+  // A's share while both are served (a frame planned before B was
+  // discovered gives A every cycle, which says nothing about sharing).
   int a_before = 0;
-  for (const auto& f : before) a_before = std::max(a_before, CyclesOf(f, dep.task_a));
   for (const auto& f : before) {
     EXPECT_LE(CyclesOf(f, dep.task_a) + CyclesOf(f, dep.task_b), kHorizon);
-    if (FramesServingBoth({f}, dep.task_a, dep.task_b)) EXPECT_EQ(f.outcomes, f.grants) << "frame " << f.frame;
+    if (!FramesServingBoth({f}, dep.task_a, dep.task_b)) continue;
+    EXPECT_EQ(f.outcomes, f.grants) << "frame " << f.frame;
+    a_before = std::max(a_before, CyclesOf(f, dep.task_a));
   }
   ASSERT_LT(a_before, kHorizon) << "task B must hold some of the cycles before it is killed";
 
