@@ -1,9 +1,9 @@
 // `verge train`: learns the vergence strategies Theta(p, p', s_r) on the
 // simulated rig with the paper's protocol (9667 trials, shaping) and writes the
 // Q-table, the learning curve and the policy surface.
-#include <fmt/format.h>
-
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 
 #include "cli.h"
@@ -46,13 +46,14 @@ struct TrainArgs {
 void RunTrain(const TrainArgs& a) {
   if (a.trials < 1 || a.trials > 10'000'000) throw InputError("--trials", "must be in 1..10000000");
   if (a.exploration != "softmax" && a.exploration != "epsilon") throw InputError("--exploration", "must be softmax or epsilon");
-  if (!a.gains.empty()) {
+  if (!a.gains.empty()) {  // checked before the rig boots, by the learning configuration's own rules
     if (a.actions != "gain") throw InputError("--gains", "is used only with --actions gain");
-    if (a.gains.size() > 32) throw InputError("--gains", "holds more than 32 gains");
-    for (size_t i = 0; i < a.gains.size(); ++i) {
-      if (!(a.gains[i] >= 0 && a.gains[i] <= 4)) throw InputError("--gains", fmt::format("gain {:g} is not in [0, 4]", a.gains[i]));
-      if (i > 0 && !(a.gains[i] > a.gains[i - 1])) throw InputError("--gains", "must be strictly increasing");
+    if (std::adjacent_find(a.gains.begin(), a.gains.end(), std::greater_equal<>()) != a.gains.end()) {
+      throw InputError("--gains", "must be strictly increasing");
     }
+    LearningConfig check = LearningConfigForActions("gain", 1.0, "--gains");
+    check.actions.values = a.gains;
+    check.Validate("--gains");
   }
   const std::string scenario_path = a.scenario.empty() ? DefaultScenarioPath() : a.scenario;
   Scenario scenario = LoadScenario(scenario_path, DefaultTextureDir());

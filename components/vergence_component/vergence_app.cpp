@@ -36,11 +36,12 @@ dds::msg::DriveState DriveStateOf(const HeadAxis& axis) {
   return dds::msg::DRIVE_DISABLED;
 }
 
-// The Q-table with `min_alpha` as its fixed minimum step size (online learning).
-QTable WithMinAlpha(const QTable& table, double min_alpha) {
+// The table as online learning continues it: its step-size floor, and the
+// measured reward (a head has no ground truth).
+QTable ForOnlineLearning(const QTable& table, double min_alpha) {
   LearningConfig cfg = table.config();
   cfg.min_alpha = min_alpha;
-  cfg.reward = LearningConfig::Reward::kMeasured;  // from now on the updates reward the measured match
+  cfg.reward = LearningConfig::Reward::kMeasured;
   QTable out(cfg);
   out.raw_q() = table.raw_q();
   out.raw_visits_sa() = table.raw_visits_sa();
@@ -159,7 +160,7 @@ void VergenceApp::LoadOrTrain() {
       // A head has no ground truth: online updates reward the measured match.
       Log()->info("online learning rewards -|p_px| of the measured match (the table was trained on the simulator's truth)");
     }
-    learner_->table = WithMinAlpha(learner_->table, config_.online.min_alpha);
+    learner_->table = ForOnlineLearning(learner_->table, config_.online.min_alpha);
     explorer_ = std::make_unique<Explorer>(learner_->table, learner_->seed ^ 0x9e3779b97f4a7c15ULL);
     if (!learner_->explorer_rng.empty()) explorer_->LoadRng(learner_->explorer_rng);
   }
