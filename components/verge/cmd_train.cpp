@@ -36,6 +36,7 @@ struct TrainArgs {
   std::string calibration;  // --calibration ("" = out/calibrate/calibration.yaml)
   std::string exploration = "softmax";
   std::string reward = "measured";
+  std::string update = "q_learning";
   double min_alpha = 0.0;
   bool with_executed = false;
   int max_cycles = 5;
@@ -80,6 +81,7 @@ void RunTrain(const TrainArgs& a) {
                                                   : LearningConfig::Exploration::kEpsilonGreedy;
     cfg.min_alpha = a.min_alpha;
     cfg.reward = ParseReward(a.reward, "--reward");
+    cfg.update = ParseUpdate(a.update, "--update");
     cfg.state_has_executed = a.with_executed;
     cfg.training_trials = static_cast<int>(a.trials);
     cfg.Validate("command line");
@@ -127,6 +129,10 @@ Registrar reg("train", [](CLI::App& app) {
   cmd->add_option("--reward", a->reward,
                   "terminal reward: measured (-|p_px| of the final match, the paper's) or truth (-|true offset| of "
                   "the final frame: the simulator's ground truth)")
+      ->capture_default_str();
+  cmd->add_option("--update", a->update,
+                  "update rule: q_learning (the paper's one-step backup at every cycle) or monte_carlo (one "
+                  "exploring cycle per trial, greedy elsewhere, updated towards the trial's own final reward)")
       ->capture_default_str();
   cmd->add_option("--min-alpha", a->min_alpha, "fixed minimum step size (0: alpha = 1/k)")->capture_default_str();
   cmd->add_flag("--with-executed", a->with_executed, "state also holds the cycles already executed (paper 5.2)");

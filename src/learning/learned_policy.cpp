@@ -1,5 +1,6 @@
 #include "learning/learned_policy.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace verge {
@@ -22,12 +23,29 @@ double GreedyQPolicy::Adjustment(const Observation& obs) {
 
 LearningPolicy::LearningPolicy(QTable& table, Explorer& explorer) : table_(table), explorer_(explorer) {}
 
+void LearningPolicy::BeginTrial(int budget) {
+  pending_.reset();
+  episode_.clear();
+  explored_ = false;
+  if (table_.config().update == LearningConfig::Update::kMonteCarlo) explore_tick_ = explorer_.Uniform(std::max(1, budget));
+}
+
 double LearningPolicy::Adjustment(const Observation& obs) {
   const QState s = table_.MakeState(obs.p_px, obs.reliable, obs.s_r, obs.executed);
-  if (pending_) table_.Update(pending_->s, pending_->a, 0.0, s);  // within-trial reward is 0
-  table_.CountStateVisit(s);
-  const int a = explorer_.Select(s);
-  pending_ = Pending{s, a};
+  int a = 0;
+  if (table_.config().update == LearningConfig::Update::kMonteCarlo) {
+    const int tick = obs.budget - 1 - obs.s_r;  // 0 for the budget's first tick
+    const bool explore = !explored_ && tick >= explore_tick_;
+    table_.CountStateVisit(s);
+    a = explore ? explorer_.Select(s) : table_.GreedyAction(s);
+    explored_ = explored_ || explore;
+    if (explored_) episode_.push_back(Pending{s, a});
+  } else {
+    if (pending_) table_.Update(pending_->s, pending_->a, 0.0, s);  // within-trial reward is 0
+    table_.CountStateVisit(s);
+    a = explorer_.Select(s);
+    pending_ = Pending{s, a};
+  }
   return AdjustmentDirection(obs.p_px) * table_.config().actions.Magnitude(a, obs.p_px);
 }
 
@@ -36,7 +54,11 @@ void LearningPolicy::EndTrial(const Observation& final_obs, bool final_valid) {
   if (final_valid) final_px = truth_ ? truth_() : std::optional<double>(final_obs.p_px);
   last_reward_ = final_px ? -std::abs(*final_px) : std::nan("");
   if (pending_ && final_px) table_.Update(pending_->s, pending_->a, last_reward_, std::nullopt);
+  if (final_px) {
+    for (const Pending& e : episode_) table_.Update(e.s, e.a, last_reward_, std::nullopt);
+  }
   pending_.reset();
+  episode_.clear();
 }
 
 }  // namespace verge

@@ -4,6 +4,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "learning/q_learning.h"
 #include "vergence/policy.h"
@@ -32,12 +33,17 @@ class GreedyQPolicy : public VergencePolicy {
   int last_action_ = -1;
 };
 
-// Exploring, learning policy: training and online learning. At the start of
-// every cycle it completes the previous cycle's update with the observed
-// state s' (target max_a' Q(s', a')), counts the visit of s' and selects an
-// action by the configured exploration rule; at the end of a trial it applies
-// the terminal update with reward -|p_px| of the final match (or -|true
-// offset| with RewardTruth).
+// Exploring, learning policy: training and online learning. It counts the
+// visit of every state it sees. With the paper's update rule (q_learning), at
+// the start of every cycle it completes the previous cycle's update with the
+// observed state s' (target max_a' Q(s', a')) and selects an action by the
+// configured exploration rule; at the end of a trial it applies the terminal
+// update with reward -|p_px| of the final match (or -|true offset| with
+// RewardTruth). With monte_carlo, one tick of the budget, drawn at the start
+// of the trial, explores (the first cycle executed at or after it, when a
+// dropped cycle skips it); the others are greedy, and at the end of the trial
+// the exploring cycle's (s, a) and the greedy ones after it are updated
+// towards the terminal reward.
 class LearningPolicy : public VergencePolicy {
  public:
   // The true final offset (px, p_px's convention), nullopt when unknown.
@@ -47,7 +53,7 @@ class LearningPolicy : public VergencePolicy {
   // in simulation only): `truth` is asked once, at the end of each trial.
   void RewardTruth(TruthSource truth) { truth_ = std::move(truth); }
   std::string name() const override { return "learning"; }
-  void BeginTrial(int budget) override { pending_.reset(); }
+  void BeginTrial(int budget) override;
   double Adjustment(const Observation& obs) override;
   void EndTrial(const Observation& final_obs, bool final_valid) override;
   // The reward of the last trial (NaN if its final frame was invalid).
@@ -61,6 +67,10 @@ class LearningPolicy : public VergencePolicy {
   QTable& table_;
   Explorer& explorer_;
   std::optional<Pending> pending_;
+  // monte_carlo: the tick that explores, and the (s, a) since it explored.
+  int explore_tick_ = 0;
+  bool explored_ = false;
+  std::vector<Pending> episode_;
   TruthSource truth_;
   double last_reward_ = 0.0;
 };

@@ -99,6 +99,16 @@ LearningConfig::Reward ParseReward(const std::string& word, const std::string& w
   throw InputError(where, "reward must be 'measured' or 'truth', got '" + word + "'");
 }
 
+std::string ToString(LearningConfig::Update u) {
+  return u == LearningConfig::Update::kMonteCarlo ? "monte_carlo" : "q_learning";
+}
+
+LearningConfig::Update ParseUpdate(const std::string& word, const std::string& where) {
+  if (word == "q_learning") return LearningConfig::Update::kQLearning;
+  if (word == "monte_carlo") return LearningConfig::Update::kMonteCarlo;
+  throw InputError(where, "update must be 'q_learning' or 'monte_carlo', got '" + word + "'");
+}
+
 void LearningConfig::Validate(const std::string& where) const {
   if (max_cycles < 1 || max_cycles > 64) throw InputError(where, fmt::format("max_cycles must be 1..64, got {}", max_cycles));
   const auto& av = actions.values;

@@ -103,6 +103,20 @@ struct LearningConfig {
   // frame (`truth`: the simulator's ground truth, never available on a head;
   // online learning on a head always rewards the measured match).
   enum class Reward { kMeasured, kTruth } reward = Reward::kMeasured;
+  // How a trial's experience becomes Q values:
+  //  - kQLearning ("q_learning", the paper's section 4.1): every cycle's
+  //    (s, a) is updated towards r + max_a' Q(s', a'), exploring at every cycle;
+  //  - kMonteCarlo ("monte_carlo", beyond the paper): Monte Carlo control
+  //    with one exploring cycle per trial (Sutton and Barto's exploring
+  //    starts): one cycle of the trial, drawn uniformly among its budget's
+  //    ticks, selects by the exploration rule; every other cycle is greedy;
+  //    the exploring cycle and the greedy ones after it are updated towards
+  //    the trial's own terminal reward, with no bootstrapping. The state
+  //    <|p|, p-bar, s_r> does not hold what decides the next match (the
+  //    scene, the drive's gain and play), so r + max Q(s') averages over
+  //    worlds other than the one the trial is in; the trial's own outcome
+  //    under the greedy continuation does not (docs/LEARNING.md).
+  enum class Update { kQLearning, kMonteCarlo } update = Update::kQLearning;
   int shaping_trials_per_length = 1000;  // 1000 trials of each length 1..K first (section 4.2)
   int training_trials = 9667;            // the paper's training run
 
@@ -116,6 +130,9 @@ struct LearningConfig {
 // "measured" / "truth", and back (InputError naming `where` on another word).
 std::string ToString(LearningConfig::Reward r);
 LearningConfig::Reward ParseReward(const std::string& word, const std::string& where);
+// "q_learning" / "monte_carlo", and back (InputError naming `where` on another word).
+std::string ToString(LearningConfig::Update u);
+LearningConfig::Update ParseUpdate(const std::string& word, const std::string& where);
 
 LearningConfig LearningConfigForActions(const std::string& name, double focal_px, const std::string& where);
 
@@ -180,6 +197,9 @@ class Explorer {
   Explorer(const QTable& table, uint64_t seed);
   // Softmax: P(a) ~ exp(Q(s,a)/tau), tau = tau0 * decay^k_s; or 10 % random.
   int Select(const QState& s);
+  // A uniform draw in 0..n-1 from the same generator (the exploring tick of
+  // a Monte Carlo trial).
+  int Uniform(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
   double Temperature(const QState& s) const;
   // The random generator's state, for exact resumption.
   std::string SaveRng() const;

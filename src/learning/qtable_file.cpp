@@ -80,6 +80,7 @@ void SaveLearnerState(const std::string& path, const LearnerState& st) {
   b += fmt::format("tau0: {:.17g}\ntau_decay: {:.17g}\nepsilon: {:.17g}\nmin_alpha: {:.17g}\n", c.tau0, c.tau_decay,
                    c.epsilon, c.min_alpha);
   b += "reward: " + ToString(c.reward) + "\n";
+  b += "update: " + ToString(c.update) + "\n";
   b += fmt::format("shaping_trials_per_length: {}\ntraining_trials: {}\n", c.shaping_trials_per_length, c.training_trials);
   b += fmt::format("trials_done: {}\nseed: {}\n", st.trials_done, st.seed);
   b += "scenario: " + Quote(st.scenario) + "\n";
@@ -143,6 +144,8 @@ LearnerState LoadLearnerState(const std::string& path) {
   c.min_alpha = YamlGet<double>(doc, "min_alpha", path);
   // Files without `reward` predate the truth reward: the measured one.
   c.reward = ParseReward(YamlGet<std::string>(doc, "reward", path, std::string("measured")), path + ": reward");
+  // Files without `update` predate the Monte Carlo rule: the paper's Q-learning.
+  c.update = ParseUpdate(YamlGet<std::string>(doc, "update", path, std::string("q_learning")), path + ": update");
   c.shaping_trials_per_length = YamlGet<int>(doc, "shaping_trials_per_length", path);
   c.training_trials = YamlGet<int>(doc, "training_trials", path);
   c.Validate(path);
@@ -185,6 +188,7 @@ void RequireCompatible(const LearningConfig& file, const LearningConfig& wanted,
   if (file.quantizer.edges_px != wanted.quantizer.edges_px) fail("|p| quantisation");
   if (file.state_has_executed != wanted.state_has_executed) fail("state layout (cycles-executed variable)");
   if (file.reward != wanted.reward) fail("reward (" + ToString(file.reward) + " vs " + ToString(wanted.reward) + ")");
+  if (file.update != wanted.update) fail("update rule (" + ToString(file.update) + " vs " + ToString(wanted.update) + ")");
 }
 
 }  // namespace verge

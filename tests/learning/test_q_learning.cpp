@@ -63,6 +63,69 @@ TEST(LearningPolicy, TerminalRewardIsTheMeasuredMatchOrTheTruth) {
   EXPECT_EQ(visits, 2u) << "an unknown final offset updated the table";
 }
 
+// Monte Carlo control with one exploring cycle: over many trials of budget 3,
+// the exploring tick is each of the three about equally often; the cycles
+// before it are greedy and not updated; the exploring cycle and the greedy
+// ones after it are updated towards the trial's own terminal reward (never
+// towards max Q of the next state); an invalid final frame updates nothing.
+TEST(LearningPolicy, MonteCarloExploresOneTickAndUpdatesTowardsTheTrialsReward) {
+  LearningConfig c = LearningConfigForActions("gain", 620, "test");
+  c.update = LearningConfig::Update::kMonteCarlo;
+  c.exploration = LearningConfig::Exploration::kEpsilonGreedy;
+  c.epsilon = 1.0;  // the exploring cycle always draws at random: its action tells it apart
+  QTable t{c};
+  // A known greedy action everywhere: action 4 has the best (only) estimate.
+  for (int s_r = 0; s_r < 3; ++s_r) {
+    for (double p : {12.0, 6.0, 3.0}) t.Update(t.MakeState(p, true, s_r, 0), 4, -100.0, std::nullopt);
+  }
+  Explorer e(t, 11);
+  LearningPolicy policy(t, e);
+  auto obs = [](double p, int s_r) {
+    Observation o;
+    o.p_px = p;
+    o.reliable = true;
+    o.s_r = s_r;
+    o.budget = 3;
+    return o;
+  };
+  std::map<int, int> explored_at;  // tick -> trials
+  const double px[3] = {12.0, 6.0, 3.0};
+  const QState s0 = t.MakeState(px[0], true, 2, 0);
+  for (int trial = 0; trial < 600; ++trial) {
+    const uint32_t before0 = t.visits(s0, 4);
+    policy.BeginTrial(3);
+    int first_other = -1;
+    for (int tick = 0; tick < 3; ++tick) {
+      const double m = policy.Adjustment(obs(px[tick], 2 - tick));
+      const double greedy = t.config().actions.Magnitude(4, px[tick]);
+      if (first_other < 0 && std::abs(m - greedy) > 1e-12) first_other = tick;
+    }
+    policy.EndTrial(obs(-200.0, 0), true);  // worse than every estimate: action 4 stays greedy
+    if (first_other >= 0) ++explored_at[first_other];
+    if (first_other > 0) {
+      EXPECT_EQ(t.visits(s0, 4), before0) << "a greedy cycle before the exploring one was updated";
+    }
+  }
+  // Ticks are drawn uniformly (600 trials, 5 of 6 draws differ from the greedy action).
+  for (int tick = 0; tick < 3; ++tick) EXPECT_GT(explored_at[tick], 120) << "tick " << tick;
+  // Every explored action of the first tick holds exactly the mean of its
+  // trials' terminal rewards (-200), where a bootstrapped target would have
+  // taken max Q of the next state (> -200: action 4 there started at -100).
+  int checked = 0;
+  for (int a = 0; a < t.num_actions(); ++a) {
+    if (a == 4 || t.visits(s0, a) == 0) continue;
+    EXPECT_DOUBLE_EQ(t.q(s0, a), -200.0) << "action " << a;
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+  // An invalid final frame updates nothing.
+  const auto visits = t.raw_visits_sa();
+  policy.BeginTrial(3);
+  for (int tick = 0; tick < 3; ++tick) policy.Adjustment(obs(px[tick], 2 - tick));
+  policy.EndTrial(obs(0.0, 0), false);
+  EXPECT_EQ(t.raw_visits_sa(), visits);
+}
+
 TEST(QLearning, MinimumAlphaWeightsRecentRewards) {
   LearningConfig c;
   c.min_alpha = 0.5;

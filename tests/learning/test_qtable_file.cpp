@@ -233,6 +233,37 @@ TEST_F(QTableFile, RewardIsRecordedAndAMismatchIsNotResumed) {
   }
 }
 
+// The file records the update rule; a file without the key (written before
+// the Monte Carlo rule) reads as the paper's Q-learning; another word is
+// refused naming the key; a checkpoint of another rule is not resumed.
+TEST_F(QTableFile, UpdateRuleIsRecordedAndAMismatchIsNotResumed) {
+  LearningConfig mc = LearningConfigForActions("gain", 620, "test");
+  mc.update = LearningConfig::Update::kMonteCarlo;
+  SaveLearnerState(path_, MakeState(mc));
+  EXPECT_EQ(LoadLearnerState(path_).table.config().update, LearningConfig::Update::kMonteCarlo);
+  std::string body = ReadFile(path_);
+  body = body.substr(0, body.rfind("crc32:"));
+  body = body.substr(body.find('\n') + 1);
+  body = body.substr(body.find('\n') + 1);
+  auto reseal = [&](const std::string& from, const std::string& to) {
+    std::string b = body;
+    b.replace(b.find(from), from.size(), to);
+    WriteChecksummedYaml(path_, "verge-qtable", kQTableFileVersion, b);
+  };
+  reseal("update: monte_carlo\n", "");
+  EXPECT_EQ(LoadLearnerState(path_).table.config().update, LearningConfig::Update::kQLearning);
+  reseal("update: monte_carlo", "update: sarsa");
+  ExpectLoadRefused(path_, "update must be 'q_learning' or 'monte_carlo', got 'sarsa'");
+  LearningConfig q = mc;
+  q.update = LearningConfig::Update::kQLearning;
+  try {
+    RequireCompatible(mc, q, path_);
+    ADD_FAILURE() << "a Monte Carlo checkpoint was accepted for Q-learning";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("update rule (monte_carlo vs q_learning)"), std::string::npos) << e.what();
+  }
+}
+
 // The file records the matcher the table was learned with; a table is
 // refused for another matcher (the message names the file and both); a file
 // without the key (written before there was a choice) reads as dense.

@@ -129,24 +129,26 @@ std::string MakeQTable(const std::string& dir) {
 }
 
 // The Q-table file keeps what `verge train` was asked for: the gains of
-// --gains and the reward of --reward; a bad list exits 2 naming the flag and
-// writes no table.
+// --gains, the reward of --reward and the update rule of --update; a bad
+// value exits 2 naming the flag and writes no table.
 TEST(Persistence, TrainFlagsGainsAndRewardAreWhatTheTableRecords) {
   TempDir dir;
   const std::string log = dir.path + "/train.log";
-  ASSERT_EQ(RunVerge({"train", "--actions", "gain", "--gains", "0.5,0.9,1", "--reward", "truth", "--trials", "3",
-                      "--checkpoint-every", "0", "--out", dir.path + "/a"},
+  ASSERT_EQ(RunVerge({"train", "--actions", "gain", "--gains", "0.5,0.9,1", "--reward", "truth", "--update",
+                      "monte_carlo", "--trials", "3", "--checkpoint-every", "0", "--out", dir.path + "/a"},
                      log),
             0)
       << ReadAll(log);
   const LearnerState s = LoadLearnerState(dir.path + "/a/qtable.yaml");
   EXPECT_EQ(s.table.config().actions.values, (std::vector<double>{0.5, 0.9, 1.0}));
   EXPECT_EQ(s.table.config().reward, LearningConfig::Reward::kTruth);
+  EXPECT_EQ(s.table.config().update, LearningConfig::Update::kMonteCarlo);
   const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
       {{"--actions", "gain", "--gains", "1,0.5"}, "--gains: must be strictly increasing"},
       {{"--actions", "gain", "--gains", "0,5"}, "--gains: gain 5 is not in [0, 4]"},
       {{"--actions", "paper", "--gains", "1"}, "--gains: is used only with --actions gain"},
       {{"--reward", "oracle"}, "--reward: reward must be 'measured' or 'truth', got 'oracle'"},
+      {{"--update", "sarsa"}, "--update: update must be 'q_learning' or 'monte_carlo', got 'sarsa'"},
   };
   for (const auto& [flags, needle] : bad) {
     std::vector<std::string> args = {"train", "--trials", "3", "--out", dir.path + "/b"};
