@@ -172,11 +172,17 @@ TEST(Rig, ShortTrainingWithGainActionsBeatsHoldingAndRandomGains) {
   }
 }
 
-TEST(Rig, CheckpointResumesExactlyWhereItStopped) {
-  const std::string path = (std::filesystem::temp_directory_path() / "verge_rig_ckpt.yaml").string();
+// Under both update rules (the Monte Carlo rule draws its exploring tick
+// from the same saved generator).
+class RigResume : public ::testing::TestWithParam<LearningConfig::Update> {};
+
+TEST_P(RigResume, CheckpointResumesExactlyWhereItStopped) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("verge_rig_ckpt_" + ToString(GetParam()) + ".yaml")).string();
   const Scenario sc = ProceduralScenario(false);
   SimRig rig(sc, TestRig(8));
   LearningConfig cfg;
+  cfg.update = GetParam();
   cfg.max_cycles = 2;
   cfg.shaping_trials_per_length = 20;
   LearnerState state{QTable(cfg)};
@@ -205,6 +211,10 @@ TEST(Rig, CheckpointResumesExactlyWhereItStopped) {
   EXPECT_EQ(straight.table.raw_visits_sa(), loaded.table.raw_visits_sa());
   std::filesystem::remove(path);
 }
+
+INSTANTIATE_TEST_SUITE_P(Rig, RigResume,
+                         ::testing::Values(LearningConfig::Update::kQLearning, LearningConfig::Update::kMonteCarlo),
+                         [](const auto& info) { return ToString(info.param); });
 
 // The evaluator's worker threads (one rig each): every policy gets its
 // trials, in order, with the budgets of one thread (the records themselves
