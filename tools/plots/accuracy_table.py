@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Per-budget accuracy tables from one or more `verge evaluate` trials.csv files.
 
-    tools/plots/accuracy_table.py out/evaluate/trials.csv [more.csv=label ...] [--md OUT.md]
+    tools/plots/accuracy_table.py out/evaluate/trials.csv [more.csv=label ...] [--md OUT.md] [--png OUT.png]
 
 For every policy and budget k: the median |true vergence error| (deg) with a
 distribution-free 95 % interval (order statistics of the binomial: ranks
@@ -12,7 +12,9 @@ paired comparison: the difference of the medians, the trials on which the
 specialised policy is closer / farther, the two-sided sign-test p-value and
 its verdict (better / worse: significantly more trials closer / farther).
 A label after '=' suffixes the Q-table policies of that file (to compare two
-Q-tables evaluated on the same trials).
+Q-tables evaluated on the same trials). --png draws the medians with their
+intervals against k for every specialised policy and the hand-made baselines
+(theta-m, theta-s, pd), log scale; written atomically.
 """
 import csv
 import math
@@ -56,12 +58,54 @@ def sign_test_p(wins, losses):
     return min(1.0, 2 * tail)
 
 
+def plot_medians(path, order, ks, rows, err):
+    """Median |true error| with its 95 % interval against k, one line per policy."""
+    import os
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    shown = [p for p in order if p.startswith("specialised") or p in ("theta-m", "theta-s", "pd")]
+    fig, ax = plt.subplots(figsize=(7.5, 4.8))
+    for i, p in enumerate(shown):
+        pts = []
+        for k in ks:
+            e = [x for x in (err(r) for r in rows.get((p, k), {}).values()) if x is not None]
+            if e:
+                pts.append((k, *median_ci(e)))
+        if not pts:
+            continue
+        off = (i - (len(shown) - 1) / 2) * 0.04  # keep the intervals apart
+        x = [k + off for k, *_ in pts]
+        m = [v[1] for v in pts]
+        lo = [v[1] - v[2] for v in pts]
+        hi = [v[3] - v[1] for v in pts]
+        style = "--" if not p.startswith("specialised") else "-"
+        ax.errorbar(x, m, yerr=[lo, hi], fmt="o" + style, capsize=3, markersize=4, linewidth=1.2, label=p)
+    ax.set_yscale("log")
+    ax.set_xticks(ks)
+    ax.set_xlabel("budget k (perception-action cycles)")
+    ax.set_ylabel("median |true vergence error| (deg), 95 % interval")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, path)
+
+
 def main(argv):
     md_out = None
-    if "--md" in argv:
-        i = argv.index("--md")
-        md_out = argv[i + 1]
-        del argv[i:i + 2]
+    png_out = None
+    for flag in ("--md", "--png"):
+        if flag in argv:
+            i = argv.index(flag)
+            if i + 1 >= len(argv):
+                sys.exit(f"accuracy_table: {flag} needs a file name")
+            if flag == "--md":
+                md_out = argv[i + 1]
+            else:
+                png_out = argv[i + 1]
+            del argv[i:i + 2]
     if not argv:
         sys.exit(__doc__)
     rows = {}  # (policy, k) -> {trial: row}
@@ -143,6 +187,8 @@ def main(argv):
             f.write(text)
         import os
         os.replace(tmp, md_out)
+    if png_out:
+        plot_medians(png_out, order, ks, rows, err)
 
 
 if __name__ == "__main__":
