@@ -73,3 +73,7 @@ set_tests_properties(layering_includes PROPERTIES LABELS docs TIMEOUT 60)
 # No function over 80 lines without a reason beside it (tools/long_functions.py).
 add_test(NAME long_functions COMMAND ${VERGE_PYTHON} ${PROJECT_SOURCE_DIR}/tools/long_functions.py --max 80)
 set_tests_properties(long_functions PROPERTIES LABELS docs TIMEOUT 60)
+# tools/plots/accuracy_table.py, whose tables and figures the reports quote,
+# on a small generated trials.csv (tests/plots/test_accuracy_table.py).
+add_test(NAME plots_accuracy_table COMMAND ${VERGE_PYTHON} ${PROJECT_SOURCE_DIR}/tests/plots/test_accuracy_table.py)
+set_tests_properties(plots_accuracy_table PROPERTIES LABELS docs TIMEOUT 120)
