@@ -2,6 +2,7 @@
 # tools/demo.sh in a short form; see CMakeLists.txt. Args: SOURCE_DIR BINARY_DIR
 # [BUDGET_S: the whole demo's bound, default 110; 330 in sanitizer trees].
 set -euo pipefail
+. "$(dirname "$0")/../support/test_domain.sh"  # VERGE_TEST_DOMAIN, locked until exit
 src=$1 bin=$2 budget=${3:-110}
 # head, component, CAN monitor: tools/demo.sh takes DEMO_CAN_PORT and the next two
 port=$(python3 "$src/tests/support/free_ports.py" 3 --consecutive)
@@ -9,7 +10,7 @@ work=$(mktemp -d /tmp/verge_demo_test.XXXXXX)
 fail() { echo "FAIL: $*"; echo "---- launch.log (tail) ----"; tail -40 "$work/out/demo/launch.log" 2>/dev/null || true; exit 1; }
 start=$(date +%s)
 DEMO_SKIP_SETUP=1 BUILD_DIR=$bin DEMO_OUT=$work/out DEMO_FRAMES=6 DEMO_TIME_SCALE=10 \
-  DEMO_TRAIN_TRIALS=200 DEMO_EVAL_TRIALS=60 DEMO_LIVE=line DEMO_DOMAIN=$((1 + $$ % 230)) DEMO_CAN_PORT=$port \
+  DEMO_TRAIN_TRIALS=200 DEMO_EVAL_TRIALS=60 DEMO_LIVE=line DEMO_DOMAIN=$VERGE_TEST_DOMAIN DEMO_CAN_PORT=$port \
   timeout "$budget" "$src/tools/demo.sh" || fail "tools/demo.sh exited with $?"
 run=$work/out/demo
 echo "demo took $(( $(date +%s) - start )) s"

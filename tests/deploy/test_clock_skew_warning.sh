@@ -4,9 +4,10 @@
 # log shows the warning naming the peer, topic, offset and tolerance. With
 # the clocks in agreement, no warning. Args: BINARY_DIR. About 8 s.
 set -euo pipefail
+. "$(dirname "$0")/../support/test_domain.sh"  # VERGE_TEST_DOMAIN, locked until exit
 bin=$1/bin
 work=$(mktemp -d /tmp/verge_skew_test.XXXXXX)
-export VERGE_DDS_DOMAIN=$((1 + ($$ + 53) % 230)) SKIP_DEFAULT_XML_FILE=1
+export VERGE_DDS_DOMAIN=$VERGE_TEST_DOMAIN SKIP_DEFAULT_XML_FILE=1
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; wait "$p" 2>/dev/null || true; done; }
 trap cleanup EXIT

@@ -42,7 +42,7 @@ if [ "${1:-}" = --inside ]; then
   [ -s "$work/train/qtable.yaml" ] || fail "no Q-table"
 
   mkdir -p "$work/out/record"
-  export VERGE_DDS_DOMAIN=$((1 + $$ % 230)) VERGE_DEMO_OUT=$work/out VERGE_TIME_SCALE=10 VERGE_FRAMES=6
+  export VERGE_DDS_DOMAIN=${VERGE_TEST_DOMAIN:?the outer run exports it} VERGE_DEMO_OUT=$work/out VERGE_TIME_SCALE=10 VERGE_FRAMES=6
   export VERGE_DEMO_QTABLE=$work/train/qtable.yaml VERGE_DEMO_PROFILES=$prefix/share/verge/profiles/vergence_default.yaml
   read -r head_port comp_port monitor_port < <(python3 "$work/free_ports.py" 3)  # from the kernel
   export VERGE_CAN_PORT_HEAD=$head_port VERGE_CAN_PORT_COMPONENT=$comp_port VERGE_CAN_PORT_MONITOR=$monitor_port
@@ -63,6 +63,9 @@ if [ "${1:-}" = --inside ]; then
   echo "installed demo: $rows frames, vergence served"
   exit 0
 fi
+# The domain of the run inside, locked by this (outer) shell until it exits.
+. "$(dirname "$0")/../support/test_domain.sh"
+export VERGE_TEST_DOMAIN
 
 src=$1 bin=$2 budget=${3:-100}
 work=$(mktemp -d /tmp/verge_install_test.XXXXXX)

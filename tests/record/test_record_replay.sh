@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # See CMakeLists.txt. Args: SOURCE_DIR BINARY_DIR. Private domain and CAN ports.
 set -euo pipefail
+. "$(dirname "$0")/../support/test_domain.sh"  # VERGE_TEST_DOMAIN, locked until exit
 src=$1 bin=$2/bin
 work=$(mktemp -d /tmp/verge_record_test.XXXXXX)
-export VERGE_DDS_DOMAIN=$((1 + $$ % 230)) SKIP_DEFAULT_XML_FILE=1
+export VERGE_DDS_DOMAIN=$VERGE_TEST_DOMAIN SKIP_DEFAULT_XML_FILE=1
 read -r head_port comp_port < <(python3 "$src/tests/support/free_ports.py" 2)  # from the kernel
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }

@@ -8,9 +8,10 @@
 # numbers) and report outcomes. Args: SOURCE_DIR BINARY_DIR [LEARNED_DIR].
 # Private domain and ports; every process started here is killed at the end.
 set -euo pipefail
+. "$(dirname "$0")/../support/test_domain.sh"  # VERGE_TEST_DOMAIN, locked until exit
 src=$1 bin=$2/bin learned=${3:-$2/components_learned}
 work=$(mktemp -d /tmp/verge_replay_component.XXXXXX)
-export VERGE_DDS_DOMAIN=$((1 + ($$ + 101) % 230)) SKIP_DEFAULT_XML_FILE=1
+export VERGE_DDS_DOMAIN=$VERGE_TEST_DOMAIN SKIP_DEFAULT_XML_FILE=1
 # head, component, CAN monitor: free ports from the kernel
 read -r head_port comp_port monitor_port < <(python3 "$src/tests/support/free_ports.py" 3)
 scale=2

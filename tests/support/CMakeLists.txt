@@ -1,6 +1,7 @@
 # The one place of test support (added first by tests/CMakeLists.txt):
 #   wait.h            WaitUntil, the one bounded wait
-#   test_domain.h     TestDomain, the DDS domain of a test process
+#   test_domain.h     TestDomain, the DDS domain of a test process (held by a lock file)
+#   test_domain.sh    the same for the shell tests (VERGE_TEST_DOMAIN)
 #   ports.h           FreeUdpPort(s): CAN-over-UDP ports taken from the kernel
 #   free_ports.py     the same for the shell tests
 #   child_process.h   ChildProcess, the one child-process class
@@ -23,3 +24,8 @@ add_library(early_thread_preload SHARED early_thread_preload.c)
 target_link_libraries(early_thread_preload PRIVATE Threads::Threads)
 target_compile_options(early_thread_preload PRIVATE -fno-sanitize=all)
 target_link_options(early_thread_preload PRIVATE -fno-sanitize=all)
+
+# test_domain.sh: concurrent shells from the same candidate get different
+# domains, each released at exit (TestDomain()'s C++ twin: TestDomain.* in tests/common).
+add_test(NAME support_test_domain COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test_test_domain.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(support_test_domain PROPERTIES LABELS common TIMEOUT 60)
