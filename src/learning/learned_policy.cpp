@@ -26,7 +26,6 @@ LearningPolicy::LearningPolicy(QTable& table, Explorer& explorer) : table_(table
 void LearningPolicy::BeginTrial(int budget) {
   pending_.reset();
   episode_.clear();
-  explored_ = false;
   if (table_.config().update == LearningConfig::Update::kMonteCarlo) explore_tick_ = explorer_.Uniform(std::max(1, budget));
 }
 
@@ -35,11 +34,10 @@ double LearningPolicy::Adjustment(const Observation& obs) {
   int a = 0;
   if (table_.config().update == LearningConfig::Update::kMonteCarlo) {
     const int tick = obs.budget - 1 - obs.s_r;  // 0 for the budget's first tick
-    const bool explore = !explored_ && tick >= explore_tick_;
+    const bool explore = episode_.empty() && tick >= explore_tick_;  // episode_ starts at the exploring cycle
     table_.CountStateVisit(s);
     a = explore ? explorer_.Select(s) : table_.GreedyAction(s);
-    explored_ = explored_ || explore;
-    if (explored_) episode_.push_back(Pending{s, a});
+    if (!episode_.empty() || explore) episode_.push_back(Pending{s, a});
   } else {
     if (pending_) table_.Update(pending_->s, pending_->a, 0.0, s);  // within-trial reward is 0
     table_.CountStateVisit(s);

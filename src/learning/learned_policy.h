@@ -67,9 +67,9 @@ class LearningPolicy : public VergencePolicy {
   QTable& table_;
   Explorer& explorer_;
   std::optional<Pending> pending_;
-  // monte_carlo: the tick that explores, and the (s, a) since it explored.
+  // monte_carlo: the tick that explores, and the (s, a) from the exploring
+  // cycle on (empty until it has explored).
   int explore_tick_ = 0;
-  bool explored_ = false;
   std::vector<Pending> episode_;
   TruthSource truth_;
   double last_reward_ = 0.0;

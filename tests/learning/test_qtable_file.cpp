@@ -46,6 +46,28 @@ class QTableFile : public ::testing::Test {
     return st;
   }
 
+  // path_'s body (what WriteChecksummedYaml seals: no header, no crc32 line).
+  std::string SealedBody() const {
+    std::string body = ReadFile(path_);
+    body = body.substr(0, body.rfind("crc32:"));
+    body = body.substr(body.find('\n') + 1);  // WriteChecksummedYaml writes the header again
+    return body.substr(body.find('\n') + 1);
+  }
+  // Writes `body` with its first `from` replaced by `to`, sealed again.
+  void Reseal(std::string body, const std::string& from, const std::string& to) const {
+    body.replace(body.find(from), from.size(), to);
+    WriteChecksummedYaml(path_, "verge-qtable", kQTableFileVersion, body);
+  }
+  // RequireCompatible(file, wanted) refuses, naming `needle`.
+  void ExpectIncompatible(const LearningConfig& file, const LearningConfig& wanted, const std::string& needle) const {
+    try {
+      RequireCompatible(file, wanted, path_);
+      ADD_FAILURE() << "a checkpoint was accepted whose " << needle << " differs";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  }
+
   std::filesystem::path dir_;
   std::string path_;
 };
@@ -210,27 +232,14 @@ TEST_F(QTableFile, RewardIsRecordedAndAMismatchIsNotResumed) {
   truth.reward = LearningConfig::Reward::kTruth;
   SaveLearnerState(path_, MakeState(truth));
   EXPECT_EQ(LoadLearnerState(path_).table.config().reward, LearningConfig::Reward::kTruth);
-  std::string body = ReadFile(path_);
-  body = body.substr(0, body.rfind("crc32:"));
-  body = body.substr(body.find('\n') + 1);  // WriteChecksummedYaml writes the header again
-  body = body.substr(body.find('\n') + 1);
-  auto reseal = [&](const std::string& from, const std::string& to) {
-    std::string b = body;
-    b.replace(b.find(from), from.size(), to);
-    WriteChecksummedYaml(path_, "verge-qtable", kQTableFileVersion, b);
-  };
-  reseal("reward: truth\n", "");
+  const std::string body = SealedBody();
+  Reseal(body, "reward: truth\n", "");
   EXPECT_EQ(LoadLearnerState(path_).table.config().reward, LearningConfig::Reward::kMeasured);
-  reseal("reward: truth", "reward: oracle");
+  Reseal(body, "reward: truth", "reward: oracle");
   ExpectLoadRefused(path_, "reward must be 'measured' or 'truth', got 'oracle'");
   LearningConfig measured = truth;
   measured.reward = LearningConfig::Reward::kMeasured;
-  try {
-    RequireCompatible(truth, measured, path_);
-    ADD_FAILURE() << "a truth-reward checkpoint was accepted for measured training";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("reward (truth vs measured)"), std::string::npos) << e.what();
-  }
+  ExpectIncompatible(truth, measured, "reward (truth vs measured)");
 }
 
 // The file records the update rule; a file without the key (written before
@@ -241,27 +250,14 @@ TEST_F(QTableFile, UpdateRuleIsRecordedAndAMismatchIsNotResumed) {
   mc.update = LearningConfig::Update::kMonteCarlo;
   SaveLearnerState(path_, MakeState(mc));
   EXPECT_EQ(LoadLearnerState(path_).table.config().update, LearningConfig::Update::kMonteCarlo);
-  std::string body = ReadFile(path_);
-  body = body.substr(0, body.rfind("crc32:"));
-  body = body.substr(body.find('\n') + 1);
-  body = body.substr(body.find('\n') + 1);
-  auto reseal = [&](const std::string& from, const std::string& to) {
-    std::string b = body;
-    b.replace(b.find(from), from.size(), to);
-    WriteChecksummedYaml(path_, "verge-qtable", kQTableFileVersion, b);
-  };
-  reseal("update: monte_carlo\n", "");
+  const std::string body = SealedBody();
+  Reseal(body, "update: monte_carlo\n", "");
   EXPECT_EQ(LoadLearnerState(path_).table.config().update, LearningConfig::Update::kQLearning);
-  reseal("update: monte_carlo", "update: sarsa");
+  Reseal(body, "update: monte_carlo", "update: sarsa");
   ExpectLoadRefused(path_, "update must be 'q_learning' or 'monte_carlo', got 'sarsa'");
   LearningConfig q = mc;
   q.update = LearningConfig::Update::kQLearning;
-  try {
-    RequireCompatible(mc, q, path_);
-    ADD_FAILURE() << "a Monte Carlo checkpoint was accepted for Q-learning";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("update rule (monte_carlo vs q_learning)"), std::string::npos) << e.what();
-  }
+  ExpectIncompatible(mc, q, "update rule (monte_carlo vs q_learning)");
 }
 
 // The file records the matcher the table was learned with; a table is
