@@ -156,15 +156,8 @@ TEST_F(QTableFile, ThetaMMapRoundTripsWithItsTable) {
 
 TEST_F(QTableFile, GainFileWithABadMapIsRefused) {
   SaveLearnerState(path_, MakeState(LearningConfigForActions("gain", 620, "test")));
-  std::string body = ReadFile(path_);
-  body = body.substr(0, body.rfind("crc32:"));
-  auto reseal = [&](const std::string& from, const std::string& to) {
-    std::string b = body;
-    b.replace(b.find(from), from.size(), to);
-    b = b.substr(b.find('\n') + 1);  // WriteChecksummedYaml writes the header again
-    b = b.substr(b.find('\n') + 1);
-    WriteChecksummedYaml(path_, "verge-qtable", kQTableFileVersion, b);
-  };
+  const std::string body = SealedBody();
+  auto reseal = [&](const std::string& from, const std::string& to) { Reseal(body, from, to); };
   auto expect_refused = [&](const std::string& needle) {
     try {
       LoadLearnerState(path_);
